@@ -1,0 +1,60 @@
+cmake_minimum_required(VERSION 3.25)
+project(HandDrive VERSION 0.1 LANGUAGES CXX)
+
+# HandDrive: a car driven by bare hands in front of one webcam.
+# Every dependency comes from Debian packages (see tools/setup.sh); nothing is downloaded here.
+
+set(CMAKE_CXX_STANDARD 23)  # std::expected for results that can fail
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HANDDRIVE_WERROR "Treat warnings as errors (CI turns this on)" OFF)
+option(HANDDRIVE_BUILD_TESTS "Build the tests and benchmarks" ON)
+
+# One warning set for every target of the project. Third-party headers are included as SYSTEM.
+add_library(handdrive_warnings INTERFACE)
+target_compile_options(handdrive_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(HANDDRIVE_WERROR)
+  target_compile_options(handdrive_warnings INTERFACE -Werror)
+endif()
+
+# ---------------------------------------------------------------------------------------------
+# Dependencies
+# ---------------------------------------------------------------------------------------------
+find_package(PkgConfig REQUIRED)
+# Debian's Bullet CMake config is broken (relative include paths); its pkg-config file works.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+find_package(glm REQUIRED)
+find_package(glfw3 3.3 REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio objdetect video)
+find_package(TinyGLTF REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
+# Where the run-time data lives; the executable also accepts --data-dir.
+set(HANDDRIVE_DATA_DIR "${CMAKE_SOURCE_DIR}")
+
+# ---------------------------------------------------------------------------------------------
+# Modules (dependency direction: tracker, sim -> render -> app; never back)
+# ---------------------------------------------------------------------------------------------
+add_subdirectory(tracker)
+add_subdirectory(game/sim)
+add_subdirectory(game/render)
+add_subdirectory(tools/synth)
+add_subdirectory(game/app)
+
+if(HANDDRIVE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  find_package(benchmark REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+  add_subdirectory(tools/bench)
+endif()

@@ -1,0 +1,1 @@
+# Benchmarks: each prints a table. Targets for speed live here, never in timed unit tests.

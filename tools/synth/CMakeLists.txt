@@ -1,0 +1,1 @@
+# handdrive_synth: synthetic driver videos with exact per-frame ground truth.

@@ -1,0 +1,9 @@
+# handdrive_tracker: frames in, motion data and driving gestures out. OpenCV only: no GL, no Bullet.
+add_library(handdrive_tracker
+  MotionFrame.cpp
+  MotionCsv.cpp
+)
+target_include_directories(handdrive_tracker PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(handdrive_tracker
+  PUBLIC opencv_core opencv_imgproc
+  PRIVATE handdrive_warnings)
