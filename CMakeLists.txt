@@ -46,8 +46,10 @@ set(HANDDRIVE_DATA_DIR "${CMAKE_SOURCE_DIR}")
 # ---------------------------------------------------------------------------------------------
 add_subdirectory(tracker)
 add_subdirectory(game/sim)
+add_subdirectory(game/input)
 add_subdirectory(game/render)
 add_subdirectory(tools/synth)
+add_subdirectory(tools/assets)
 add_subdirectory(game/app)
 
 if(HANDDRIVE_BUILD_TESTS)

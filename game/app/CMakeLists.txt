@@ -1,6 +1,8 @@
 # handdrive: the application. The only target that links everything.
 add_executable(handdrive
   main.cpp
+  ViewCommand.cpp
 )
-target_link_libraries(handdrive PRIVATE handdrive_sim handdrive_tracker CLI11::CLI11 handdrive_warnings)
+target_include_directories(handdrive PRIVATE ${CMAKE_SOURCE_DIR}/game)
+target_link_libraries(handdrive PRIVATE handdrive_sim handdrive_tracker handdrive_render PkgConfig::EPOXY glfw CLI11::CLI11 handdrive_warnings)
 target_compile_definitions(handdrive PRIVATE HANDDRIVE_DATA_DIR="${HANDDRIVE_DATA_DIR}")

@@ -1,0 +1,67 @@
+#pragma once
+// GameScene: the driving scene as the player sees it — car model posed from a CarState, the circuit
+// model (or a plain ground when there is none), the active camera rig and the HUD. One object used by
+// the window game, headless drives, tests and the frame-time benchmark, so they all see the same frame.
+
+#include <expected>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "render/Camera.h"
+#include "render/CarPose.h"
+#include "render/GpuModel.h"
+#include "render/Hud.h"
+#include "render/Renderer.h"
+
+struct GLFWwindow;
+
+namespace hd {
+
+struct GameSceneSettings {
+    std::filesystem::path dataDir;        ///< holds shaders/ and assets/
+    std::filesystem::path carModel;       ///< default: <dataDir>/assets/models/car.glb
+    std::filesystem::path trackModel;     ///< empty = flat ground plane
+    RenderSettings render;
+    bool hud = true;
+    GLFWwindow* window = nullptr;         ///< for HUD input; null when headless
+};
+
+class GameScene {
+public:
+    static std::expected<std::unique_ptr<GameScene>, std::string> create(const GameSceneSettings& settings);
+    ~GameScene();
+
+    CameraMode camera() const { return mode_; }
+    void setCamera(CameraMode mode) { mode_ = mode; }
+    void cycleCamera() { mode_ = nextCameraMode(mode_); }
+    /// Puts the chase camera at rest behind the car (start, reset).
+    void snapCamera(const CarState& car);
+    /// Advances the camera rigs by dtS (render time) following `car` (already interpolated).
+    void updateCamera(float dtS, const CarState& car);
+    /// Draws car + world + (optionally) HUD into framebuffer `target` of `size` pixels.
+    /// Returns the HUD's pause-menu action.
+    HudAction render(const CarState& car, glm::ivec2 size, std::uint32_t target, const HudData* hud, float dtS);
+
+    CameraView currentView(const CarState& car) const;
+    Renderer& renderer() { return *renderer_; }
+    /// Warnings from loading the models (unsupported optional features), one line each.
+    const std::vector<std::string>& warnings() const { return warnings_; }
+
+private:
+    GameScene() = default;
+    std::unique_ptr<Renderer> renderer_;
+    std::unique_ptr<GpuModel> car_, world_;
+    std::unique_ptr<CarPoser> poser_;
+    std::unique_ptr<Hud> hud_;
+    ChaseCamera chase_;
+    OrbitCamera orbit_;
+    CameraMode mode_ = CameraMode::Chase;
+    std::vector<glm::mat4> locals_;
+    std::vector<std::string> warnings_;
+};
+
+/// Flat ground: a large grass disc with a grey asphalt pad, for scenes without a track model.
+ModelData flatGroundModel(float radiusM);
+
+}  // namespace hd
