@@ -2,3 +2,4 @@
 add_subdirectory(sim)
 add_subdirectory(tracker)
 add_subdirectory(render)
+add_subdirectory(synth)

@@ -1,0 +1,94 @@
+// End-to-end checks of the handdrive-synth command line: it writes what it says, and bad input
+// gives one clear line and a non-zero exit.
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "tracker/MotionCsv.h"
+
+namespace {
+
+struct CliRun {
+    int status = -1;
+    std::string output;
+};
+
+CliRun run(const std::string& args) {
+    CliRun r;
+    const std::string cmd = std::string(HANDDRIVE_SYNTH_EXE) + " " + args + " 2>&1";
+    FILE* p = popen(cmd.c_str(), "r");
+    if (!p) return r;
+    std::array<char, 512> buf{};
+    while (std::fgets(buf.data(), buf.size(), p)) r.output += buf.data();
+    r.status = pclose(p);
+    return r;
+}
+
+int lines(const std::string& s) {
+    int n = 0;
+    for (char c : s) n += c == '\n';
+    return n;
+}
+
+std::filesystem::path tempDir() {
+    auto d = std::filesystem::temp_directory_path() / ("handdrive_synth_cli_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(d);
+    return d;
+}
+
+TEST(SynthCli, WritesVideoAndTruth) {
+    const auto dir = tempDir();
+    const auto video = dir / "clip.avi", truth = dir / "clip.csv";
+    const CliRun r = run("--scenario cross_hands --size 160x120 --seed 2 --frames 12 --out " + video.string() + " --truth " +
+                      truth.string());
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_GT(std::filesystem::file_size(video), 1000u);
+    const auto frames = hd::readMotionCsv(truth.string());
+    ASSERT_TRUE(frames) << frames.error();
+    EXPECT_EQ(frames->size(), 12u);
+    std::filesystem::remove_all(dir);
+}
+
+TEST(SynthCli, UnknownScenarioIsOneLine) {
+    const CliRun r = run("--scenario juggling --truth /tmp/x.csv");
+    EXPECT_NE(r.status, 0);
+    EXPECT_EQ(lines(r.output), 1) << r.output;
+    EXPECT_NE(r.output.find("unknown scenario 'juggling'"), std::string::npos) << r.output;
+}
+
+TEST(SynthCli, BadSizeIsOneLine) {
+    for (const char* size : {"640", "640x", "axb", "100x100", "2000x1000"}) {
+        const CliRun r = run(std::string("--scenario steering --size ") + size + " --truth /tmp/x.csv");
+        EXPECT_NE(r.status, 0) << size;
+        EXPECT_EQ(lines(r.output), 1) << r.output;
+        EXPECT_NE(r.output.find("size"), std::string::npos) << r.output;
+    }
+}
+
+TEST(SynthCli, UnwritableOutputsAreOneLine) {
+    CliRun r = run("--scenario steering --frames 2 --truth /nonexistent/dir/t.csv");
+    EXPECT_NE(r.status, 0);
+    EXPECT_EQ(lines(r.output), 1) << r.output;
+    EXPECT_NE(r.output.find("/nonexistent/dir/t.csv"), std::string::npos) << r.output;
+    r = run("--scenario steering --frames 2 --out /nonexistent/dir/v.avi");
+    EXPECT_NE(r.status, 0);
+    EXPECT_EQ(lines(r.output), 1) << r.output;
+    EXPECT_NE(r.output.find("/nonexistent/dir/v.avi"), std::string::npos) << r.output;
+}
+
+TEST(SynthCli, BadOptionValuesAreOneLine) {
+    for (const char* args : {"--seed banana --truth /tmp/x.csv", "--background wood --truth /tmp/x.csv",
+                             "--skin green --truth /tmp/x.csv", "--frames 3", "--bogus"}) {
+        const CliRun r = run(args);
+        EXPECT_NE(r.status, 0) << args;
+        EXPECT_EQ(lines(r.output), 1) << args << ": " << r.output;
+    }
+}
+
+}  // namespace

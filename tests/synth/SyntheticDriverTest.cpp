@@ -1,0 +1,335 @@
+#include "tools/synth/SyntheticDriver.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace hd::synth {
+namespace {
+
+SynthConfig smallConfig(const std::string& scenario, std::uint64_t seed = 3) {
+    SynthConfig c;
+    c.scenario = scenario;
+    c.width = 320;
+    c.height = 240;
+    c.seed = seed;
+    return c;
+}
+
+bool sameTruth(const MotionFrame& a, const MotionFrame& b) {
+    if (a.frameIndex != b.frameIndex || a.timeS != b.timeS) return false;
+    for (PartId id : kAllParts) {
+        const PartEstimate &p = a[id], &q = b[id];
+        if (p.x != q.x || p.y != q.y || p.z != q.z || p.radius != q.radius || p.state != q.state || p.shape != q.shape ||
+            p.rollDeg != q.rollDeg)
+            return false;
+    }
+    return true;
+}
+
+TEST(SyntheticDriver, SameSeedGivesIdenticalFramesAndTruth) {
+    SynthConfig c = smallConfig("drive", 11);
+    c.background = Background::Cluttered;
+    c.noiseSigma = 4.0;
+    c.frames = 40;
+    SyntheticDriver a(c), b(c);
+    ASSERT_TRUE(a.ok()) << a.error();
+    cv::Mat fa, fb;
+    MotionFrame ta, tb;
+    int frames = 0;
+    while (a.next(fa, ta)) {
+        ASSERT_TRUE(b.next(fb, tb));
+        ASSERT_EQ(cv::norm(fa, fb, cv::NORM_INF), 0.0) << "frame " << frames;
+        ASSERT_TRUE(sameTruth(ta, tb)) << "frame " << frames;
+        ++frames;
+    }
+    EXPECT_EQ(frames, 40);
+    EXPECT_FALSE(b.next(fb, tb));
+}
+
+TEST(SyntheticDriver, RandomAccessMatchesSequential) {
+    SynthConfig c = smallConfig("steering");
+    c.frames = 30;
+    SyntheticDriver seq(c), ra(c);
+    cv::Mat f, g;
+    MotionFrame t, u;
+    for (int i = 0; i < 30; ++i) ASSERT_TRUE(seq.next(f, t));
+    ASSERT_TRUE(ra.render(29, g, u));
+    EXPECT_EQ(cv::norm(f, g, cv::NORM_INF), 0.0);
+    EXPECT_TRUE(sameTruth(t, u));
+}
+
+TEST(SyntheticDriver, DifferentSeedsGiveDifferentClutter) {
+    SynthConfig c = smallConfig("steering", 1);
+    c.background = Background::Cluttered;
+    SynthConfig d = c;
+    d.seed = 2;
+    SyntheticDriver a(c), b(d);
+    cv::Mat fa, fb;
+    MotionFrame t;
+    ASSERT_TRUE(a.next(fa, t));
+    ASSERT_TRUE(b.next(fb, t));
+    EXPECT_GT(cv::norm(fa, fb, cv::NORM_L1), 0.0);
+}
+
+TEST(SyntheticDriver, FramesHaveTheConfiguredSizeAndType) {
+    for (auto [w, h] : {std::pair{160, 120}, std::pair{640, 480}, std::pair{1280, 720}}) {
+        SynthConfig c = smallConfig("cross_hands");
+        c.width = w;
+        c.height = h;
+        SyntheticDriver d(c);
+        cv::Mat f;
+        MotionFrame t;
+        ASSERT_TRUE(d.next(f, t)) << d.error();
+        EXPECT_EQ(f.cols, w);
+        EXPECT_EQ(f.rows, h);
+        EXPECT_EQ(f.type(), CV_8UC3);
+        // Geometry scales with the frame: the face sits at the same relative place.
+        EXPECT_NEAR(double(t[PartId::Face].x) / w, 0.5, 1e-3);
+        EXPECT_NEAR(double(t[PartId::Face].radius) / h, 0.094, 0.01);
+    }
+}
+
+TEST(SyntheticDriver, RightHandIsOnTheImageLeft) {
+    SyntheticDriver d(smallConfig("pedals"));
+    cv::Mat f;
+    MotionFrame t;
+    ASSERT_TRUE(d.next(f, t));
+    EXPECT_LT(t[PartId::RightHand].x, 160.0f);
+    EXPECT_GT(t[PartId::LeftHand].x, 160.0f);
+}
+
+TEST(SyntheticDriver, TruthPointsLieOnSkinPixels) {
+    // The palm and face centres are drawn in the skin tone (before blur and noise), and the
+    // rendered colour there is the configured skin tone, whatever the background.
+    for (const char* scenario : {"steering", "shapes", "depth", "drive"}) {
+        SynthConfig c = smallConfig(scenario);
+        c.background = Background::Cluttered;
+        c.skin = "tan";
+        c.frames = 60;
+        SyntheticDriver d(c);
+        cv::Mat f;
+        MotionFrame t;
+        while (d.next(f, t)) {
+            for (PartId id : kAllParts) {
+                const PartEstimate& p = t[id];
+                if (p.state != TrackState::Tracking) continue;
+                const cv::Point c0(cvRound(p.x), cvRound(p.y));
+                const std::uint8_t l = d.lastLayers().at<std::uint8_t>(c0);
+                EXPECT_TRUE(layer::isSkin(l)) << scenario << " frame " << t.frameIndex << " part " << toString(id)
+                                              << " layer " << int(l);
+                const cv::Vec3b px = f.at<cv::Vec3b>(c0);
+                // The skin tone itself, or its shade (the nose sits at the face centre).
+                const cv::Vec3d tan(95, 133, 196);
+                const double err = std::min(cv::norm(cv::Vec3d(px) - tan), cv::norm(cv::Vec3d(px) - 0.78 * tan));
+                EXPECT_LT(err, 30.0)
+                    << scenario << " frame " << t.frameIndex << " part " << toString(id);
+            }
+        }
+    }
+}
+
+TEST(SyntheticDriver, CrossingsAreMarkedOccluded) {
+    // In each crossing case some part is mostly hidden at some time, and visible at the start.
+    for (const char* scenario : {"cross_hands", "hands_on_arms", "hands_over_face"}) {
+        SyntheticDriver d(smallConfig(scenario));
+        cv::Mat f;
+        MotionFrame t;
+        int occluded = 0;
+        bool firstVisible = false;
+        while (d.next(f, t)) {
+            if (t.frameIndex == 0)
+                firstVisible = t[PartId::RightHand].state == TrackState::Tracking &&
+                               t[PartId::LeftHand].state == TrackState::Tracking && t[PartId::Face].state == TrackState::Tracking;
+            for (PartId id : kAllParts) occluded += t[id].state == TrackState::Occluded;
+        }
+        EXPECT_TRUE(firstVisible) << scenario;
+        EXPECT_GT(occluded, 5) << scenario;
+    }
+}
+
+TEST(SyntheticDriver, CrossHandsOccludesTheHandBehindAtTheCrossing) {
+    SyntheticDriver d(smallConfig("cross_hands"));
+    cv::Mat f;
+    MotionFrame t;
+    bool leftHiddenWhileRightInFront = false, rightHiddenWhileLeftInFront = false;
+    while (d.next(f, t)) {
+        const float gap = std::hypot(t[PartId::RightHand].x - t[PartId::LeftHand].x, t[PartId::RightHand].y - t[PartId::LeftHand].y);
+        if (gap < 5.0f) {
+            if (d.lastPose().rightArmInFront) {
+                EXPECT_EQ(t[PartId::RightHand].state, TrackState::Tracking);
+                leftHiddenWhileRightInFront |= t[PartId::LeftHand].state == TrackState::Occluded;
+            } else {
+                EXPECT_EQ(t[PartId::LeftHand].state, TrackState::Tracking);
+                rightHiddenWhileLeftInFront |= t[PartId::RightHand].state == TrackState::Occluded;
+            }
+        }
+    }
+    EXPECT_TRUE(leftHiddenWhileRightInFront);
+    EXPECT_TRUE(rightHiddenWhileLeftInFront);
+}
+
+TEST(SyntheticDriver, DepthMakesPartsBiggerWhenNearer) {
+    SyntheticDriver d(smallConfig("depth"));
+    cv::Mat f;
+    MotionFrame t;
+    float maxZ = 0, minZ = 10, firstR = 0;
+    bool radiusFollowsZ = true;
+    while (d.next(f, t)) {
+        const PartEstimate& r = t[PartId::RightHand];
+        if (t.frameIndex == 0) {
+            EXPECT_FLOAT_EQ(r.z, 1.0f);
+            EXPECT_FLOAT_EQ(t[PartId::Face].z, 1.0f);
+            firstR = r.radius;
+        }
+        radiusFollowsZ &= std::abs(r.radius - firstR * r.z) < 0.01f * firstR;
+        maxZ = std::max(maxZ, r.z);
+        minZ = std::min(minZ, r.z);
+    }
+    EXPECT_GT(maxZ, 1.3f);
+    EXPECT_LT(minZ, 0.8f);
+    EXPECT_TRUE(radiusFollowsZ);
+}
+
+TEST(SyntheticDriver, SteeringCirclesTheWheelThroughPlusMinus180) {
+    SyntheticDriver d(smallConfig("steering"));
+    cv::Mat f;
+    MotionFrame t;
+    float minX = 1e9f, maxX = -1e9f, minY = 1e9f, maxY = -1e9f;
+    while (d.next(f, t)) {
+        minX = std::min(minX, t[PartId::RightHand].x), maxX = std::max(maxX, t[PartId::RightHand].x);
+        minY = std::min(minY, t[PartId::RightHand].y), maxY = std::max(maxY, t[PartId::RightHand].y);
+    }
+    // Wheel radius 0.16 of the height (38 px at 240): the hand spans the whole diameter both ways.
+    EXPECT_NEAR(maxX - minX, 2 * 0.16 * 240, 2.0);
+    EXPECT_NEAR(maxY - minY, 2 * 0.16 * 240, 2.0);
+}
+
+TEST(SyntheticDriver, ShapeTransitionsAreUnknownAndBothShapesOccur) {
+    SyntheticDriver d(smallConfig("shapes"));
+    cv::Mat f;
+    MotionFrame t;
+    int open = 0, fist = 0, unknown = 0;
+    while (d.next(f, t))
+        for (PartId id : {PartId::RightHand, PartId::LeftHand}) {
+            open += t[id].shape == HandShape::Open;
+            fist += t[id].shape == HandShape::Fist;
+            unknown += t[id].shape == HandShape::Unknown;
+        }
+    EXPECT_GT(open, 100);
+    EXPECT_GT(fist, 100);
+    EXPECT_GT(unknown, 10);
+    EXPECT_LT(unknown, open + fist);
+}
+
+TEST(SyntheticDriver, OpenHandAndFistDifferInContour) {
+    // The open hand's outline is much longer for its area than the fist's (fingers).
+    SyntheticDriver d(smallConfig("shapes"));
+    cv::Mat f;
+    MotionFrame t;
+    double openRatio = 0, fistRatio = 0;
+    while (d.next(f, t)) {
+        const PartEstimate& r = t[PartId::RightHand];
+        if (r.shape == HandShape::Unknown || r.state != TrackState::Tracking) continue;
+        cv::Mat mask;
+        cv::inRange(d.lastLayers(), cv::Scalar(layer::kRightArm + layer::kHand), cv::Scalar(layer::kRightArm + layer::kHandShade), mask);
+        std::vector<std::vector<cv::Point>> contours;
+        cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+        double perimeter = 0, area = 0;
+        for (const auto& c : contours) perimeter += cv::arcLength(c, true), area += cv::contourArea(c);
+        const double ratio = perimeter * perimeter / std::max(area, 1.0);
+        (r.shape == HandShape::Open ? openRatio : fistRatio) = std::max(r.shape == HandShape::Open ? openRatio : fistRatio, ratio);
+        if (openRatio > 0 && fistRatio > 0) break;
+    }
+    ASSERT_GT(openRatio, 0);
+    ASSERT_GT(fistRatio, 0);
+    EXPECT_GT(openRatio, 1.5 * fistRatio);
+}
+
+TEST(SyntheticDriver, HeadRollIsReportedAndVisible) {
+    SyntheticDriver d(smallConfig("head_roll"));
+    cv::Mat f;
+    MotionFrame t;
+    float maxRoll = -90, minRoll = 90;
+    while (d.next(f, t)) {
+        maxRoll = std::max(maxRoll, t[PartId::Face].rollDeg), minRoll = std::min(minRoll, t[PartId::Face].rollDeg);
+        if (std::abs(t[PartId::Face].rollDeg - 25.0f) < 0.01f) {
+            // Rolled counter-clockwise in the image: the eye on the image's right is higher.
+            cv::Mat iris;
+            cv::inRange(d.lastLayers(), cv::Scalar(layer::kIris), cv::Scalar(layer::kIris), iris);
+            const cv::Rect face(cvRound(t[PartId::Face].x) - 30, cvRound(t[PartId::Face].y) - 30, 60, 60);
+            cv::Mat left = iris(face)(cv::Rect(0, 0, 30, 60)), right = iris(face)(cv::Rect(30, 0, 30, 60));
+            const cv::Moments ml = cv::moments(left, true), mr = cv::moments(right, true);
+            ASSERT_GT(ml.m00, 0);
+            ASSERT_GT(mr.m00, 0);
+            EXPECT_LT(mr.m01 / mr.m00, ml.m01 / ml.m00);
+        }
+    }
+    EXPECT_GE(maxRoll, 25.0f);
+    EXPECT_LE(minRoll, -35.0f);
+}
+
+TEST(SyntheticDriver, OptionsChangeTheImageButNotTheTruth) {
+    SynthConfig plain = smallConfig("steering");
+    plain.frames = 10;
+    SynthConfig noisy = plain;
+    noisy.noiseSigma = 6;
+    noisy.motionBlur = true;
+    noisy.jpegQuality = 60;
+    noisy.lightingChanges = true;
+    SyntheticDriver a(plain), b(noisy);
+    cv::Mat fa, fb;
+    MotionFrame ta, tb;
+    while (a.next(fa, ta)) {
+        ASSERT_TRUE(b.next(fb, tb));
+        EXPECT_TRUE(sameTruth(ta, tb));
+        EXPECT_GT(cv::norm(fa, fb, cv::NORM_L1) / double(fa.total()), 1.0);
+    }
+}
+
+TEST(SyntheticDriver, PhotoBackgroundFallsBackWhenMissing) {
+    SynthConfig c = smallConfig("steering");
+    c.background = Background::Photo;
+    c.photoDir = "/nonexistent/photos";
+    SyntheticDriver d(c);
+    ASSERT_TRUE(d.ok());
+    EXPECT_NE(d.warning().find("/nonexistent/photos"), std::string::npos);
+    cv::Mat f;
+    MotionFrame t;
+    EXPECT_TRUE(d.next(f, t));
+}
+
+TEST(SyntheticDriver, BadConfigsAreRejectedWithOneLine) {
+    auto check = [](SynthConfig c, const std::string& mention) {
+        SyntheticDriver d(c);
+        EXPECT_FALSE(d.ok());
+        EXPECT_NE(d.error().find(mention), std::string::npos) << d.error();
+        EXPECT_EQ(d.error().find('\n'), std::string::npos);
+        cv::Mat f;
+        MotionFrame t;
+        EXPECT_FALSE(d.next(f, t));
+    };
+    SynthConfig c;
+    c.scenario = "juggling";
+    check(c, "juggling");
+    c = {};
+    c.width = 100;
+    check(c, "size");
+    c = {};
+    c.height = 2000;
+    check(c, "size");
+    c = {};
+    c.fps = std::nan("");
+    check(c, "fps");
+    c = {};
+    c.skin = "green";
+    check(c, "skin");
+    c = {};
+    c.noiseSigma = -1;
+    check(c, "noise");
+}
+
+}  // namespace
+}  // namespace hd::synth

@@ -1,0 +1,52 @@
+#include "tools/synth/BodyModel.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace hd::synth {
+
+namespace {
+
+cv::Point2d normalised(cv::Point2d v) {
+    const double n = std::hypot(v.x, v.y);
+    return n > 1e-12 ? v * (1.0 / n) : cv::Point2d(0.0, -1.0);
+}
+
+cv::Point2d placeElbow(const BodyLayout& body, int side, cv::Point2d shoulder, cv::Point2d wrist) {
+    const double outward = side == kRight ? -1.0 : 1.0;  // the right arm is on the image's left
+    const cv::Point2d towardsHand = normalised(wrist - shoulder);
+    const cv::Point2d hang = normalised(cv::Point2d(0.35 * outward, 1.0) + towardsHand * 0.6);
+    cv::Point2d elbow = shoulder + hang * body.upperArm;
+    const cv::Point2d ew = wrist - elbow;
+    const double len = std::hypot(ew.x, ew.y);
+    if (len > body.forearm) elbow = wrist - ew * (body.forearm / len);
+    return elbow;
+}
+
+}  // namespace
+
+ArmPose poseArm(const BodyLayout& body, int side, cv::Point2d palm, double handScale) {
+    ArmPose arm;
+    arm.shoulder = body.shoulder(side);
+    arm.palm = palm;
+    const double offset = body.wristToPalm * handScale;
+    // The wrist depends on the forearm direction, which depends on the elbow: two fixed-point
+    // passes converge well within a pixel for these proportions.
+    cv::Point2d dir = normalised(palm - arm.shoulder);
+    for (int pass = 0; pass < 2; ++pass) {
+        arm.wrist = palm - dir * offset;
+        arm.elbow = placeElbow(body, side, arm.shoulder, arm.wrist);
+        dir = normalised(palm - arm.elbow);
+    }
+    arm.wrist = palm - dir * offset;
+    // Hands are held a little more upright than the forearm (gripping a wheel).
+    arm.handDir = normalised(dir * 0.65 + cv::Point2d(0.0, -1.0) * 0.35);
+    return arm;
+}
+
+cv::Point2d steeringPalm(const BodyLayout& body, double angleDeg) {
+    const double a = angleDeg * std::numbers::pi / 180.0;
+    return body.wheelCentre + cv::Point2d(-std::cos(a), std::sin(a)) * body.wheelRadius;
+}
+
+}  // namespace hd::synth

@@ -1,0 +1,46 @@
+#include "tools/synth/SynthConfig.h"
+
+#include <array>
+#include <cmath>
+#include <string_view>
+
+#include "tools/synth/Palette.h"
+#include "tools/synth/Scenario.h"
+
+namespace hd::synth {
+
+std::expected<void, std::string> validate(const SynthConfig& c) {
+    if (!Scenario::make(c.scenario, c.seed)) return std::unexpected(Scenario::make(c.scenario, c.seed).error());
+    if (c.width < 160 || c.width > 1280 || c.height < 120 || c.height > 720)
+        return std::unexpected("size " + std::to_string(c.width) + "x" + std::to_string(c.height) +
+                               ": expected a width of 160..1280 and a height of 120..720 pixels");
+    if (c.width % 2 != 0 || c.height % 2 != 0)
+        return std::unexpected("size " + std::to_string(c.width) + "x" + std::to_string(c.height) +
+                               ": expected even width and height (video codecs need them)");
+    if (!std::isfinite(c.fps) || c.fps < 1.0 || c.fps > 240.0) return std::unexpected("fps: expected 1..240 frames per second");
+    if (c.frames < 0 || c.frames > 1'000'000) return std::unexpected("frames: expected 0 (natural length) .. 1000000");
+    if (!skinTone(c.skin)) return std::unexpected(skinTone(c.skin).error());
+    if (c.clothing != "auto" && !clothingColour(c.clothing)) return std::unexpected(clothingColour(c.clothing).error());
+    if (!std::isfinite(c.noiseSigma) || c.noiseSigma < 0.0 || c.noiseSigma > 50.0)
+        return std::unexpected("noise: expected a standard deviation of 0..50 grey levels");
+    if (c.jpegQuality < 0 || c.jpegQuality > 100) return std::unexpected("jpeg quality: expected 1..100, or 0 for off");
+    return {};
+}
+
+std::expected<Background, std::string> parseBackground(const std::string& name) {
+    if (name == "plain") return Background::Plain;
+    if (name == "cluttered") return Background::Cluttered;
+    if (name == "photo") return Background::Photo;
+    return std::unexpected("background '" + name + "': expected plain, cluttered or photo");
+}
+
+const char* toString(Background b) {
+    switch (b) {
+        case Background::Plain: return "plain";
+        case Background::Cluttered: return "cluttered";
+        case Background::Photo: return "photo";
+    }
+    return "?";
+}
+
+}  // namespace hd::synth

@@ -1,0 +1,41 @@
+#pragma once
+// SynthConfig: plain settings of one synthetic driver video. Defaults give a clean 640x480, 30 fps
+// clip of the `steering` scenario; every option that degrades the picture is off by default.
+
+#include <cstdint>
+#include <expected>
+#include <string>
+
+namespace hd::synth {
+
+enum class Background : std::uint8_t {
+    Plain,      ///< an evenly lit wall
+    Cluttered,  ///< random shapes and lines (a room), no skin-coloured ones
+    Photo,      ///< a real photograph from opencv-doc's samples; falls back to Cluttered when missing
+};
+
+struct SynthConfig {
+    std::string scenario = "steering";  ///< see Scenario::names()
+    int width = 640;                    ///< pixels, 160..1280
+    int height = 480;                   ///< pixels, 120..720
+    double fps = 30.0;                  ///< frames per second, 1..240
+    std::int64_t frames = 0;            ///< number of frames; 0 = the scenario's natural length
+    std::uint64_t seed = 1;             ///< everything random (clutter, clothing when "auto", noise, `drive`) follows it
+    std::string skin = "medium";        ///< light, medium, tan, brown, dark
+    std::string clothing = "auto";      ///< blue, grey, red, green, black, white, or auto (from the seed)
+    Background background = Background::Plain;
+    std::string photoDir = "/usr/share/doc/opencv-doc/examples/data";  ///< where Background::Photo looks for *.jpg
+    double noiseSigma = 0.0;            ///< Gaussian sensor noise, grey levels (0 = off), 0..50
+    bool motionBlur = false;            ///< average sub-frames over the shutter time (3x the render cost)
+    int jpegQuality = 0;                ///< 1..100: round-trip each frame through JPEG; 0 = off
+    bool lightingChanges = false;       ///< slow changes of brightness and of a side light
+};
+
+/// Checks ranges and names; the error is one line naming the field and what was expected.
+std::expected<void, std::string> validate(const SynthConfig& config);
+
+/// "plain" / "cluttered" / "photo".
+std::expected<Background, std::string> parseBackground(const std::string& name);
+const char* toString(Background background);
+
+}  // namespace hd::synth

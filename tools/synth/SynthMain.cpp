@@ -1,0 +1,141 @@
+// handdrive-synth: writes a synthetic driver video and its ground-truth CSV.
+//
+//   handdrive-synth --scenario steering --size 640x480 --seed 1 --out steering.avi --truth steering.csv
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "tools/synth/Scenario.h"
+#include "tools/synth/SizeArg.h"
+#include "tools/synth/SyntheticDriver.h"
+#include "tracker/MotionCsv.h"
+
+namespace {
+
+int fail(const std::string& message) {
+    std::cerr << "handdrive-synth: " << message << '\n';
+    return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    hd::synth::SynthConfig config;
+    std::string size = "640x480", out, truthPath, sheetPath, background = "plain", codec = "mjpg";
+    double duration = 0.0;
+    bool list = false;
+
+    CLI::App app{"Synthetic driver videos with exact per-frame ground truth (HandDrive)"};
+    app.add_option("--scenario", config.scenario, "motion: steering, pedals, shapes, head_roll, depth, cross_hands, "
+                                                  "cross_arms, hands_on_arms, hands_over_face, drive");
+    app.add_option("--size", size, "frame size WxH, 160x120 .. 1280x720");
+    app.add_option("--seed", config.seed, "random seed (clutter, clothing, noise, the drive mix)");
+    auto* framesOpt = app.add_option("--frames", config.frames, "number of frames (default: the scenario's length)");
+    app.add_option("--duration", duration, "length in seconds (instead of --frames)")->excludes(framesOpt);
+    app.add_option("--fps", config.fps, "frames per second");
+    app.add_option("--out", out, "video file (.avi: MJPG, or FFV1 with --codec ffv1; a %05d.png pattern writes PNGs)");
+    app.add_option("--truth", truthPath, "ground-truth CSV (frame,time_s,part,x_px,y_px,z,radius_px,state,shape,roll_deg)");
+    app.add_option("--skin", config.skin, "skin tone: light, medium, tan, brown, dark");
+    app.add_option("--clothing", config.clothing, "blue, grey, red, green, black, white, or auto");
+    app.add_option("--background", background, "plain, cluttered or photo");
+    app.add_option("--photo-dir", config.photoDir, "where --background photo looks for *.jpg");
+    app.add_option("--noise", config.noiseSigma, "sensor noise, standard deviation in grey levels");
+    app.add_flag("--blur", config.motionBlur, "motion blur");
+    app.add_option("--jpeg", config.jpegQuality, "JPEG artefacts at this quality (1..100)");
+    app.add_flag("--lighting", config.lightingChanges, "slow lighting changes");
+    app.add_option("--codec", codec, "mjpg (fast, lossy) or ffv1 (lossless)");
+    app.add_option("--sheet", sheetPath, "also write a contact sheet (PNG) of 12 evenly spaced frames, for a quick look");
+    app.add_flag("--list", list, "print the scenario names and exit");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        return fail(std::string(e.what()) + " (see --help)");
+    }
+    if (list) {
+        for (const auto& n : hd::synth::Scenario::names()) std::cout << n << '\n';
+        return 0;
+    }
+
+    const auto sz = hd::synth::parseSize(size);
+    if (!sz) return fail(sz.error());
+    config.width = sz->width;
+    config.height = sz->height;
+    const auto bg = hd::synth::parseBackground(background);
+    if (!bg) return fail(bg.error());
+    config.background = *bg;
+    if (duration < 0.0 || !std::isfinite(duration)) return fail("--duration: expected a positive number of seconds");
+    if (duration > 0.0) config.frames = std::max<std::int64_t>(1, std::llround(duration * config.fps));
+    if (codec != "mjpg" && codec != "ffv1") return fail("--codec '" + codec + "': expected mjpg or ffv1");
+    if (out.empty() && truthPath.empty() && sheetPath.empty())
+        return fail("nothing to write: give --out VIDEO, --truth CSV and/or --sheet PNG");
+
+    hd::synth::SyntheticDriver driver(config);
+    if (!driver.ok()) return fail(driver.error());
+    if (!driver.warning().empty()) std::cerr << "handdrive-synth: warning: " << driver.warning() << '\n';
+
+    std::ofstream truth;
+    if (!truthPath.empty()) {
+        truth.open(truthPath);
+        if (!truth) return fail(truthPath + ": cannot open for writing");
+        hd::writeMotionCsvHeader(truth);
+    }
+    cv::VideoWriter video;
+    if (!out.empty()) {
+        const bool pngs = out.find('%') != std::string::npos;
+        const int fourcc = pngs ? 0 : codec == "ffv1" ? cv::VideoWriter::fourcc('F', 'F', 'V', '1')
+                                                       : cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
+        try {
+            video.open(out, pngs ? cv::CAP_IMAGES : cv::CAP_FFMPEG, fourcc, config.fps, {config.width, config.height});
+        } catch (const cv::Exception&) {
+        }
+        if (!video.isOpened()) return fail(out + ": cannot open the video for writing (expected a writable .avi path)");
+    }
+
+    // Contact sheet: 4 x 3 frames at half size, spread evenly over the clip.
+    constexpr int kSheetCols = 4, kSheetRows = 3;
+    cv::Mat sheet;
+    if (!sheetPath.empty()) sheet = cv::Mat::zeros(kSheetRows * config.height / 2, kSheetCols * config.width / 2, CV_8UC3);
+    const std::int64_t n = driver.frameCount();
+    cv::Mat frame;
+    hd::MotionFrame gt;
+    while (driver.next(frame, gt)) {
+        if (video.isOpened()) video.write(frame);
+        if (truth.is_open()) hd::writeMotionCsvRows(truth, gt);
+        if (!sheet.empty()) {
+            for (int k = 0; k < kSheetCols * kSheetRows; ++k) {
+                if (gt.frameIndex != k * (n - 1) / (kSheetCols * kSheetRows - 1)) continue;
+                const cv::Rect cell((k % kSheetCols) * config.width / 2, (k / kSheetCols) * config.height / 2,
+                                    config.width / 2, config.height / 2);
+                cv::resize(frame, sheet(cell), cell.size(), 0, 0, cv::INTER_AREA);
+                cv::putText(sheet, std::to_string(gt.frameIndex), cell.tl() + cv::Point(4, 14), cv::FONT_HERSHEY_SIMPLEX,
+                            0.4, cv::Scalar(0, 0, 255));
+            }
+        }
+    }
+    if (!sheet.empty()) {
+        bool written = false;
+        try {
+            written = cv::imwrite(sheetPath, sheet);
+        } catch (const cv::Exception&) {
+        }
+        if (!written) return fail(sheetPath + ": cannot write the contact sheet (expected a writable .png path)");
+    }
+    if (!driver.ok()) return fail(driver.error());
+    if (truth.is_open()) {
+        truth.flush();
+        if (!truth) return fail(truthPath + ": write failed");
+    }
+    std::cout << "handdrive-synth: " << driver.frameCount() << " frames of '" << config.scenario << "' at " << config.width
+              << "x" << config.height << (out.empty() ? "" : " -> " + out) << (truthPath.empty() ? "" : ", truth -> " + truthPath)
+              << '\n';
+    return 0;
+}

@@ -1,0 +1,89 @@
+#pragma once
+// SyntheticDriver: renders a synthetic driver video frame by frame, with exact ground truth.
+//
+//   hd::synth::SynthConfig config;            // scenario, size, seed, skin, background, noise...
+//   hd::synth::SyntheticDriver driver(config);
+//   if (!driver.ok()) { report(driver.error()); }
+//   cv::Mat frame; hd::MotionFrame truth;
+//   while (driver.next(frame, truth)) { ... }
+//
+// Deterministic: the same config (seed included) gives bit-identical frames and truth, and frame i
+// does not depend on which frames were rendered before it (render(i, ...) is random access).
+// The camera is not mirrored: the person's own right hand appears on the image's left.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include <opencv2/core/mat.hpp>
+
+#include "tools/synth/Scenario.h"
+#include "tools/synth/SynthConfig.h"
+#include "tracker/MotionFrame.h"
+
+namespace hd::synth {
+
+/// Values of the per-pixel layer map (lastLayers()): what was drawn frontmost at each pixel.
+namespace layer {
+inline constexpr std::uint8_t kBackground = 0;
+inline constexpr std::uint8_t kSeat = 1;
+inline constexpr std::uint8_t kClothing = 2;
+inline constexpr std::uint8_t kClothingShade = 3;
+inline constexpr std::uint8_t kNeck = 4;  ///< skin
+inline constexpr std::uint8_t kHair = 5;
+inline constexpr std::uint8_t kEar = 6;   ///< skin
+inline constexpr std::uint8_t kFaceFirst = 10;  ///< the face part: kFaceFirst..kFaceLast
+inline constexpr std::uint8_t kFace = 10;       ///< skin
+inline constexpr std::uint8_t kFaceShade = 11;  ///< darker skin: rim, nose
+inline constexpr std::uint8_t kEyeWhite = 12;
+inline constexpr std::uint8_t kIris = 13;
+inline constexpr std::uint8_t kBrow = 14;
+inline constexpr std::uint8_t kLips = 15;
+inline constexpr std::uint8_t kFaceLast = 15;
+/// Per arm: base + 0 sleeve, + 1 forearm skin, + 2 forearm shade, + 3 hand skin, + 4 hand shade.
+inline constexpr std::uint8_t kRightArm = 20;
+inline constexpr std::uint8_t kLeftArm = 30;
+inline constexpr std::uint8_t kSleeve = 0, kForearm = 1, kForearmShade = 2, kHand = 3, kHandShade = 4;
+/// True for layers drawn in a skin tone (face, neck, ears, forearms, hands, and their shades).
+bool isSkin(std::uint8_t value);
+}  // namespace layer
+
+/// Fraction of a part's own pixels that must be hidden by parts drawn in front of it for the truth
+/// to say `occluded` ("mostly hidden").
+inline constexpr double kOccludedVisibleFraction = 0.5;
+
+class SyntheticDriver {
+public:
+    explicit SyntheticDriver(const SynthConfig& config);
+    ~SyntheticDriver();
+    SyntheticDriver(SyntheticDriver&&) noexcept;
+    SyntheticDriver& operator=(SyntheticDriver&&) noexcept;
+
+    /// False when the config was rejected; error() then says why in one line and next() returns false.
+    bool ok() const;
+    const std::string& error() const;
+    /// Non-fatal notes, e.g. "no photographs in DIR, using the cluttered background"; empty when none.
+    const std::string& warning() const;
+
+    const SynthConfig& config() const;
+    /// Number of frames next() will produce (the config's, or the scenario's natural length).
+    std::int64_t frameCount() const;
+    /// Index of the frame the next call to next() renders.
+    std::int64_t position() const;
+    void rewind();
+
+    /// Renders the next frame (8-bit BGR, config size) and its ground truth; false after the last.
+    bool next(cv::Mat& frame, MotionFrame& truth);
+    /// Renders frame `index` (0-based; any order). False when out of range or not ok().
+    bool render(std::int64_t index, cv::Mat& frame, MotionFrame& truth);
+    /// The layer map (CV_8UC1, values from hd::synth::layer) of the last rendered frame, before blur and noise.
+    const cv::Mat& lastLayers() const;
+    /// The pose of the last rendered frame.
+    const Pose& lastPose() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hd::synth
