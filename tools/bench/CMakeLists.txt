@@ -1,1 +1,11 @@
 # Benchmarks: each prints a table. Targets for speed live here, never in timed unit tests.
+
+# tracker_accuracy (synth): HandDrive's tracker vs the CamShift baseline on the synthetic set.
+# HandDrive's tracker joins in as soon as its implementation is in the tree.
+add_executable(tracker_accuracy TrackerAccuracy.cpp)
+target_link_libraries(tracker_accuracy PRIVATE handdrive_synth CLI11::CLI11 handdrive_warnings)
+if(EXISTS "${CMAKE_SOURCE_DIR}/tracker/Tracker.cpp")
+  target_compile_definitions(tracker_accuracy PRIVATE HANDDRIVE_HAS_TRACKER=1)
+else()
+  target_compile_definitions(tracker_accuracy PRIVATE HANDDRIVE_HAS_TRACKER=0)
+endif()

@@ -172,34 +172,38 @@ std::function<Pose(double)> crossArms(const BodyLayout& b) {
 }
 
 std::function<Pose(double)> handsOnArms(const BodyLayout& b) {
-    // Fig. 7 (2-a): a hand is laid onto the middle of the other forearm, held, and taken back;
-    // first the right hand onto the left forearm, then the left onto the right.
-    const double move = 1.4, stay = 1.2, rest = 0.8;
-    const double t1 = rest, t2 = t1 + move, t3 = t2 + stay, t4 = t3 + move;  // right hand trip
-    const double t5 = t4 + rest, t6 = t5 + move, t7 = t6 + stay, t8 = t7 + move;
-    auto onto = [](double t, double a, double b2, double c, double d) {
-        // 0 before a, rises to 1 at b2, holds to c, falls to 0 at d (smoothstep edges).
-        auto ss = [](double u) { u = std::clamp(u, 0.0, 1.0); return u * u * (3.0 - 2.0 * u); };
-        if (t < b2) return ss((t - a) / (b2 - a));
-        if (t < c) return 1.0;
-        return 1.0 - ss((t - c) / (d - c));
+    // Fig. 7 (2-a): one forearm is held across the body and the other hand is laid onto its
+    // middle, held, and taken back; first the right hand onto the left forearm, then the left
+    // hand onto the right forearm.
+    const P rRest = steeringPalm(b, 0.0), lRest = b.leftRest;
+    const P lAcross(-0.04, 0.84), rAcross(0.04, 0.84);
+    const double phase = 6.2;
+    Keys<P> r, l;
+    l.add(0.0, lRest).hold(0.6).to(1.0, lAcross).hold(3.6).to(1.0, lRest).hold(phase);
+    r.add(0.0, rRest).hold(phase + 0.6).to(1.0, rAcross).hold(3.6).to(1.0, rRest).hold(0.4);
+    auto ss = [](double u) {
+        u = std::clamp(u, 0.0, 1.0);
+        return u * u * (3.0 - 2.0 * u);
     };
-    return [b, onto, t1, t2, t3, t4, t5, t6, t7, t8](double t) {
+    // Fraction of the way from rest onto the other forearm: up over 1.2 s, held 1.2 s, back 1.2 s.
+    auto onto = [ss](double t, double t0) {
+        if (t < t0 + 1.2) return ss((t - t0) / 1.2);
+        if (t < t0 + 2.4) return 1.0;
+        return 1.0 - ss((t - t0 - 2.4) / 1.2);
+    };
+    return [b, r, l, onto, phase](double t) {
         Pose p = restPose(b, t);
-        p.palm[kLeft] = b.leftRest + P(-0.05, 0.08);
-        p.palm[kRight] = steeringPalm(b, 0.0) + P(0.02, 0.08);
+        p.palm = {r.at(t), l.at(t)};
         p.openness = {1.0, 1.0};
-        const double ur = onto(t, t1, t2, t3, t4);
-        const double ul = onto(t, t5, t6, t7, t8);
-        if (ur > 0.0) {
+        if (t < phase) {
+            const double u = onto(t, 1.6);
             const ArmPose left = poseArm(b, kLeft, p.palm[kLeft], 1.0);
-            const P target = (left.elbow + left.wrist) * 0.5;
-            p.palm[kRight] = p.palm[kRight] * (1.0 - ur) + target * ur;
+            p.palm[kRight] = p.palm[kRight] * (1.0 - u) + ((left.elbow + left.wrist) * 0.5) * u;
             p.rightArmInFront = true;
-        } else if (ul > 0.0) {
+        } else {
+            const double u = onto(t, phase + 1.6);
             const ArmPose right = poseArm(b, kRight, p.palm[kRight], 1.0);
-            const P target = (right.elbow + right.wrist) * 0.5;
-            p.palm[kLeft] = p.palm[kLeft] * (1.0 - ul) + target * ul;
+            p.palm[kLeft] = p.palm[kLeft] * (1.0 - u) + ((right.elbow + right.wrist) * 0.5) * u;
             p.rightArmInFront = false;
         }
         return p;
@@ -277,7 +281,7 @@ double scriptLength(const std::string& name) {
     if (name == "drive") return 60.0;
     if (name == "cross_hands") return 2.0 * (0.8 + 1.6 + 0.8 + 1.6) + 0.6;
     if (name == "cross_arms") return 2.0 * (0.8 + 1.6 + 1.0 + 1.6) + 0.6;
-    if (name == "hands_on_arms") return 0.8 + 2.0 * (1.4 + 1.2 + 1.4 + 0.8);
+    if (name == "hands_on_arms") return 2.0 * 6.2 + 0.4;
     if (name == "hands_over_face") return 0.8 + 3.0 * (1.3 + 1.0 + 1.3 + 0.6);
     return 0.0;
 }

@@ -1,0 +1,139 @@
+// tracker_accuracy: runs HandDrive's tracker and the CamShift baseline on the same synthetic
+// frames (generated in memory) and prints one accuracy table, side by side.
+//
+//   tracker_accuracy [--scenarios a,b,...] [--sizes 320x240,640x480] [--background plain]
+//                    [--noise 2] [--seed 1] [--out-dir DIR]
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+
+#include "tools/synth/AccuracyScore.h"
+#include "tools/synth/CamShiftBaseline.h"
+#include "tools/synth/SizeArg.h"
+#include "tools/synth/SyntheticDriver.h"
+#include "tracker/MotionCsv.h"
+#if HANDDRIVE_HAS_TRACKER
+#include "tools/bench/HandDriveUnderTest.h"
+#endif
+
+namespace {
+
+int fail(const std::string& message) {
+    std::cerr << "tracker_accuracy: " << message << '\n';
+    return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace hd::synth;
+    std::vector<std::string> scenarios = Scenario::names();
+    std::vector<std::string> sizes = {"320x240", "640x480"};
+    std::string background = "plain", outDir, skin = "medium";
+    double noise = 2.0;
+    std::uint64_t seed = 1;
+    std::int64_t maxFrames = 0;
+    bool onlyBaseline = false;
+    CLI::App app{"HandDrive tracker vs CamShift on the synthetic driver set"};
+    app.add_option("--scenarios", scenarios, "scenarios to run (default: all)")->delimiter(',');
+    app.add_option("--sizes", sizes, "frame sizes WxH")->delimiter(',');
+    app.add_option("--background", background, "plain, cluttered or photo");
+    app.add_option("--skin", skin, "skin tone");
+    app.add_option("--noise", noise, "sensor noise, grey levels");
+    app.add_option("--seed", seed, "random seed");
+    app.add_option("--frames", maxFrames, "frames per clip (default: the scenario's length)");
+    app.add_option("--out-dir", outDir, "also write truth and tracked CSVs here, for handdrive-score");
+    app.add_flag("--baseline-only", onlyBaseline, "run only CamShift");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        return fail(std::string(e.what()) + " (see --help)");
+    }
+    const auto bg = parseBackground(background);
+    if (!bg) return fail(bg.error());
+    if (!outDir.empty()) {
+        std::error_code ec;
+        std::filesystem::create_directories(outDir, ec);
+        if (ec) return fail(outDir + ": cannot create the output folder");
+    }
+
+    std::vector<AccuracyReport> reports;
+    std::vector<std::string> timings;
+    for (const auto& sizeText : sizes) {
+        const auto size = parseSize(sizeText);
+        if (!size) return fail(size.error());
+        for (const auto& scenario : scenarios) {
+            SynthConfig config;
+            config.scenario = scenario;
+            config.width = size->width;
+            config.height = size->height;
+            config.seed = seed;
+            config.skin = skin;
+            config.background = *bg;
+            config.noiseSigma = noise;
+            config.frames = maxFrames;
+            SyntheticDriver driver(config);
+            if (!driver.ok()) return fail(driver.error());
+
+            std::vector<std::unique_ptr<TrackerUnderTest>> trackers;
+#if HANDDRIVE_HAS_TRACKER
+            if (!onlyBaseline) trackers.push_back(std::make_unique<HandDriveUnderTest>());
+#endif
+            trackers.push_back(std::make_unique<CamShiftBaseline>());
+            std::vector<std::vector<hd::MotionFrame>> tracked(trackers.size());
+            std::vector<double> seconds(trackers.size(), 0.0);
+            std::vector<hd::MotionFrame> truth;
+            cv::Mat frame;
+            hd::MotionFrame gt;
+            while (driver.next(frame, gt)) {
+                if (gt.frameIndex == 0)
+                    for (auto& t : trackers) t->start(frame, gt);
+                truth.push_back(gt);
+                for (std::size_t k = 0; k < trackers.size(); ++k) {
+                    const auto t0 = std::chrono::steady_clock::now();
+                    tracked[k].push_back(trackers[k]->track(frame, gt.frameIndex, gt.timeS));
+                    seconds[k] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                }
+            }
+            ScoreOptions options;
+            options.width = config.width;
+            options.height = config.height;
+            const std::string base = scenario + " " + sizeText;
+            if (!outDir.empty()) {
+                std::ofstream f(outDir + "/" + scenario + "_" + sizeText + "_truth.csv");
+                hd::writeMotionCsvHeader(f);
+                for (const auto& m : truth) hd::writeMotionCsvRows(f, m);
+            }
+            for (std::size_t k = 0; k < trackers.size(); ++k) {
+                const auto r = scoreTracking(truth, tracked[k], options, base + " " + trackers[k]->name());
+                if (!r) return fail(r.error());
+                reports.push_back(*r);
+                char line[160];
+                std::snprintf(line, sizeof line, "%-34s %8.3f ms/frame", r->name.c_str(),
+                              1000.0 * seconds[k] / static_cast<double>(truth.size()));
+                timings.push_back(line);
+                if (!outDir.empty()) {
+                    std::ofstream f(outDir + "/" + scenario + "_" + sizeText + "_" + trackers[k]->name() + ".csv");
+                    hd::writeMotionCsvHeader(f);
+                    for (const auto& m : tracked[k]) hd::writeMotionCsvRows(f, m);
+                }
+            }
+            std::cerr << "." << std::flush;
+        }
+    }
+    std::cerr << '\n';
+    std::cout << "Synthetic set: background " << background << ", noise " << noise << ", seed " << seed << ", skin " << skin
+              << (HANDDRIVE_HAS_TRACKER ? "" : "  (HandDrive's tracker is not built in this tree: CamShift only)") << "\n\n";
+    std::cout << formatAccuracyTable(reports) << '\n';
+    std::cout << "Tracking time (this run, this machine; the accuracy run is not a latency benchmark):\n";
+    for (const auto& t : timings) std::cout << t << '\n';
+    return 0;
+}
