@@ -133,7 +133,7 @@ TEST(SyntheticDriver, TruthPointsLieOnSkinPixels) {
 
 TEST(SyntheticDriver, CrossingsAreMarkedOccluded) {
     // In each crossing case some part is mostly hidden at some time, and visible at the start.
-    for (const char* scenario : {"cross_hands", "hands_on_arms", "hands_over_face"}) {
+    for (const char* scenario : {"cross_hands", "hands_over_face"}) {
         SyntheticDriver d(smallConfig(scenario));
         cv::Mat f;
         MotionFrame t;
@@ -169,6 +169,37 @@ TEST(SyntheticDriver, CrossHandsOccludesTheHandBehindAtTheCrossing) {
     }
     EXPECT_TRUE(leftHiddenWhileRightInFront);
     EXPECT_TRUE(rightHiddenWhileLeftInFront);
+}
+
+TEST(SyntheticDriver, HandsOnArmsLaysEachHandOnTheOtherForearm) {
+    // 2-a: at some time each palm centre lies on the other arm's forearm, drawn on top of it.
+    SyntheticDriver d(smallConfig("hands_on_arms"));
+    cv::Mat f;
+    MotionFrame t;
+    std::array<bool, 2> piled{false, false};
+    while (d.next(f, t)) {
+        for (int side : {kRight, kLeft}) {
+            const PartEstimate& p = t.parts[static_cast<std::size_t>(side)];
+            const std::uint8_t other = side == kRight ? layer::kLeftArm : layer::kRightArm;
+            const std::uint8_t own = side == kRight ? layer::kRightArm : layer::kLeftArm;
+            // The hand covers the other forearm: just beside its palm (across the forearm) the
+            // other forearm shows, and at the palm centre the hand itself does.
+            const cv::Point c(cvRound(p.x), cvRound(p.y));
+            if (d.lastLayers().at<std::uint8_t>(c) != own + layer::kHand) continue;
+            const PartEstimate& q = t.parts[static_cast<std::size_t>(1 - side)];
+            const bool handsApart = std::hypot(p.x - q.x, p.y - q.y) > 3.0f * p.radius;
+            int forearmAround = 0;
+            for (int dy = -30; dy <= 30; dy += 2)
+                for (int dx = -30; dx <= 30; dx += 2) {
+                    const cv::Point r = c + cv::Point(dx, dy);
+                    if (r.x < 0 || r.y < 0 || r.x >= 320 || r.y >= 240) continue;
+                    forearmAround += d.lastLayers().at<std::uint8_t>(r) == other + layer::kForearm;
+                }
+            if (handsApart && forearmAround > 20) piled[static_cast<std::size_t>(side)] = true;
+        }
+    }
+    EXPECT_TRUE(piled[0]);
+    EXPECT_TRUE(piled[1]);
 }
 
 TEST(SyntheticDriver, DepthMakesPartsBiggerWhenNearer) {
