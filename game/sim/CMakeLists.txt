@@ -1,6 +1,13 @@
 # handdrive_sim: the vehicle simulation. Bullet and GLM only: no GL, no OpenCV, no clock, no devices.
 add_library(handdrive_sim
   Controls.cpp
+  Track.cpp
+  LapTimer.cpp
+  SpeedHold.cpp
+  PedalLogic.cpp
+  Powertrain.cpp
+  Car.cpp
+  Simulation.cpp
 )
 target_include_directories(handdrive_sim PUBLIC ${CMAKE_SOURCE_DIR}/game)
 target_link_libraries(handdrive_sim

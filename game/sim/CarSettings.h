@@ -1,0 +1,75 @@
+#pragma once
+// CarSettings: the car as plain data, with in-class defaults for a ~1250 kg front-wheel-drive compact
+// (VW Golf class: 1.4 l turbo petrol, 110 kW, 250 N m, 6-speed automatic, 205/55 R16 tyres).
+// Runtime state lives in Car; this struct never changes while driving.
+
+#include <array>
+#include <utility>
+#include <vector>
+
+namespace hd {
+
+/// One point of the full-load engine torque curve.
+struct TorquePoint {
+    float rpm = 0.0f;      ///< engine speed, rev/min
+    float torqueNm = 0.0f; ///< full-throttle torque at the crankshaft, N m
+};
+
+struct CarSettings {
+    // --- Body -----------------------------------------------------------------------------------
+    float massKg = 1250.0f;           ///< kerb mass with driver, kg
+    float wheelbaseM = 2.62f;         ///< front to rear axle, m
+    float trackWidthM = 1.54f;        ///< left to right wheel centre, m (front and rear)
+    float frontWeightFraction = 0.6f; ///< static load on the front axle, 0..1 (front engine, FWD)
+    float cogHeightM = 0.55f;         ///< centre of mass above the ground at rest, m
+    float bodyLengthM = 4.26f;        ///< collision box length, m
+    float bodyWidthM = 1.79f;         ///< collision box width, m
+    float bodyHeightM = 1.0f;         ///< collision box height (lower body, the greenhouse is not modelled), m
+    float bodyGroundClearanceM = 0.15f; ///< underside of the box above the ground at rest, m
+
+    // --- Wheels, tyres, suspension ---------------------------------------------------------------
+    float wheelRadiusM = 0.316f;      ///< 205/55 R16
+    float suspensionRestM = 0.40f;    ///< spring length at zero load (the ray from hard point to wheel centre), m
+    float suspensionTravelM = 0.25f;  ///< Bullet clamps the spring length to rest +- this, m (bump stop ~0.14 m above static)
+    float springHz = 1.5f;            ///< ride frequency of one corner, Hz (comfort-oriented compact: 1.2-1.6)
+    float damperRatioCompression = 0.35f; ///< damping ratio in bump, fraction of critical
+    float damperRatioRebound = 0.6f;      ///< damping ratio in rebound, fraction of critical
+    float rollInfluence = 0.25f;      ///< Bullet's lateral-force lever fraction; < 1 stands in for anti-roll bars
+    float maxSuspensionForceN = 40000.0f; ///< per wheel, N (Bullet clamps above this)
+
+    // --- Steering ------------------------------------------------------------------------------
+    float steerLockRad = 0.6109f;     ///< 35 deg: inner front wheel angle at full lock
+    float steerRatePerS = 3.0f;       ///< fastest change of the steer input, full range units/s (lock to centre in 1/3 s)
+
+    // --- Engine and gearbox ---------------------------------------------------------------------
+    std::vector<TorquePoint> torqueCurve{
+        {800.0f, 120.0f},  {1500.0f, 250.0f}, {3500.0f, 250.0f}, {4500.0f, 232.0f},
+        {5500.0f, 191.0f}, {6200.0f, 160.0f}, {6500.0f, 0.0f}};  ///< full load; 110 kW at 5500 rpm
+    float idleRpm = 800.0f;           ///< rev/min
+    float launchRpm = 2200.0f;        ///< torque-converter stall speed at full throttle, rev/min
+    float redlineRpm = 6400.0f;       ///< rev limiter, rev/min
+    std::vector<float> gearRatios{3.46f, 2.05f, 1.30f, 0.97f, 0.78f, 0.64f};  ///< forward gears 1..6
+    float reverseRatio = 3.20f;
+    float finalDrive = 3.65f;
+    float drivetrainEfficiency = 0.9f; ///< crank to contact patch, 0..1
+    float upshiftRpmFull = 6100.0f;   ///< upshift point at full throttle, rev/min
+    float upshiftRpmLight = 2300.0f;  ///< upshift point at light throttle, rev/min
+    float downshiftRpmFull = 3600.0f; ///< downshift point at full throttle (kick-down), rev/min
+    float downshiftRpmLight = 1300.0f;///< downshift point at zero throttle, rev/min
+    float minShiftIntervalS = 0.6f;   ///< the gearbox does not shift again sooner, s
+    float shiftTimeS = 0.15f;         ///< torque interruption per shift, s
+    float engineBrakeNm = 25.0f;      ///< drag torque with the throttle closed above idle, N m
+    float reverseSpeedCapMps = 20.0f / 3.6f; ///< 20 km/h
+
+    // --- Brakes -----------------------------------------------------------------------------------
+    float maxBrakeForceN = 16000.0f;  ///< total disc-brake force at the contact patches at full pedal, N (> mu*m*g, so ABS limits)
+    float brakeFrontFraction = 0.65f; ///< brake balance, front share
+    float absSlipMargin = 0.97f;      ///< ABS and traction control keep each tyre's force below this share of mu*N
+
+    // --- Resistance -----------------------------------------------------------------------------
+    float dragCoefficient = 0.30f;    ///< Cd
+    float frontalAreaM2 = 2.2f;       ///< A, m^2
+    float airDensity = 1.225f;        ///< kg/m^3, sea level 15 C
+};
+
+}  // namespace hd
