@@ -217,7 +217,10 @@ void Car::prepareStep(const Controls& c, const std::array<Surface, 4>& surfaces,
         float drive = 0.0f;
         if (front && brakeTotal <= 0.0f) {
             // Traction control: the same limit on the driven wheels.
-            drive = std::clamp(lastDrive_.driveForceN / 2, -grip, grip);
+            // The rigid body only knows the car's translational mass, so the force that also has to spin
+            // up the rotating parts is scaled by m / (m + m_rot); braking ignores this (a few per cent).
+            const float inertiaScale = s_.massKg / (s_.massKg + lastDrive_.rotatingMassKg);
+            drive = std::clamp(lastDrive_.driveForceN * inertiaScale / 2, -grip, grip);
             if (drive != 0.0f) drive -= motionSign * rolling;
         }
         // Bullet uses the engine force when it is non-zero, otherwise a brake impulse cap (N s per step)

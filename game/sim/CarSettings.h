@@ -1,6 +1,7 @@
 #pragma once
 // CarSettings: the car as plain data, with in-class defaults for a ~1250 kg front-wheel-drive compact
-// (VW Golf class: 1.4 l turbo petrol, 110 kW, 250 N m, 6-speed automatic, 205/55 R16 tyres).
+// (VW Golf class: 1.5 l turbo petrol, 96 kW, 200 N m, 6-speed automatic, 205/55 R16 tyres; the real
+// car does 0-100 km/h in ~9.1 s and ~205 km/h).
 // Runtime state lives in Car; this struct never changes while driving.
 
 #include <array>
@@ -43,8 +44,8 @@ struct CarSettings {
 
     // --- Engine and gearbox ---------------------------------------------------------------------
     std::vector<TorquePoint> torqueCurve{
-        {800.0f, 120.0f},  {1500.0f, 250.0f}, {3500.0f, 250.0f}, {4500.0f, 232.0f},
-        {5500.0f, 191.0f}, {6200.0f, 160.0f}, {6500.0f, 0.0f}};  ///< full load; 110 kW at 5500 rpm
+        {800.0f, 110.0f},  {1400.0f, 200.0f}, {4000.0f, 200.0f}, {5000.0f, 183.0f},
+        {6000.0f, 153.0f}, {6400.0f, 140.0f}, {6500.0f, 0.0f}};  ///< full load; 96 kW from 5000 to 6000 rpm
     float idleRpm = 800.0f;           ///< rev/min
     float launchRpm = 2200.0f;        ///< torque-converter stall speed at full throttle, rev/min
     float redlineRpm = 6400.0f;       ///< rev limiter, rev/min
@@ -52,12 +53,14 @@ struct CarSettings {
     float reverseRatio = 3.20f;
     float finalDrive = 3.65f;
     float drivetrainEfficiency = 0.9f; ///< crank to contact patch, 0..1
+    float engineInertiaKgM2 = 0.2f;   ///< crankshaft, dual-mass flywheel and clutches, kg m^2
+    float wheelInertiaKgM2 = 0.9f;    ///< one wheel with tyre and disc, kg m^2
     float upshiftRpmFull = 6100.0f;   ///< upshift point at full throttle, rev/min
     float upshiftRpmLight = 2300.0f;  ///< upshift point at light throttle, rev/min
     float downshiftRpmFull = 3600.0f; ///< downshift point at full throttle (kick-down), rev/min
     float downshiftRpmLight = 1300.0f;///< downshift point at zero throttle, rev/min
     float minShiftIntervalS = 0.6f;   ///< the gearbox does not shift again sooner, s
-    float shiftTimeS = 0.15f;         ///< torque interruption per shift, s
+    float shiftTimeS = 0.2f;          ///< torque interruption per shift, s
     float engineBrakeNm = 25.0f;      ///< drag torque with the throttle closed above idle, N m
     float reverseSpeedCapMps = 20.0f / 3.6f; ///< 20 km/h
 

@@ -92,6 +92,11 @@ PowertrainOutput Powertrain::update(float throttle, bool reverse, float v, float
         force = -std::max(force, 0.0f) * fade;
     }
     out.driveForceN = force;
+    // Accelerating the car also spins up the wheels and, through the gearbox, the engine: an equivalent
+    // mass (4 I_wheel + I_engine G^2) / r^2 with G the overall ratio, ~280 kg in first, ~60 kg in sixth.
+    const float g = ratio(gear_);
+    const float r = s_->wheelRadiusM;
+    out.rotatingMassKg = (4.0f * s_->wheelInertiaKgM2 + s_->engineInertiaKgM2 * g * g) / (r * r);
     return out;
 }
 

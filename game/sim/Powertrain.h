@@ -10,6 +10,7 @@ struct PowertrainOutput {
     float driveForceN = 0.0f; ///< total force at the driven contact patches, N, + = forwards
     int gear = 1;             ///< -1 reverse, 1.. forward
     float engineRpm = 0.0f;   ///< rev/min
+    float rotatingMassKg = 0.0f; ///< wheels and engine as equivalent extra mass in this gear, kg
 };
 
 class Powertrain {

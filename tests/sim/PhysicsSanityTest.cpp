@@ -70,22 +70,24 @@ TEST(PhysicsSanity, FullLockTurningCircleAt10KmhIs9p5To12Metres) {
 TEST(PhysicsSanity, AtRestDriftUnder1cmOver60sAndNoJitter) {
     Simulation sim(nullptr);
     const glm::vec3 start = sim.car().position;
-    float maxSpeed = 0.0f;
     float maxDrift = 0.0f;
-    float maxAngular = 0.0f;
-    glm::quat q0 = sim.car().orientation;
+    float maxTickMove = 0.0f;  // largest per-tick displacement after the first second, m
+    float maxTickTurn = 0.0f;  // largest per-tick rotation after the first second, rad
     simulate(sim, 60.0, Controls{}, [&](const Simulation& s) {
         maxDrift = std::max(maxDrift, glm::length(s.car().position - start));
         if (s.time() > 1.0) {
-            maxSpeed = std::max(maxSpeed, glm::length(s.car().velocity));
-            maxAngular = std::max(maxAngular, std::abs(glm::dot(s.car().orientation, q0)) < 1.0f
-                                                  ? 2.0f * std::acos(std::min(1.0f, std::abs(glm::dot(s.car().orientation, q0))))
-                                                  : 0.0f);
+            maxTickMove = std::max(maxTickMove, glm::length(s.car().position - s.previousCar().position));
+            const float d = std::min(1.0f, std::abs(glm::dot(s.car().orientation, s.previousCar().orientation)));
+            maxTickTurn = std::max(maxTickTurn, 2.0f * std::acos(d));
         }
     });
-    std::printf("[measured] at rest 60 s: max displacement %.3g m, max speed after 1 s %.3g m/s\n", maxDrift, maxSpeed);
+    // Bullet's CarState::velocity reads +g*dt vertically at rest (the vehicle's suspension impulse is
+    // applied after integration), so jitter is judged from the motion between ticks instead.
+    std::printf("[measured] at rest 60 s: max displacement %.3g m; after 1 s max per-tick move %.3g m, turn %.3g rad\n",
+                maxDrift, maxTickMove, maxTickTurn);
     EXPECT_LT(maxDrift, 0.01f);
-    EXPECT_LT(maxSpeed, 1e-3f);  // no jitter: nothing moves faster than 1 mm/s once settled
+    EXPECT_LT(maxTickMove / sim.dt(), 1e-3);  // nothing moves faster than 1 mm/s once settled
+    EXPECT_LT(maxTickTurn / sim.dt(), 1e-3);
 }
 
 TEST(PhysicsSanity, NeutralAt60HoldsWithin58To62For10s) {
@@ -97,6 +99,8 @@ TEST(PhysicsSanity, NeutralAt60HoldsWithin58To62For10s) {
         hi = std::max(hi, speedKmh(s));
     });
     std::printf("[measured] Neutral from 60 km/h, 10 s: %.2f..%.2f km/h\n", lo, hi);
+    ASSERT_TRUE(std::isfinite(lo) && std::isfinite(hi));
+    EXPECT_GT(sim.car().position.z, 150.0f);  // it kept moving
     EXPECT_GE(lo, 58.0f);
     EXPECT_LE(hi, 62.0f);
 }
@@ -119,9 +123,11 @@ TEST(PhysicsSanity, ForwardZoneAccelerates_BrakeZoneStopsAndStays) {
     simulate(sim, 5.0, test::zone(PedalZone::Forward));
     EXPECT_GT(speedKmh(sim), 50.0f);
     ASSERT_TRUE(simulateUntil(sim, 10.0, test::zone(PedalZone::Brake), [](const Simulation& s) { return std::abs(s.car().speedMps) < 0.01f; }));
+    // The body rocks back on its springs after the stop (a centimetre or two at the roof); the tyres hold.
+    simulate(sim, 2.0, test::zone(PedalZone::Brake));
     const glm::vec3 stopped = sim.car().position;
     simulate(sim, 10.0, test::zone(PedalZone::Brake));
-    EXPECT_LT(horizontalDistance(stopped, sim.car().position), 0.01f);
+    EXPECT_LT(horizontalDistance(stopped, sim.car().position), 0.001f);
 }
 
 TEST(PhysicsSanity, SteerRightTurnsRight) {
