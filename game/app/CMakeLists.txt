@@ -2,7 +2,10 @@
 add_executable(handdrive
   main.cpp
   ViewCommand.cpp
+  PlayCommand.cpp
+  GameLoop.cpp
+  VideoRecorder.cpp
 )
 target_include_directories(handdrive PRIVATE ${CMAKE_SOURCE_DIR}/game)
-target_link_libraries(handdrive PRIVATE handdrive_sim handdrive_tracker handdrive_render PkgConfig::EPOXY glfw CLI11::CLI11 handdrive_warnings)
+target_link_libraries(handdrive PRIVATE handdrive_sim handdrive_tracker handdrive_render handdrive_trackmesh opencv_core opencv_imgproc opencv_videoio PkgConfig::EPOXY glfw CLI11::CLI11 handdrive_warnings)
 target_compile_definitions(handdrive PRIVATE HANDDRIVE_DATA_DIR="${HANDDRIVE_DATA_DIR}")

@@ -5,12 +5,14 @@
 
 #include <cstdio>
 
+#include "app/PlayCommand.h"
 #include "app/ViewCommand.h"
 
 int main(int argc, char** argv) {
     CLI::App app{"HandDrive: drive a car with bare hands in front of one webcam"};
     app.require_subcommand(0, 1);
     hd::addViewCommand(app);
+    hd::addPlayCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -45,7 +45,9 @@ std::expected<std::unique_ptr<GameScene>, std::string> GameScene::create(const G
         scene->warnings_.push_back(carPath.string() + ": no wheel_fl/fr/rl/rr or steering_wheel nodes; they will not move");
 
     ModelData worldData;
-    if (!s.trackModel.empty()) {
+    if (s.trackData) {
+        worldData = *s.trackData;
+    } else if (!s.trackModel.empty()) {
         auto w = loadGltf(s.trackModel);
         if (!w) return std::unexpected(w.error());
         scene->warnings_.insert(scene->warnings_.end(), w->warnings.begin(), w->warnings.end());

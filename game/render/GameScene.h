@@ -21,7 +21,8 @@ namespace hd {
 struct GameSceneSettings {
     std::filesystem::path dataDir;        ///< holds shaders/ and assets/
     std::filesystem::path carModel;       ///< default: <dataDir>/assets/models/car.glb
-    std::filesystem::path trackModel;     ///< empty = flat ground plane
+    std::filesystem::path trackModel;     ///< empty = flat ground plane (unless trackData is set)
+    const ModelData* trackData = nullptr; ///< world built in memory; wins over trackModel
     RenderSettings render;
     bool hud = true;
     GLFWwindow* window = nullptr;         ///< for HUD input; null when headless

@@ -1,0 +1,274 @@
+#include "app/GameLoop.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <expected>
+#include <memory>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "TrackMesh.h"
+#include "app/VideoRecorder.h"
+#include "input/GamepadMapping.h"
+#include "input/KeyboardDriver.h"
+#include "render/EglContext.h"
+#include "render/GameScene.h"
+#include "render/GlfwWindow.h"
+#include "render/ImageIo.h"
+
+namespace hd {
+
+namespace {
+
+HudData hudFor(const Simulation& sim, const CarState& car, const Controls& applied, float fps, bool paused, CameraMode cam) {
+    HudData h;
+    h.speedKmh = car.speedMps * 3.6f;
+    h.zone = displayedZone(applied);
+    h.steer = car.steerInput;
+    h.gear = car.gear;
+    h.fps = fps;
+    h.paused = paused;
+    h.camera = cam;
+    if (sim.track()) {
+        const LapTimer& laps = sim.laps();
+        h.lap = std::max(laps.lap(), 1);
+        h.lapTimeS = laps.lapTime(sim.time());
+        h.bestLapS = laps.bestLap();
+        h.checkpointCount = static_cast<int>(sim.track()->checkpoints().size());
+        h.checkpoint = static_cast<int>(laps.nextCheckpoint());
+        if (laps.lap() == 0) h.message = "drive over the start line to start the clock";
+        else if (!sim.trackStatus().onTrack) h.message = "off track";
+    }
+    return h;
+}
+
+// The world model: the committed .glb for the track if there is one, else built now from the same
+// Track data (a new track file needs no generator run).
+std::expected<std::unique_ptr<GameScene>, std::string> makeScene(const GameOptions& o, const Simulation& sim,
+                                                                 GLFWwindow* window) {
+    GameSceneSettings s;
+    s.dataDir = o.dataDir;
+    s.window = window;
+    s.hud = o.hud;
+    s.render.msaaSamples = o.msaaSamples;
+    ModelData built;
+    if (const Track* t = sim.track()) {
+        const auto glb = o.dataDir / "assets/models" / ("track_" + o.trackName + ".glb");
+        std::error_code ec;
+        if (std::filesystem::exists(glb, ec)) {
+            s.trackModel = glb;
+        } else {
+            built = buildTrackModel(*t);
+            s.trackData = &built;
+        }
+    }
+    auto scene = GameScene::create(s);
+    if (!scene) return std::unexpected(scene.error());
+    for (const auto& w : (*scene)->warnings()) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    (*scene)->setCamera(o.camera);
+    (*scene)->snapCamera(sim.car());
+    return scene;
+}
+
+float alphaBetween(const Simulation& sim, double t) {
+    const double dt = sim.dt();
+    const double prevT = sim.time() - dt;
+    return static_cast<float>(std::clamp((t - prevT) / dt, 0.0, 1.0));
+}
+
+}  // namespace
+
+std::expected<std::pair<double, std::filesystem::path>, std::string> parseScreenshotSpec(const std::string& spec) {
+    const auto colon = spec.find(':');
+    if (colon == std::string::npos || colon == 0 || colon + 1 >= spec.size())
+        return std::unexpected("--screenshot '" + spec + "': expected T:FILE.png (T = simulated seconds)");
+    char* end = nullptr;
+    const std::string t = spec.substr(0, colon);
+    const double v = std::strtod(t.c_str(), &end);
+    if (end != t.c_str() + t.size() || !std::isfinite(v) || v < 0.0)
+        return std::unexpected("--screenshot '" + spec + "': '" + t + "' is not a time >= 0 in seconds");
+    return std::make_pair(v, std::filesystem::path(spec.substr(colon + 1)));
+}
+
+ControlPlanner centreLinePlanner(const Track& track, float cruiseMps) {
+    return [&track, cruiseMps, hint = TrackProjection{}](const Simulation& sim) mutable {
+        const CarState& car = sim.car();
+        hint = track.project(car.position, &hint);
+        const double look = 8.0 + 0.6 * std::max(0.0f, car.speedMps);
+        const TrackSample target = track.sampleAt(hint.s + look);
+        const glm::mat3 r = glm::mat3_cast(car.orientation);
+        const glm::vec3 d = target.position - car.position;
+        const float x = glm::dot(d, r[0]), z = glm::dot(d, r[2]);
+        Controls c;
+        c.steer = std::clamp(-2.0f * std::atan2(x, std::max(z, 0.1f)), -1.0f, 1.0f);  // + steer = right = -X
+        const float err = cruiseMps - car.speedMps;
+        c.throttle = std::clamp(err * 0.3f, 0.0f, 1.0f);
+        c.brake = std::clamp(-err * 0.2f, 0.0f, 1.0f);
+        return c;
+    };
+}
+
+int runRenderedDrive(const GameOptions& o, Simulation& sim, const ControlPlanner& planner, const TickFunction& tick,
+                     const FinishedFunction& finished) {
+    auto ctx = EglContext::create(o.width, o.height);
+    if (!ctx) {
+        std::fprintf(stderr, "drive: %s\n", ctx.error().c_str());
+        return 1;
+    }
+    auto scene = makeScene(o, sim, nullptr);
+    if (!scene) {
+        std::fprintf(stderr, "drive: %s\n", scene.error().c_str());
+        return 1;
+    }
+    std::unique_ptr<VideoRecorder> video;
+    if (o.video) {
+        auto v = VideoRecorder::open(*o.video, o.width, o.height, o.videoFps);
+        if (!v) {
+            std::fprintf(stderr, "drive: %s\n", v.error().c_str());
+            return 1;
+        }
+        video = std::move(*v);
+    }
+    auto shots = o.screenshots;
+    std::sort(shots.begin(), shots.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::size_t nextShot = 0;
+    long long nextFrame = 0;
+    const double frameDt = o.videoFps > 0.0 ? 1.0 / o.videoFps : 1.0;
+    double lastHudT = 0.0;
+    ImageData img;
+    auto step = [&](const Controls& c) {
+        if (tick) tick(c);
+        else sim.step(c);
+    };
+    auto renderAt = [&](double t) {
+        const CarState car = interpolate(sim.previousCar(), sim.car(), alphaBetween(sim, t));
+        const HudData hud = hudFor(sim, car, sim.appliedControls(), static_cast<float>(o.videoFps), false, (*scene)->camera());
+        (*scene)->render(car, ctx->get()->framebufferSize(), ctx->get()->targetFramebuffer(), o.hud ? &hud : nullptr,
+                         static_cast<float>(std::max(t - lastHudT, 1e-3)));
+        lastHudT = t;
+        ctx->get()->readPixels(img);
+    };
+    const double endT = o.durationS > 0.0 ? o.durationS : 1e9;
+    int rc = 0;
+    // Frames due at t = 0 show the start state.
+    while (true) {
+        const double now = sim.time();
+        while (video && static_cast<double>(nextFrame) * frameDt <= now + 1e-9) {
+            renderAt(static_cast<double>(nextFrame) * frameDt);
+            if (auto r = video->write(img); !r) {
+                std::fprintf(stderr, "drive: %s\n", r.error().c_str());
+                return 1;
+            }
+            ++nextFrame;
+        }
+        while (nextShot < shots.size() && shots[nextShot].first <= now + 1e-9) {
+            renderAt(shots[nextShot].first);
+            if (auto r = writePng(img, shots[nextShot].second); !r) {
+                std::fprintf(stderr, "drive: %s\n", r.error().c_str());
+                rc = 1;
+            } else {
+                std::printf("drive: t=%.2f s -> %s\n", shots[nextShot].first, shots[nextShot].second.string().c_str());
+            }
+            ++nextShot;
+        }
+        if (now >= endT - 1e-9 || (finished && finished())) break;
+        step(planner ? planner(sim) : Controls{});
+        (*scene)->updateCamera(static_cast<float>(sim.dt()), sim.car());
+    }
+    for (; nextShot < shots.size(); ++nextShot)
+        std::fprintf(stderr, "drive: screenshot at t=%.2f s not taken: the drive ended at %.2f s\n", shots[nextShot].first, sim.time());
+    if (video) std::printf("drive: wrote %s (%d frames at %.1f fps of simulated time)\n", o.video->string().c_str(), video->framesWritten(), o.videoFps);
+    return rc;
+}
+
+int runWindowedGame(const GameOptions& o, Simulation& sim, const ControlPlanner& planner, const TickFunction& tick,
+                    const FinishedFunction& finished) {
+    WindowSettings ws;
+    ws.width = o.width;
+    ws.height = o.height;
+    ws.vsync = o.vsync;
+    ws.fullscreen = o.fullscreen;
+    ws.title = sim.track() ? "HandDrive - " + sim.track()->name() : "HandDrive";
+    auto win = GlfwWindow::create(ws);
+    if (!win) {
+        std::fprintf(stderr, "play: %s\n", win.error().c_str());
+        return 1;
+    }
+    GlfwWindow& window = **win;
+    auto scene = makeScene(o, sim, window.handle());
+    if (!scene) {
+        std::fprintf(stderr, "play: %s\n", scene.error().c_str());
+        return 1;
+    }
+    KeyboardDriver keyboard;
+    bool paused = false;
+    double accumulator = 0.0;
+    double last = window.timeS();
+    float fps = 60.0f;
+    Controls live;
+    // At most this many ticks per frame: a slow frame slows the game down rather than making the
+    // physics take a bigger step (or spiral into ever more catch-up).
+    const int maxTicksPerFrame = std::max(1, static_cast<int>(std::ceil(0.1 / sim.dt())));
+    auto reset = [&] {
+        sim.resetToTrack();
+        keyboard.reset();
+        (*scene)->snapCamera(sim.car());
+        accumulator = 0.0;
+    };
+    while (!window.shouldClose()) {
+        for (GameKey k : window.pollEvents()) {
+            switch (k) {
+                case GameKey::Quit: window.requestClose(); break;
+                case GameKey::Pause: paused = !paused; break;
+                case GameKey::Reset: reset(); break;
+                case GameKey::Camera: (*scene)->cycleCamera(); break;
+                case GameKey::Fullscreen: window.toggleFullscreen(); break;
+            }
+        }
+        const double now = window.timeS();
+        const double frameDt = std::clamp(now - last, 0.0, 0.25);
+        last = now;
+        if (frameDt > 0.0) fps = fps + (static_cast<float>(1.0 / frameDt) - fps) * 0.05f;
+
+        if (!paused && !(finished && finished())) {
+            if (planner) {
+                live = Controls{};
+            } else {
+                live = keyboard.update(window.driveKeys(), static_cast<float>(frameDt), sim.car().speedMps);
+                if (auto pad = window.gamepad()) {
+                    const Controls g = mapGamepad(*pad);
+                    // The pad takes over while it is being used; the keyboard otherwise.
+                    if (std::fabs(g.steer) > 0.0f || g.throttle > 0.0f || g.brake > 0.0f || g.reverse) live = g;
+                }
+            }
+            accumulator += frameDt;
+            int ticks = 0;
+            while (accumulator >= sim.dt() && ticks < maxTicksPerFrame) {
+                const Controls c = planner ? planner(sim) : live;
+                if (tick) tick(c);
+                else sim.step(c);
+                accumulator -= sim.dt();
+                ++ticks;
+            }
+            if (ticks == maxTicksPerFrame) accumulator = std::min(accumulator, sim.dt());
+        }
+        const float alpha = static_cast<float>(std::clamp(accumulator / sim.dt(), 0.0, 1.0));
+        const CarState car = interpolate(sim.previousCar(), sim.car(), alpha);
+        (*scene)->updateCamera(paused ? 0.0f : static_cast<float>(frameDt), car);
+        const HudData hud = hudFor(sim, car, sim.appliedControls(), fps, paused, (*scene)->camera());
+        const HudAction action = (*scene)->render(car, window.framebufferSize(), 0, &hud, static_cast<float>(frameDt));
+        switch (action) {
+            case HudAction::Resume: paused = false; break;
+            case HudAction::Reset: reset(); paused = false; break;
+            case HudAction::Quit: window.requestClose(); break;
+            case HudAction::None: break;
+        }
+        window.present();
+    }
+    return 0;
+}
+
+}  // namespace hd

@@ -1,0 +1,103 @@
+#include "app/PlayCommand.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "app/GameLoop.h"
+
+namespace hd {
+
+namespace {
+
+struct PlayArgs {
+    GameOptions game;
+    std::string dataDir = HANDDRIVE_DATA_DIR;
+    std::vector<std::string> screenshots;
+    std::string record;
+    std::string camera = "chase";
+    bool headless = false;
+    bool autopilot = false;
+    bool noVsync = false;
+    bool noHud = false;
+};
+
+int runPlay(PlayArgs& a) {
+    GameOptions& o = a.game;
+    o.dataDir = a.dataDir;
+    o.vsync = !a.noVsync;
+    o.hud = !a.noHud;
+    if (a.camera == "cockpit") o.camera = CameraMode::Cockpit;
+    else if (a.camera == "orbit") o.camera = CameraMode::Orbit;
+    else o.camera = CameraMode::Chase;
+    for (const auto& s : a.screenshots) {
+        auto spec = parseScreenshotSpec(s);
+        if (!spec) {
+            std::fprintf(stderr, "play: %s\n", spec.error().c_str());
+            return 2;
+        }
+        o.screenshots.push_back(*spec);
+    }
+    if (!a.record.empty()) o.video = a.record;
+    auto track = Track::load(trackPath(o.dataDir, o.trackName));
+    if (!track) {
+        std::fprintf(stderr, "play: %s\n", track.error().c_str());
+        return 1;
+    }
+    auto shared = std::make_shared<const Track>(std::move(*track));
+    Simulation sim(shared);
+    const bool headless = a.headless || !o.screenshots.empty() || o.video || !std::getenv("DISPLAY");
+    if (headless) {
+        if (o.durationS <= 0.0) {
+            double last = 0.0;
+            for (const auto& s : o.screenshots) last = std::max(last, s.first);
+            o.durationS = o.video ? std::max(last, 20.0) : last;
+        }
+        return runRenderedDrive(o, sim, centreLinePlanner(*shared));
+    }
+    return runWindowedGame(o, sim, a.autopilot ? centreLinePlanner(*shared) : ControlPlanner{});
+}
+
+}  // namespace
+
+void addPlayCommand(CLI::App& app) {
+    auto a = std::make_shared<PlayArgs>();
+    CLI::App* cmd = app.add_subcommand("play", "Drive with the keyboard or a gamepad in a window (headless: an autopilot drive to screenshots/video)");
+    cmd->add_option("--track", a->game.trackName, "track name (assets/tracks/<name>.json)");
+    cmd->add_flag("--headless", a->headless, "no window: render offscreen through EGL (default without DISPLAY)");
+    cmd->add_flag("--autopilot", a->autopilot, "let the built-in driver drive in the window");
+    cmd->add_option("--screenshot", a->screenshots, "T:FILE.png, the frame at simulated time T s (repeatable)");
+    cmd->add_option("--record", a->record, "write a video (.mp4 or .avi) of the drive");
+    cmd->add_option("--fps", a->game.videoFps, "video frames per simulated second")->check(CLI::Range(1.0, 240.0));
+    cmd->add_option("--duration", a->game.durationS, "headless: simulated seconds to drive");
+    cmd->add_option("--width", a->game.width, "pixels")->check(CLI::Range(64, 8192));
+    cmd->add_option("--height", a->game.height, "pixels")->check(CLI::Range(64, 8192));
+    cmd->add_option("--camera", a->camera, "chase, cockpit or orbit")->check(CLI::IsMember({"chase", "cockpit", "orbit"}));
+    cmd->add_option("--msaa", a->game.msaaSamples, "multisample anti-aliasing samples (0 = off)")->check(CLI::Range(0, 16));
+    cmd->add_flag("--no-vsync", a->noVsync, "do not wait for the display refresh");
+    cmd->add_flag("--fullscreen", a->game.fullscreen, "start fullscreen (F11 toggles)");
+    cmd->add_flag("--no-hud", a->noHud, "hide the HUD");
+    cmd->add_option("--data-dir", a->dataDir, "folder holding shaders/ and assets/");
+    cmd->callback([a] {
+        const int rc = runPlay(*a);
+        if (rc != 0) throw CLI::RuntimeError(rc);
+    });
+}
+
+int runDefaultGame(const std::filesystem::path& dataDir) {
+    PlayArgs a;
+    a.dataDir = dataDir.string();
+    if (!std::getenv("DISPLAY")) {
+        a.headless = true;
+        a.record = "out/drive.mp4";
+        a.game.durationS = 60.0;
+        std::printf("handdrive: no display; recording a 60 s autopilot drive to out/drive.mp4\n");
+    }
+    return runPlay(a);
+}
+
+}  // namespace hd
