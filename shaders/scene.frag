@@ -1,5 +1,5 @@
 #version 330 core
-// Sun (directional, shadow-mapped with 3x3 PCF) + hemisphere ambient + Blinn-Phong highlight,
+// Sun (directional, shadow-mapped with 4-tap bilinear PCF) + hemisphere ambient + Blinn-Phong highlight,
 // exponential distance fog towards the horizon colour, then a filmic-ish curve and gamma 2.2.
 in vec3 vWorld;
 in vec3 vNormal;
@@ -12,7 +12,7 @@ uniform float uRoughness;       // 0..1
 uniform float uMetallic;        // 0..1
 uniform int uHasTexture;
 uniform sampler2D uBaseTexture; // sRGB-encoded
-uniform sampler2D uShadowMap;
+uniform sampler2DShadow uShadowMap;  // hardware depth comparison, bilinear PCF
 uniform int uShadows;
 
 uniform vec3 uCameraPos;
@@ -32,13 +32,13 @@ float shadowFactor(vec3 n) {
     // Slope-scaled bias keeps grazing surfaces free of acne.
     float bias = max(0.0015 * (1.0 - dot(n, uSunDir)), 0.0004);
     vec2 texel = 1.0 / vec2(textureSize(uShadowMap, 0));
+    // Four bilinear comparison taps: a soft 3x3-texel penumbra for the price of four lookups.
     float lit = 0.0;
-    for (int x = -1; x <= 1; ++x)
-        for (int y = -1; y <= 1; ++y) {
-            float d = texture(uShadowMap, p.xy + vec2(x, y) * texel).r;
-            lit += (p.z - bias) > d ? 0.0 : 1.0;
-        }
-    return lit / 9.0;
+    lit += texture(uShadowMap, vec3(p.xy + vec2(-0.5, -0.5) * texel, p.z - bias));
+    lit += texture(uShadowMap, vec3(p.xy + vec2(0.5, -0.5) * texel, p.z - bias));
+    lit += texture(uShadowMap, vec3(p.xy + vec2(-0.5, 0.5) * texel, p.z - bias));
+    lit += texture(uShadowMap, vec3(p.xy + vec2(0.5, 0.5) * texel, p.z - bias));
+    return lit * 0.25;
 }
 
 void main() {

@@ -208,6 +208,7 @@ int runWindowedGame(const GameOptions& o, Simulation& sim, const ControlPlanner&
     double accumulator = 0.0;
     double last = window.timeS();
     float fps = 60.0f;
+    int frames = 0;
     Controls live;
     // At most this many ticks per frame: a slow frame slows the game down rather than making the
     // physics take a bigger step (or spiral into ever more catch-up).
@@ -267,7 +268,9 @@ int runWindowedGame(const GameOptions& o, Simulation& sim, const ControlPlanner&
             case HudAction::None: break;
         }
         window.present();
+        if (o.maxFrames > 0 && ++frames >= o.maxFrames) window.requestClose();
     }
+    std::printf("play: %d frames, %.1f simulated s, %.0f fps at the end\n", frames, sim.time(), static_cast<double>(fps));
     return 0;
 }
 

@@ -28,12 +28,13 @@ struct GameOptions {
     bool vsync = true;
     bool fullscreen = false;
     bool hud = true;
-    int msaaSamples = 4;
+    int msaaSamples = -1;            ///< -1 = auto (4x on GPUs, off on llvmpipe)
     CameraMode camera = CameraMode::Chase;
     std::vector<std::pair<double, std::filesystem::path>> screenshots;  ///< (simulated time s, PNG path)
     std::optional<std::filesystem::path> video;                          ///< .mp4 / .avi
     double videoFps = 30.0;          ///< frames per simulated second
     double durationS = 0.0;          ///< headless: stop after this many simulated seconds (0 = when `finished` says)
+    int maxFrames = 0;               ///< window: close after this many frames (0 = never; for automated runs)
 };
 
 /// Controls for the next tick when nobody is at the keyboard (autopilot, script).

@@ -77,10 +77,11 @@ void addPlayCommand(CLI::App& app) {
     cmd->add_option("--width", a->game.width, "pixels")->check(CLI::Range(64, 8192));
     cmd->add_option("--height", a->game.height, "pixels")->check(CLI::Range(64, 8192));
     cmd->add_option("--camera", a->camera, "chase, cockpit or orbit")->check(CLI::IsMember({"chase", "cockpit", "orbit"}));
-    cmd->add_option("--msaa", a->game.msaaSamples, "multisample anti-aliasing samples (0 = off)")->check(CLI::Range(0, 16));
+    cmd->add_option("--msaa", a->game.msaaSamples, "multisample anti-aliasing samples (0 = off, -1 = auto: 4 on GPUs, off on llvmpipe)")->check(CLI::Range(-1, 16));
     cmd->add_flag("--no-vsync", a->noVsync, "do not wait for the display refresh");
     cmd->add_flag("--fullscreen", a->game.fullscreen, "start fullscreen (F11 toggles)");
     cmd->add_flag("--no-hud", a->noHud, "hide the HUD");
+    cmd->add_option("--max-frames", a->game.maxFrames, "window: quit after this many frames (automated runs)");
     cmd->add_option("--data-dir", a->dataDir, "folder holding shaders/ and assets/");
     cmd->callback([a] {
         const int rc = runPlay(*a);

@@ -1,6 +1,7 @@
 #include "render/Renderer.h"
 
 #include <algorithm>
+#include <string>
 
 #include <epoxy/gl.h>
 #include <glm/gtc/matrix_inverse.hpp>
@@ -31,8 +32,10 @@ std::expected<std::unique_ptr<Renderer>, std::string> Renderer::create(const std
         glBindTexture(GL_TEXTURE_2D, r->shadowTex_);
         glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, settings.shadowMapSize, settings.shadowMapSize, 0,
                      GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
         glGenFramebuffers(1, &r->shadowFbo_);
@@ -49,7 +52,17 @@ std::expected<std::unique_ptr<Renderer>, std::string> Renderer::create(const std
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, white);
     GLint maxSamples = 0;
     glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
-    r->samples_ = settings.msaaSamples > 1 ? std::min(settings.msaaSamples, static_cast<int>(maxSamples)) : 0;
+    int wanted = settings.msaaSamples;
+    if (wanted < 0) {
+        // Auto: 4x where the GPU does it for free; software rasterisers (llvmpipe, softpipe) pay for
+        // every sample on the CPU, so there it is off.
+        const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+        const std::string renderer = name ? name : "";
+        const bool software = renderer.find("llvmpipe") != std::string::npos || renderer.find("softpipe") != std::string::npos ||
+                              renderer.find("Software") != std::string::npos;
+        wanted = software ? 0 : 4;
+    }
+    r->samples_ = wanted > 1 ? std::min(wanted, static_cast<int>(maxSamples)) : 0;
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return r;
 }

@@ -41,7 +41,7 @@ struct DrawItem {
 };
 
 struct RenderSettings {
-    int msaaSamples = 4;          ///< 0/1 = off; clamped to GL_MAX_SAMPLES
+    int msaaSamples = -1;         ///< -1 = auto (4 on GPUs, off on software renderers); 0/1 = off; clamped to GL_MAX_SAMPLES
     int shadowMapSize = 2048;     ///< texels per side; 0 = no shadows
     float shadowRadiusM = 40.0f;  ///< half size of the shadow box around the focus point
     glm::vec3 sunDirection{0.45f, 0.8f, 0.35f};  ///< towards the sun (normalised on use)

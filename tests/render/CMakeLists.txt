@@ -9,8 +9,9 @@ add_executable(render_unit_tests
   KeyboardDriverTest.cpp
   MeshBuilderTest.cpp
   ShaderLogTest.cpp
+  TrackMeshTest.cpp
 )
-target_link_libraries(render_unit_tests PRIVATE handdrive_render handdrive_input GTest::gtest_main handdrive_warnings)
+target_link_libraries(render_unit_tests PRIVATE handdrive_render handdrive_input handdrive_trackmesh GTest::gtest_main handdrive_warnings)
 target_compile_definitions(render_unit_tests PRIVATE HANDDRIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(render_unit_tests)
 
@@ -20,3 +21,27 @@ add_executable(render_headless_tests
 target_link_libraries(render_headless_tests PRIVATE handdrive_render PkgConfig::EPOXY GTest::gtest_main handdrive_warnings)
 target_compile_definitions(render_headless_tests PRIVATE HANDDRIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(render_headless_tests PROPERTIES LABELS headless)
+
+# End-to-end runs of the executable.
+set(render_out ${CMAKE_BINARY_DIR}/test_out/render)
+add_test(NAME render_play_headless_screenshot_and_video
+  COMMAND handdrive play --headless --width 320 --height 180 --duration 2 --fps 10
+          --screenshot 1.5:${render_out}/play_1.5.png --record ${render_out}/play.mp4)
+set_tests_properties(render_play_headless_screenshot_and_video PROPERTIES
+  PASS_REGULAR_EXPRESSION "t=1.50 s -> .*play_1.5.png.*wrote .*play.mp4 \\(21 frames at 10.0 fps")
+add_test(NAME render_view_car_screenshot
+  COMMAND handdrive view ${CMAKE_SOURCE_DIR}/assets/models/car.glb --screenshot ${render_out}/car.png --width 320 --height 180)
+set_tests_properties(render_view_car_screenshot PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*car.png \\(320x180")
+add_test(NAME render_view_missing_file_is_one_line
+  COMMAND handdrive view ${render_out}/does_not_exist.glb --screenshot ${render_out}/x.png)
+set_tests_properties(render_view_missing_file_is_one_line PROPERTIES WILL_FAIL TRUE)
+add_test(NAME render_play_bad_screenshot_spec
+  COMMAND handdrive play --headless --screenshot nonsense.png)
+set_tests_properties(render_play_bad_screenshot_spec PROPERTIES WILL_FAIL TRUE)
+# The real GLFW window path, under a virtual X server when one is available.
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME render_play_window_xvfb
+    COMMAND ${XVFB_RUN} -a $<TARGET_FILE:handdrive> play --autopilot --max-frames 30 --width 640 --height 360 --no-vsync)
+  set_tests_properties(render_play_window_xvfb PROPERTIES PASS_REGULAR_EXPRESSION "play: 30 frames" TIMEOUT 60)
+endif()

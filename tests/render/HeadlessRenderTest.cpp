@@ -11,12 +11,25 @@
 #include "render/GameScene.h"
 #include "render/ImageIo.h"
 #include "render/Shader.h"
+#include "sim/Simulation.h"
 
 namespace hd {
 namespace {
 
 const std::filesystem::path kSource = HANDDRIVE_SOURCE_DIR;
 constexpr int kW = 320, kH = 180;
+
+// Share of clearly red pixels (the car's paint) in a rectangle given as fractions of the frame.
+float redShare(const ImageData& img, float x0, float y0, float x1, float y1) {
+    int red = 0, all = 0;
+    for (int y = static_cast<int>(y0 * static_cast<float>(img.height)); y < static_cast<int>(y1 * static_cast<float>(img.height)); ++y)
+        for (int x = static_cast<int>(x0 * static_cast<float>(img.width)); x < static_cast<int>(x1 * static_cast<float>(img.width)); ++x) {
+            const std::uint8_t* p = &img.rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) + static_cast<std::size_t>(x)) * 4];
+            red += (p[0] > p[1] + 50 && p[0] > p[2] + 50) ? 1 : 0;
+            ++all;
+        }
+    return all ? static_cast<float>(red) / static_cast<float>(all) : 0.0f;
+}
 
 class HeadlessRender : public ::testing::Test {
 protected:
@@ -146,6 +159,50 @@ TEST_F(HeadlessRender, MissingShaderDirectoryIsOneLine) {
     ASSERT_FALSE(r);
     EXPECT_NE(r.error().find("shader file not found"), std::string::npos) << r.error();
     EXPECT_NE(r.error().find("scene.vert"), std::string::npos) << r.error();
+}
+
+// The default game scene: the committed circuit model and the real simulation.
+TEST_F(HeadlessRender, OnTheCircuitRoadUnderTheCarAndTheViewMovesWithIt) {
+    GameSceneSettings s;
+    s.dataDir = kSource;
+    s.trackModel = kSource / "assets/models/track_default.glb";
+    s.render.shadowMapSize = 1024;
+    auto scene = GameScene::create(s);
+    ASSERT_TRUE(scene) << scene.error();
+    auto track = Track::load(trackPath(kSource, "default"));
+    ASSERT_TRUE(track) << track.error();
+    Simulation sim(std::make_shared<const Track>(std::move(*track)));
+    (*scene)->snapCamera(sim.car());
+    auto shoot = [&] {
+        (*scene)->render(sim.car(), context_->framebufferSize(), context_->targetFramebuffer(), nullptr, 0.0f);
+        return context_->readPixels();
+    };
+    const ImageData start = shoot();
+    save(start, "circuit_start.png");
+    const glm::vec3 sky = meanColor(start, 0.0f, 0.0f, 1.0f, 0.12f);
+    EXPECT_GT(sky.b, sky.r + 0.1f);
+    // Just below the car: grey asphalt (channels close together, darker than the sky, not grass green).
+    const glm::vec3 road = meanColor(start, 0.42f, 0.9f, 0.58f, 1.0f);
+    EXPECT_LT(std::fabs(road.r - road.g), 0.06f) << "road colour " << road.r << " " << road.g << " " << road.b;
+    EXPECT_LT(std::fabs(road.g - road.b), 0.06f);
+    EXPECT_LT(road.g, sky.g - 0.2f);
+    const glm::vec3 car = meanColor(start, 0.44f, 0.55f, 0.56f, 0.75f);
+    EXPECT_GT(car.r, car.g + 0.15f) << "the red car sits in the lower middle";
+    // Full throttle for 3 s: the car moves on, the camera follows, the picture changes.
+    Controls go;
+    go.throttle = 1.0f;
+    const glm::vec3 p0 = sim.car().position;
+    for (int i = 0; i < static_cast<int>(3.0 / sim.dt()); ++i) {
+        sim.step(go);
+        (*scene)->updateCamera(static_cast<float>(sim.dt()), sim.car());
+    }
+    EXPECT_GT(glm::length(sim.car().position - p0), 5.0f);
+    const ImageData moved = shoot();
+    save(moved, "circuit_moved.png");
+    EXPECT_GT(meanAbsDifference(start, moved), 0.01f);
+    // The chase camera keeps the car in the lower middle; almost nothing red elsewhere.
+    EXPECT_GT(redShare(moved, 0.35f, 0.4f, 0.65f, 0.85f), 0.08f);
+    EXPECT_LT(redShare(moved, 0.0f, 0.0f, 0.3f, 0.4f), 0.01f);
 }
 
 TEST(HeadlessContext, RejectsSillySizes) {

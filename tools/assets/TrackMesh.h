@@ -16,7 +16,7 @@ struct TrackSceneryOptions {
     int trees = 160;                 ///< tried placements; trees too close to the track are dropped
     int buildings = 14;
     float maxStraightStepM = 25.0f;  ///< mesh rows on straights at least this often
-    float maxTurnStepRad = 0.035f;   ///< and wherever the heading turned this much since the last row
+    float maxTurnStepRad = 0.025f;   ///< and wherever the heading turned this much since the last row
 };
 
 /// Rows of the cross-section mesh: sample indices kept so that the straight-line error stays small.

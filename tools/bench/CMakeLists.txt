@@ -9,3 +9,9 @@ if(EXISTS "${CMAKE_SOURCE_DIR}/tracker/Tracker.cpp")
 else()
   target_compile_definitions(tracker_accuracy PRIVATE HANDDRIVE_HAS_TRACKER=0)
 endif()
+
+# render_frame_bench (render): headless frame time of the default scene at 1280x720, split into
+# simulation, rendering and readback, against an empty-frame baseline measured in the same run.
+add_executable(render_frame_bench RenderFrameBench.cpp)
+target_link_libraries(render_frame_bench PRIVATE handdrive_render handdrive_sim PkgConfig::EPOXY CLI11::CLI11 handdrive_warnings)
+target_compile_definitions(render_frame_bench PRIVATE HANDDRIVE_DATA_DIR="${HANDDRIVE_DATA_DIR}")

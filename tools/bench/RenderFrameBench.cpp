@@ -1,0 +1,157 @@
+// render_frame_bench: headless frame time of the default driving scene (circuit, car, shadows, MSAA,
+// HUD) through EGL, split into simulation (4 ticks of 1/240 s = one 60 Hz frame), rendering (until
+// glFinish returns) and readback (glReadPixels + flip). Each configuration is compared with an empty
+// frame (clear + resolve + readback) measured in the same run, so numbers from different machines are
+// comparable as ratios.
+//   render_frame_bench [--frames 120] [--width 1280] [--height 720]
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <epoxy/gl.h>
+#include <glm/gtc/quaternion.hpp>
+
+#include "render/EglContext.h"
+#include "render/GameScene.h"
+#include "sim/Simulation.h"
+
+using namespace hd;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
+
+struct Stats {
+    std::vector<double> sim, render, readback, total;
+};
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+double p95(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, static_cast<std::size_t>(0.95 * static_cast<double>(v.size())))];
+}
+double mean(const std::vector<double>& v) { return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()); }
+
+// Simple follower for the benchmark drive: steer towards the centre line 10 m ahead, ~60 km/h.
+Controls follow(const Simulation& sim, TrackProjection& hint) {
+    const CarState& car = sim.car();
+    hint = sim.track()->project(car.position, &hint);
+    const TrackSample t = sim.track()->sampleAt(hint.s + 10.0 + 0.5 * car.speedMps);
+    const glm::mat3 r = glm::mat3_cast(car.orientation);
+    const glm::vec3 d = t.position - car.position;
+    Controls c;
+    c.steer = std::clamp(-2.0f * std::atan2(glm::dot(d, r[0]), std::max(glm::dot(d, r[2]), 0.1f)), -1.0f, 1.0f);
+    c.throttle = car.speedMps < 16.0f ? 0.7f : 0.0f;
+    return c;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"Headless frame-time benchmark of the default scene"};
+    int frames = 120, width = 1280, height = 720;
+    std::string dataDir = HANDDRIVE_DATA_DIR;
+    app.add_option("--frames", frames, "frames per configuration")->check(CLI::Range(10, 100000));
+    app.add_option("--width", width)->check(CLI::Range(64, 8192));
+    app.add_option("--height", height)->check(CLI::Range(64, 8192));
+    app.add_option("--data-dir", dataDir);
+    CLI11_PARSE(app, argc, argv);
+
+    auto ctx = EglContext::create(width, height);
+    if (!ctx) {
+        std::fprintf(stderr, "render_frame_bench: %s\n", ctx.error().c_str());
+        return 1;
+    }
+    auto trackFile = Track::load(trackPath(dataDir, "default"));
+    if (!trackFile) {
+        std::fprintf(stderr, "render_frame_bench: %s\n", trackFile.error().c_str());
+        return 1;
+    }
+    auto track = std::make_shared<const Track>(std::move(*trackFile));
+
+    struct Config {
+        const char* name;
+        int msaa;
+        int shadow;
+        bool hud;
+        bool empty;
+    };
+    const Config configs[] = {
+        {"empty frame (baseline)", 4, 0, false, true},
+        {"default: MSAA auto, shadows 2048, HUD", -1, 2048, true, false},
+        {"MSAA 4x forced", 4, 2048, true, false},
+        {"no MSAA, no shadows", 0, 0, true, false},
+        {"no MSAA, no HUD", 0, 2048, false, false},
+    };
+    std::printf("render_frame_bench: %dx%d, %d frames per row, GL renderer: %s\n\n", width, height, frames,
+                (*ctx)->rendererName().c_str());
+    std::printf("| configuration | median ms | p95 ms | x baseline | simulation | rendering | readback |\n");
+    std::printf("|---|---|---|---|---|---|---|\n");
+    double baseline = 0.0;
+    ImageData img;
+    for (const Config& cfg : configs) {
+        GameSceneSettings s;
+        s.dataDir = dataDir;
+        s.trackModel = std::filesystem::path(dataDir) / "assets/models/track_default.glb";
+        s.render.msaaSamples = cfg.msaa;
+        s.render.shadowMapSize = cfg.shadow;
+        s.hud = cfg.hud;
+        auto scene = GameScene::create(s);
+        if (!scene) {
+            std::fprintf(stderr, "render_frame_bench: %s\n", scene.error().c_str());
+            return 1;
+        }
+        Simulation sim(track);
+        TrackProjection hint;
+        (*scene)->snapCamera(sim.car());
+        Stats st;
+        const int warmup = 5;
+        for (int f = 0; f < frames + warmup; ++f) {
+            const auto t0 = Clock::now();
+            for (int k = 0; k < 4; ++k) sim.step(follow(sim, hint));
+            (*scene)->updateCamera(1.0f / 60.0f, sim.car());
+            const auto t1 = Clock::now();
+            if (cfg.empty) {
+                glBindFramebuffer(GL_FRAMEBUFFER, (*ctx)->targetFramebuffer());
+                glClearColor(0.5f, 0.6f, 0.8f, 1.0f);
+                glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            } else {
+                HudData hud;
+                hud.speedKmh = sim.car().speedMps * 3.6f;
+                hud.gear = sim.car().gear;
+                hud.fps = 60.0f;
+                hud.checkpointCount = 3;
+                (*scene)->render(sim.car(), (*ctx)->framebufferSize(), (*ctx)->targetFramebuffer(), cfg.hud ? &hud : nullptr, 1.0f / 60.0f);
+            }
+            glFinish();
+            const auto t2 = Clock::now();
+            (*ctx)->readPixels(img);
+            const auto t3 = Clock::now();
+            if (f < warmup) continue;
+            st.sim.push_back(ms(t1 - t0));
+            st.render.push_back(ms(t2 - t1));
+            st.readback.push_back(ms(t3 - t2));
+            st.total.push_back(ms(t3 - t0));
+        }
+        const double med = median(st.total);
+        if (cfg.empty) baseline = med;
+        const double sum = mean(st.total);
+        std::printf("| %s | %.2f | %.2f | %.1f | %.0f %% | %.0f %% | %.0f %% |\n", cfg.name, med, p95(st.total),
+                    baseline > 0.0 ? med / baseline : 1.0, 100.0 * mean(st.sim) / sum, 100.0 * mean(st.render) / sum,
+                    100.0 * mean(st.readback) / sum);
+        std::fflush(stdout);
+    }
+    return 0;
+}
