@@ -8,6 +8,9 @@ add_library(handdrive_sim
   Powertrain.cpp
   Car.cpp
   Simulation.cpp
+  Autopilot.cpp
+  DriveScript.cpp
+  Telemetry.cpp
 )
 target_include_directories(handdrive_sim PUBLIC ${CMAKE_SOURCE_DIR}/game)
 target_link_libraries(handdrive_sim

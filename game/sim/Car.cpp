@@ -59,28 +59,23 @@ btTransform poseTransform(const CarSettings& s, const GroundPose& pose) {
 
 struct Car::Bullet {
     btBoxShape box;
-    btCompoundShape shape;
     std::unique_ptr<btRigidBody> body;
     std::unique_ptr<GroundRaycaster> raycaster;
     btRaycastVehicle::btVehicleTuning tuning;
     std::unique_ptr<btRaycastVehicle> vehicle;
 
     explicit Bullet(const CarSettings& s)
-        : box(btVector3(s.bodyWidthM / 2, s.bodyHeightM / 2, s.bodyLengthM / 2)), shape(false) {}
+        : box(btVector3(s.bodyWidthM / 2, s.cogHeightM - s.bodyGroundClearanceM, s.bodyLengthM / 2)) {}
 };
 
 Car::Car(btDiscreteDynamicsWorld& world, const CarSettings& s, const GroundPose& pose)
     : s_(s), world_(world), bt_(std::make_unique<Bullet>(s)), powertrain_(s) {
     // Body frame: origin at the centre of mass, +X left, +Y up, +Z forward (CarState.h). The collision
-    // box is the lower body; its underside is bodyGroundClearanceM above the ground at rest.
-    const float boxCentreY = (s.bodyGroundClearanceM - s.cogHeightM) + s.bodyHeightM / 2;
-    btTransform child;
-    child.setIdentity();
-    child.setOrigin(btVector3(0, boxCentreY, 0));
-    bt_->shape.addChildShape(child, &bt_->box);
+    // box is the lower body (sills to waistline), centred on the centre of mass so that Bullet needs no
+    // compound shape; the greenhouse above it never touches a 1 m barrier upright.
     btVector3 inertia(0, 0, 0);
-    bt_->shape.calculateLocalInertia(s.massKg, inertia);
-    btRigidBody::btRigidBodyConstructionInfo info(s.massKg, nullptr, &bt_->shape, inertia);
+    bt_->box.calculateLocalInertia(s.massKg, inertia);
+    btRigidBody::btRigidBodyConstructionInfo info(s.massKg, nullptr, &bt_->box, inertia);
     info.m_startWorldTransform = poseTransform(s, pose);
     info.m_friction = 0.4f;     // body against barrier: painted steel on steel, sliding
     info.m_restitution = 0.1f;
@@ -184,13 +179,15 @@ void Car::prepareStep(const Controls& c, const std::array<Surface, 4>& surfaces,
     lastPedals_ = pedals_.update(c, speed, dtS);
 
     // Steering: a rack cannot move instantly; limit the rate, then split the angle with Ackermann
-    // geometry so both front wheels turn about one point on the rear axle line. The inner wheel gets the
-    // full lock; the outer one atan(L tan d / (L + t tan d)).
+    // geometry so both front wheels turn about one point on the rear axle line. The lock is the
+    // equivalent single-track ("bicycle") angle d: the rear axle centre turns on radius R = L / tan d,
+    // the inner wheel gets atan(L / (R - t/2)), the outer one atan(L / (R + t/2)).
     const float maxStep = s_.steerRatePerS * dtS;
     steerInput_ += std::clamp(c.steer - steerInput_, -maxStep, maxStep);
-    const float tanIn = std::tan(std::abs(steerInput_) * s_.steerLockRad);
-    const float inner = std::atan(tanIn);
-    const float outer = std::atan(s_.wheelbaseM * tanIn / (s_.wheelbaseM + s_.trackWidthM * tanIn));
+    const float tanD = std::tan(std::abs(steerInput_) * s_.steerLockRad);
+    const float halfT = s_.trackWidthM / 2;
+    const float inner = std::atan(s_.wheelbaseM * tanD / (s_.wheelbaseM - halfT * tanD));
+    const float outer = std::atan(s_.wheelbaseM * tanD / (s_.wheelbaseM + halfT * tanD));
     // Bullet's steering angle is + towards +X = left; the input is + = right.
     const float sign = steerInput_ > 0 ? -1.0f : 1.0f;
     const bool rightTurn = steerInput_ > 0;

@@ -25,8 +25,8 @@ struct CarSettings {
     float cogHeightM = 0.55f;         ///< centre of mass above the ground at rest, m
     float bodyLengthM = 4.26f;        ///< collision box length, m
     float bodyWidthM = 1.79f;         ///< collision box width, m
-    float bodyHeightM = 1.0f;         ///< collision box height (lower body, the greenhouse is not modelled), m
-    float bodyGroundClearanceM = 0.15f; ///< underside of the box above the ground at rest, m
+    float bodyGroundClearanceM = 0.15f; ///< underside of the collision box above the ground at rest, m; the box is
+                                        ///< centred on the centre of mass, so it is 2*(cogHeightM - this) tall
 
     // --- Wheels, tyres, suspension ---------------------------------------------------------------
     float wheelRadiusM = 0.316f;      ///< 205/55 R16
@@ -39,7 +39,7 @@ struct CarSettings {
     float maxSuspensionForceN = 40000.0f; ///< per wheel, N (Bullet clamps above this)
 
     // --- Steering ------------------------------------------------------------------------------
-    float steerLockRad = 0.6109f;     ///< 35 deg: inner front wheel angle at full lock
+    float steerLockRad = 0.6109f;     ///< 35 deg: single-track equivalent angle at full lock (inner wheel ~41 deg, outer ~30 deg)
     float steerRatePerS = 3.0f;       ///< fastest change of the steer input, full range units/s (lock to centre in 1/3 s)
 
     // --- Engine and gearbox ---------------------------------------------------------------------

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <btBulletDynamicsCommon.h>
+#include <glm/geometric.hpp>
 
 #include "sim/Car.h"
 
@@ -14,6 +15,9 @@ namespace hd {
 namespace {
 
 btVector3 toBt(const glm::vec3& v) { return {v.x, v.y, v.z}; }
+
+constexpr int kBarrierTag = 0xba77;  // btCollisionObject user index of barrier chunks
+constexpr float kLostBelowY = -30.0f; // m; the track surface never goes below ~-5 m (banking is limited to 20 deg)
 
 // Triangle soup kept alive next to the Bullet shape that indexes into it.
 struct StaticMesh {
@@ -55,8 +59,8 @@ struct Simulation::Impl {
 
     std::unique_ptr<btStaticPlaneShape> planeShape;
     std::unique_ptr<btRigidBody> plane;
-    StaticMesh ground;
-    StaticMesh barriers;
+    std::vector<std::unique_ptr<StaticMesh>> ground;    // track surface, in chunks along the lap
+    std::vector<std::unique_ptr<StaticMesh>> barriers;  // walls, same chunks
     std::unique_ptr<Car> car;
 
     CarState state;
@@ -71,61 +75,67 @@ struct Simulation::Impl {
     ~Impl() {
         car.reset();
         if (plane) world.removeRigidBody(plane.get());
-        if (ground.body) world.removeRigidBody(ground.body.get());
-        if (barriers.body) world.removeRigidBody(barriers.body.get());
+        for (auto& m : ground) world.removeRigidBody(m->body.get());
+        for (auto& m : barriers) world.removeRigidBody(m->body.get());
     }
 
     void buildWorld() {
         world.setGravity(btVector3(0, -9.81f, 0));
-        // Flat ground, or in track mode a catch floor well below the circuit for a car thrown over a
-        // barrier (it cannot be reached while driving).
-        const float planeY = track ? -10.0f : 0.0f;
-        planeShape = std::make_unique<btStaticPlaneShape>(btVector3(0, 1, 0), planeY);
-        btRigidBody::btRigidBodyConstructionInfo info(0.0f, nullptr, planeShape.get());
-        info.m_friction = 0.4f;
-        plane = std::make_unique<btRigidBody>(info);
-        world.addRigidBody(plane.get(), Car::kGroundGroup, btBroadphaseProxy::DefaultFilter);
+        // Bullet recomputes every object's bounding box each step by default; the track never moves.
+        world.setForceUpdateAllAabbs(false);
+        if (!track) {
+            planeShape = std::make_unique<btStaticPlaneShape>(btVector3(0, 1, 0), 0.0f);
+            btRigidBody::btRigidBodyConstructionInfo info(0.0f, nullptr, planeShape.get());
+            info.m_friction = 0.4f;
+            plane = std::make_unique<btRigidBody>(info);
+            world.addRigidBody(plane.get(), Car::kGroundGroup, btBroadphaseProxy::DefaultFilter);
+        }
         if (track) buildTrackMeshes();
     }
 
     // The ground is one strip per sample interval across the whole cross-section (asphalt, kerbs, grass,
     // and an apron past the barriers so the walls stand on something); the barriers are vertical walls at
     // +-barrierOffset. Both come from Track::surfacePoint, the same function the renderer's mesh uses.
+    // They are cut into chunks of kChunk samples so the broadphase pairs the car only with the few
+    // chunks around it (one mesh for the whole lap overlaps the car everywhere and costs a BVH query
+    // per tick).
     void buildTrackMeshes() {
+        constexpr std::size_t kChunk = 48;
         const auto& smp = track->samples();
-        const int n = static_cast<int>(smp.size());
+        const std::size_t n = smp.size();
         const double apron = 3.0;
         const double hw = track->definition().halfWidth;
         const double kerb = track->definition().kerbWidth;
         const double bo = smp.front().barrierOffset;
         const std::vector<double> cross{-(bo + apron), -bo, -(hw + kerb), -hw, 0.0, hw, hw + kerb, bo, bo + apron};
         const int m = static_cast<int>(cross.size());
-        for (int i = 0; i < n; ++i)
-            for (double lat : cross) ground.vertices.push_back(toBt(track->surfacePoint(smp[static_cast<std::size_t>(i)].s, lat)));
-        for (int i = 0; i < n; ++i) {
-            const int a = i * m;
-            const int b = ((i + 1) % n) * m;
-            for (int k = 0; k + 1 < m; ++k) ground.quad(a + k, a + k + 1, b + k + 1, b + k);
-        }
-        ground.finish();
-        world.addRigidBody(ground.body.get(), Car::kGroundGroup, btBroadphaseProxy::DefaultFilter);
-
         const float h = static_cast<float>(track->definition().barrierHeight);
-        for (int i = 0; i < n; ++i) {
-            for (double lat : {-bo, bo}) {
-                const btVector3 base = toBt(track->surfacePoint(smp[static_cast<std::size_t>(i)].s, lat));
-                barriers.vertices.push_back(base - btVector3(0, 0.2f, 0));
-                barriers.vertices.push_back(base + btVector3(0, h, 0));
+        for (std::size_t first = 0; first < n; first += kChunk) {
+            const std::size_t last = std::min(first + kChunk, n);  // strips first..last-1, last wraps to 0
+            auto g = std::make_unique<StaticMesh>();
+            auto b = std::make_unique<StaticMesh>();
+            for (std::size_t i = first; i <= last; ++i) {
+                const double s = smp[i % n].s;
+                for (double lat : cross) g->vertices.push_back(toBt(track->surfacePoint(s, lat)));
+                for (double lat : {-bo, bo}) {
+                    const btVector3 base = toBt(track->surfacePoint(s, lat));
+                    b->vertices.push_back(base - btVector3(0, 0.2f, 0));
+                    b->vertices.push_back(base + btVector3(0, h, 0));
+                }
             }
+            for (int i = 0; i < static_cast<int>(last - first); ++i) {
+                for (int k = 0; k + 1 < m; ++k) g->quad(i * m + k, i * m + k + 1, (i + 1) * m + k + 1, (i + 1) * m + k);
+                b->quad(i * 4 + 0, (i + 1) * 4 + 0, (i + 1) * 4 + 1, i * 4 + 1);  // right wall
+                b->quad(i * 4 + 2, (i + 1) * 4 + 2, (i + 1) * 4 + 3, i * 4 + 3);  // left wall
+            }
+            g->finish();
+            b->finish();
+            b->body->setUserIndex(kBarrierTag);
+            world.addRigidBody(g->body.get(), Car::kGroundGroup, btBroadphaseProxy::DefaultFilter);
+            world.addRigidBody(b->body.get(), Car::kBarrierGroup, btBroadphaseProxy::DefaultFilter);
+            ground.push_back(std::move(g));
+            barriers.push_back(std::move(b));
         }
-        for (int i = 0; i < n; ++i) {
-            const int a = i * 4;
-            const int b = ((i + 1) % n) * 4;
-            barriers.quad(a + 0, b + 0, b + 1, a + 1);  // right wall
-            barriers.quad(a + 2, b + 2, b + 3, a + 3);  // left wall
-        }
-        barriers.finish();
-        world.addRigidBody(barriers.body.get(), Car::kBarrierGroup, btBroadphaseProxy::DefaultFilter);
     }
 
     GroundPose startPose() const {
@@ -146,11 +156,17 @@ struct Simulation::Impl {
         }
         const TrackProjection* hint = initial ? nullptr : &status.projection;
         status.projection = track->project(state.position, hint);
+        // Wheels are within ~2.5 m of the centre of mass, so their place on the track follows from the
+        // car's projection and the local frame there; in the tightest bend (radius ~14 m) this is off by
+        // at most ~0.1 m laterally, well inside a 1 m kerb, and saves four nearest-point searches a tick.
+        const TrackSample here = track->sampleAt(status.projection.s);
         const auto contacts = car->contactPoints();
         bool anyPaved = false;
         for (std::size_t i = 0; i < 4; ++i) {
-            const TrackProjection p = track->project(contacts[i], &status.projection);
-            status.wheelSurface[i] = track->surfaceAt(p.s, p.lateral);
+            const glm::vec3 d = contacts[i] - state.position;
+            const double s = status.projection.s + static_cast<double>(glm::dot(d, here.tangent));
+            const float lateral = status.projection.lateral + glm::dot(d, here.left);
+            status.wheelSurface[i] = track->surfaceAt(s, lateral);
             anyPaved = anyPaved || status.wheelSurface[i] != Surface::Grass;
         }
         status.onTrack = anyPaved;
@@ -158,8 +174,8 @@ struct Simulation::Impl {
         const int manifolds = dispatcher.getNumManifolds();
         for (int i = 0; i < manifolds; ++i) {
             const btPersistentManifold* mf = dispatcher.getManifoldByIndexInternal(i);
-            const bool involves = (mf->getBody0() == car->body() && mf->getBody1() == barriers.body.get()) ||
-                                  (mf->getBody1() == car->body() && mf->getBody0() == barriers.body.get());
+            const bool involves = (mf->getBody0() == car->body() && mf->getBody1()->getUserIndex() == kBarrierTag) ||
+                                  (mf->getBody1() == car->body() && mf->getBody0()->getUserIndex() == kBarrierTag);
             if (!involves) continue;
             for (int c = 0; c < mf->getNumContacts(); ++c)
                 if (mf->getContactPoint(c).getDistance() < 0.01f) status.touchingBarrier = true;
@@ -197,6 +213,9 @@ void Simulation::step(const Controls& controls) {
     m.previous = m.state;
     m.state = m.car->readState(m.tick, static_cast<double>(m.tick) * m.dt);
     m.refreshStatus(false);
+    // Thrown over a barrier (only possible after a violent crash): there is no ground out there, so the
+    // car is put back on the track rather than falling for ever.
+    if (m.track && m.state.position.y < kLostBelowY) resetToTrack();
 }
 
 const CarState& Simulation::car() const { return impl_->state; }

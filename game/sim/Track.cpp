@@ -294,7 +294,7 @@ Surface Track::surfaceAt(double s, float lateral) const {
     return Surface::Grass;
 }
 
-TrackProjection Track::project(const glm::vec3& p, const TrackProjection* hint) const {
+TrackProjection Track::project(const glm::vec3& p, const TrackProjection* hint, std::size_t hintWindow) const {
     const std::size_t n = samples_.size();
     auto evalSegment = [&](std::size_t i, double& dist2, TrackProjection& out) {
         const TrackSample& a = samples_[i];
@@ -311,7 +311,8 @@ TrackProjection Track::project(const glm::vec3& p, const TrackProjection* hint) 
         // Left of the segment direction (ex, ez) is (ez, -ex) (up x tangent).
         const double lat = len > 0 ? (dx * ez - dz * ex) / len : 0.0;
         out.index = i;
-        out.s = std::fmod(a.s + u * spacing_, length_);
+        out.s = a.s + u * spacing_;
+        if (out.s >= length_) out.s -= length_;
         out.lateral = static_cast<float>(lat);
     };
     auto search = [&](std::size_t first, std::size_t count, std::size_t& bestK) {
@@ -331,9 +332,9 @@ TrackProjection Track::project(const glm::vec3& p, const TrackProjection* hint) 
         return best;
     };
     if (hint && hint->index < n) {
-        constexpr std::size_t kWindow = 24;
-        const std::size_t window = std::min<std::size_t>(2 * kWindow + 1, n);
-        const std::size_t first = (hint->index + n - kWindow % n) % n;
+        const std::size_t half = std::max<std::size_t>(hintWindow, 2) % n;
+        const std::size_t window = std::min<std::size_t>(2 * half + 1, n);
+        const std::size_t first = (hint->index + n - half) % n;
         std::size_t k = 0;
         TrackProjection local = search(first, window, k);
         // A minimum strictly inside the window is the local answer; at the edge the car moved further

@@ -89,9 +89,9 @@ public:
     Surface surfaceAt(double s, float lateral) const;
 
     /// Nearest centre-line point to p (y ignored). With a hint (the previous result's index), searches
-    /// locally and follows the car along the lap; without one, or if the local search is inconclusive,
-    /// searches all samples. Deterministic.
-    TrackProjection project(const glm::vec3& p, const TrackProjection* hint = nullptr) const;
+    /// hintWindow samples either side and so follows the car along the lap; without one, or if the
+    /// nearest point is at the edge of the window, searches all samples. Deterministic.
+    TrackProjection project(const glm::vec3& p, const TrackProjection* hint = nullptr, std::size_t hintWindow = 16) const;
 
     /// Arc lengths of the checkpoints in driving order, m, each in (0, length). The start/finish line is at s = 0.
     const std::vector<double>& checkpoints() const { return checkpoints_; }
