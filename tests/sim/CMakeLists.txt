@@ -1,7 +1,32 @@
 add_executable(sim_tests
   ControlsTest.cpp
   PhysicsSanityTest.cpp
+  DeterminismTest.cpp
+  AutopilotTest.cpp
+  DriveScriptTest.cpp
+  TrackTest.cpp
+  UnitTests.cpp
+  SimulationTest.cpp
 )
 target_link_libraries(sim_tests PRIVATE handdrive_sim GTest::gtest_main handdrive_warnings)
 target_compile_definitions(sim_tests PRIVATE HANDDRIVE_DATA_DIR="${HANDDRIVE_DATA_DIR}")
 gtest_discover_tests(sim_tests)
+
+# End to end: the headless drive command.
+add_test(NAME drive_cli_script
+  COMMAND handdrive drive --headless --script ${CMAKE_CURRENT_SOURCE_DIR}/data/lap_mix.json
+          --telemetry ${CMAKE_CURRENT_BINARY_DIR}/lap_mix.csv --telemetry-interval 0.5)
+set_tests_properties(drive_cli_script PROPERTIES PASS_REGULAR_EXPRESSION "29.00 s simulated")
+add_test(NAME drive_cli_autopilot_lap
+  COMMAND handdrive drive --headless --autopilot --laps 1 --telemetry ${CMAKE_CURRENT_BINARY_DIR}/autopilot.csv)
+set_tests_properties(drive_cli_autopilot_lap PROPERTIES PASS_REGULAR_EXPRESSION "lap 1: [0-9]+\\.[0-9]+ s")
+add_test(NAME drive_cli_bad_script
+  COMMAND handdrive drive --headless --script ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_range.json)
+set_tests_properties(drive_cli_bad_script PROPERTIES WILL_FAIL ON)
+add_test(NAME drive_cli_bad_script_message
+  COMMAND handdrive drive --headless --script ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_range.json)
+set_tests_properties(drive_cli_bad_script_message PROPERTIES
+  PASS_REGULAR_EXPRESSION "bad_range.json: entry 1: field 'steer': expected -1..1")
+add_test(NAME drive_cli_missing_track
+  COMMAND handdrive drive --headless --autopilot --track no_such_track)
+set_tests_properties(drive_cli_missing_track PROPERTIES PASS_REGULAR_EXPRESSION "no_such_track.json: cannot open the track file")
