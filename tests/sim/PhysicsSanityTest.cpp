@@ -71,10 +71,12 @@ TEST(PhysicsSanity, AtRestDriftUnder1cmOver60sAndNoJitter) {
     Simulation sim(nullptr);
     const glm::vec3 start = sim.car().position;
     float maxDrift = 0.0f;
+    float maxHorizontal = 0.0f;
     float maxTickMove = 0.0f;  // largest per-tick displacement after the first second, m
     float maxTickTurn = 0.0f;  // largest per-tick rotation after the first second, rad
     simulate(sim, 60.0, Controls{}, [&](const Simulation& s) {
         maxDrift = std::max(maxDrift, glm::length(s.car().position - start));
+        maxHorizontal = std::max(maxHorizontal, horizontalDistance(s.car().position, start));
         if (s.time() > 1.0) {
             maxTickMove = std::max(maxTickMove, glm::length(s.car().position - s.previousCar().position));
             const float d = std::min(1.0f, std::abs(glm::dot(s.car().orientation, s.previousCar().orientation)));
@@ -83,9 +85,11 @@ TEST(PhysicsSanity, AtRestDriftUnder1cmOver60sAndNoJitter) {
     });
     // Bullet's CarState::velocity reads +g*dt vertically at rest (the vehicle's suspension impulse is
     // applied after integration), so jitter is judged from the motion between ticks instead.
-    std::printf("[measured] at rest 60 s: max displacement %.3g m; after 1 s max per-tick move %.3g m, turn %.3g rad\n",
-                maxDrift, maxTickMove, maxTickTurn);
+    std::printf("[measured] at rest 60 s: max displacement %.3g m (horizontal %.3g m; the rest is the springs settling "
+                "in the first second); after 1 s max per-tick move %.3g m, turn %.3g rad\n",
+                maxDrift, maxHorizontal, maxTickMove, maxTickTurn);
     EXPECT_LT(maxDrift, 0.01f);
+    EXPECT_LT(maxHorizontal, 0.001f);
     EXPECT_LT(maxTickMove / sim.dt(), 1e-3);  // nothing moves faster than 1 mm/s once settled
     EXPECT_LT(maxTickTurn / sim.dt(), 1e-3);
 }
