@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include <btBulletDynamicsCommon.h>
 #include <BulletDynamics/Vehicle/btRaycastVehicle.h>
@@ -17,8 +18,10 @@ btVector3 toBt(const glm::vec3& v) { return {v.x, v.y, v.z}; }
 glm::vec3 toGlm(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 glm::quat toGlm(const btQuaternion& q) { return {q.w(), q.x(), q.y(), q.z()}; }
 
-// Wheels cast their rays only against the ground group: never against the car's own body (the hard
-// points sit inside it) nor against the barriers (a wall under a wheel is not a road).
+// Wheels cast their rays only against the ground: never against the car's own body (the hard points
+// sit inside it) nor against the barriers (a wall under a wheel is not a road). When the simulation
+// names the ground pieces near the car, only those are tested, which skips Bullet's broadphase walk
+// (a fifth of a step's cost on the circuit); otherwise the whole world is queried with a filter.
 class GroundRaycaster final : public btVehicleRaycaster {
 public:
     explicit GroundRaycaster(btDynamicsWorld& world) : world_(world) {}
@@ -26,13 +29,26 @@ public:
         btCollisionWorld::ClosestRayResultCallback cb(from, to);
         cb.m_collisionFilterGroup = btBroadphaseProxy::DefaultFilter;
         cb.m_collisionFilterMask = Car::kGroundGroup;
-        world_.rayTest(from, to, cb);
+        if (candidates.empty()) {
+            world_.rayTest(from, to, cb);
+        } else {
+            btTransform a, b;
+            a.setIdentity();
+            b.setIdentity();
+            a.setOrigin(from);
+            b.setOrigin(to);
+            for (const btCollisionObject* o : candidates)
+                btCollisionWorld::rayTestSingle(a, b, const_cast<btCollisionObject*>(o), o->getCollisionShape(),
+                                                o->getWorldTransform(), cb);
+        }
         if (!cb.hasHit()) return nullptr;
         result.m_hitPointInWorld = cb.m_hitPointWorld;
         result.m_hitNormalInWorld = cb.m_hitNormalWorld.normalized();
         result.m_distFraction = cb.m_closestHitFraction;
         return const_cast<btCollisionObject*>(cb.m_collisionObject);
     }
+
+    std::vector<const btCollisionObject*> candidates;
 
 private:
     btDynamicsWorld& world_;
@@ -124,6 +140,10 @@ Car::~Car() {
 }
 
 const btRigidBody* Car::body() const { return bt_->body.get(); }
+
+void Car::setGroundCandidates(std::span<const btCollisionObject* const> objects) {
+    bt_->raycaster->candidates.assign(objects.begin(), objects.end());
+}
 
 void Car::place(const GroundPose& pose) {
     btRigidBody& body = *bt_->body;

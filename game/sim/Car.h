@@ -5,6 +5,7 @@
 
 #include <array>
 #include <memory>
+#include <span>
 
 #include "sim/CarSettings.h"
 #include "sim/CarState.h"
@@ -12,6 +13,7 @@
 #include "sim/Powertrain.h"
 #include "sim/Surface.h"
 
+class btCollisionObject;
 class btDiscreteDynamicsWorld;
 class btRigidBody;
 
@@ -45,6 +47,9 @@ public:
     /// Wheel contact points (world) from the last step, FL, FR, RL, RR; the hub position when airborne.
     std::array<glm::vec3, 4> contactPoints() const;
     const btRigidBody* body() const;
+    /// The ground objects the wheel rays may hit this tick (the pieces of track near the car); empty =
+    /// query the whole world.
+    void setGroundCandidates(std::span<const btCollisionObject* const> objects);
 
 private:
     struct Bullet;

@@ -99,8 +99,9 @@ struct Simulation::Impl {
     // They are cut into chunks of kChunk samples so the broadphase pairs the car only with the few
     // chunks around it (one mesh for the whole lap overlaps the car everywhere and costs a BVH query
     // per tick).
+    static constexpr std::size_t kChunk = 48;  // samples per ground/barrier piece
+
     void buildTrackMeshes() {
-        constexpr std::size_t kChunk = 48;
         const auto& smp = track->samples();
         const std::size_t n = smp.size();
         const double apron = 3.0;
@@ -205,6 +206,15 @@ void Simulation::step(const Controls& controls) {
     m.applied = sanitized(controls);
     m.applied.tick = static_cast<std::uint32_t>(m.tick);
     const auto dt = static_cast<float>(m.dt);
+    if (m.track) {
+        // The wheels are within a few metres of the centre of mass; the piece under it and its two
+        // neighbours always contain every wheel's contact point.
+        const std::size_t pieces = m.ground.size();
+        const std::size_t k = m.status.projection.index / Impl::kChunk;
+        const btCollisionObject* near[3] = {m.ground[(k + pieces - 1) % pieces]->body.get(), m.ground[k % pieces]->body.get(),
+                                            m.ground[(k + 1) % pieces]->body.get()};
+        m.car->setGroundCandidates(std::span(near, pieces >= 3 ? 3 : pieces));
+    }
     m.car->prepareStep(m.applied, m.status.wheelSurface, dt);
     // maxSubSteps = 0: exactly one internal step of dt, no accumulator or interpolation inside Bullet;
     // the fixed timestep is ours (FixedTimestep.h).

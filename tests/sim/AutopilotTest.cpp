@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "SimTestUtil.h"
@@ -16,7 +17,7 @@ TEST(Autopilot, CompletesThreeLapsOfTheDefaultCircuitOnTrack) {
     Simulation sim(track);
     Autopilot ap(*track, sim.settings().car);
     long offTrackTicks = 0, grassTicks = 0, barrierTicks = 0;
-    float maxLateral = 0.0f, topSpeed = 0.0f;
+    float maxLateral = 0.0f, topSpeed = 0.0f, minUp = 1.0f;
     while (sim.laps().lapTimes().size() < 3 && sim.time() < 400.0) {
         sim.step(ap.drive(sim.car(), sim.trackStatus().projection));
         const TrackStatus& st = sim.trackStatus();
@@ -29,12 +30,16 @@ TEST(Autopilot, CompletesThreeLapsOfTheDefaultCircuitOnTrack) {
         if (st.touchingBarrier) ++barrierTicks;
         maxLateral = std::max(maxLateral, std::abs(st.projection.lateral));
         topSpeed = std::max(topSpeed, sim.car().speedMps);
+        minUp = std::min(minUp, (sim.car().orientation * glm::vec3(0, 1, 0)).y);
     }
     const auto& laps = sim.laps().lapTimes();
     ASSERT_EQ(laps.size(), 3u) << "after " << sim.time() << " s";
     for (std::size_t i = 0; i < laps.size(); ++i) std::printf("[measured] autopilot lap %zu: %.3f s\n", i + 1, laps[i]);
-    std::printf("[measured] autopilot best lap %.3f s, top speed %.1f km/h, max |lateral| %.2f m (asphalt half width %.1f m)\n",
-                *sim.laps().bestLap(), topSpeed * 3.6, maxLateral, track->definition().halfWidth);
+    const double maxTiltDeg = std::acos(static_cast<double>(minUp)) * 180.0 / 3.14159265358979;
+    std::printf("[measured] autopilot best lap %.3f s, top speed %.1f km/h, max |lateral| %.2f m (asphalt half width %.1f m), "
+                "max body tilt %.1f deg\n",
+                *sim.laps().bestLap(), topSpeed * 3.6, maxLateral, track->definition().halfWidth, maxTiltDeg);
+    EXPECT_LT(maxTiltDeg, 10.0);  // roll and pitch stay small: no rollover, no wheel lift
     EXPECT_EQ(offTrackTicks, 0);
     EXPECT_EQ(grassTicks, 0);
     EXPECT_EQ(barrierTicks, 0);

@@ -3,7 +3,7 @@
 // real time), next to a baseline in the same run (the same car parked on flat ground, where a step is
 // little more than Bullet's own work).
 //
-// Each scenario runs --repeats times (default 3) from a fresh world and the fastest run is reported:
+// Each scenario runs --repeats times (default 5) from a fresh world and the fastest run is reported:
 // on a shared machine the fastest run is the one least disturbed by other processes.
 //
 // Usage: sim_bench [--data-dir DIR] [--laps N] [--repeats N]
@@ -70,7 +70,7 @@ Row autopilotLaps(const std::shared_ptr<const hd::Track>& track, double hz, int 
 int main(int argc, char** argv) {
     std::string dataDir = HANDDRIVE_DATA_DIR;
     int laps = 3;
-    int repeats = 3;
+    int repeats = 5;
     for (int i = 1; i + 1 < argc; i += 2) {
         if (!std::strcmp(argv[i], "--data-dir")) dataDir = argv[i + 1];
         else if (!std::strcmp(argv[i], "--laps")) laps = std::max(1, std::atoi(argv[i + 1]));
