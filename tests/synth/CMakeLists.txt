@@ -1,11 +1,12 @@
 add_executable(synth_tests
   AccuracyScoreTest.cpp
   CamShiftBaselineTest.cpp
+  FaceDetectabilityTest.cpp
   ScoreCliTest.cpp
   SyntheticDriverTest.cpp
   SynthCliTest.cpp
 )
-target_link_libraries(synth_tests PRIVATE handdrive_synth opencv_imgproc GTest::gtest_main handdrive_warnings)
+target_link_libraries(synth_tests PRIVATE handdrive_synth opencv_imgproc opencv_objdetect GTest::gtest_main handdrive_warnings)
 target_compile_definitions(synth_tests PRIVATE
   HANDDRIVE_SYNTH_EXE="$<TARGET_FILE:handdrive-synth>"
   HANDDRIVE_SCORE_EXE="$<TARGET_FILE:handdrive-score>")

@@ -15,7 +15,7 @@
 namespace hd::synth {
 
 bool layer::isSkin(std::uint8_t v) {
-    if (v == kNeck || v == kEar || v == kFace || v == kFaceShade) return true;
+    if (v == kNeck || v == kEar || v == kFace || v == kFaceShade || v == kFaceLight) return true;
     for (std::uint8_t base : {kRightArm, kLeftArm})
         if (v == base + kForearm || v == base + kForearmShade || v == base + kHand || v == base + kHandShade) return true;
     return false;
@@ -160,10 +160,12 @@ void SyntheticDriver::Impl::build() {
     colours[kEar] = scaled(skin, 0.92);
     colours[kFace] = skin;
     colours[kFaceShade] = shade;
-    colours[kEyeWhite] = {225, 228, 232};
-    colours[kIris] = {40, 45, 50};
-    colours[kBrow] = scaled(hair, 0.8);
-    colours[kLips] = mix(skin, cv::Vec3b{70, 60, 170}, 0.45);
+    colours[kFaceLight] = mix(skin, cv::Vec3b{235, 240, 250}, 0.30);
+    // Eye whites sit in the socket's shadow: only part-way from the skin tone to white.
+    colours[kEyeWhite] = mix(shade, cv::Vec3b{205, 208, 212}, 0.5);
+    colours[kIris] = {36, 40, 46};
+    colours[kBrow] = mix(hair, cv::Vec3b{20, 22, 28}, 0.5);  // brows stay darker than the skin, even for fair hair
+    colours[kLips] = mix(scaled(skin, 0.75), cv::Vec3b{60, 50, 150}, 0.4);
     for (std::uint8_t base : {kRightArm, kLeftArm}) {
         colours[base + kSleeve] = clothing;
         colours[base + kForearm] = skin;
@@ -203,8 +205,8 @@ void SyntheticDriver::Impl::makeBackground() {
             if (e.path().extension() == ".jpg") photos.push_back(e.path());
         std::sort(photos.begin(), photos.end());
         // Prefer photographs of real scenes (rooms, buildings, streets) when they are there.
-        static const std::array<const char*, 6> kScenes = {"home.jpg",    "building.jpg", "leuvenA.jpg",
-                                                            "leuvenB.jpg", "aero1.jpg",    "fruits.jpg"};
+        static const std::array<const char*, 5> kScenes = {"home.jpg", "building.jpg", "leuvenA.jpg", "leuvenB.jpg",
+                                                            "aero1.jpg"};
         std::vector<std::filesystem::path> scenes;
         for (const auto& p : photos)
             if (std::find(kScenes.begin(), kScenes.end(), p.filename().string()) != kScenes.end()) scenes.push_back(p);
@@ -309,12 +311,20 @@ void SyntheticDriver::Impl::renderLayers(const Pose& p, std::array<int, 3>* ownP
     fillEllipse(layers, face(0.0, 0.0), cv::Point2d(fa, fb) * bodyPx, roll, kFaceShade);
     fillEllipse(layers, face(0.0, -0.002), cv::Point2d(fa - 0.004, fb - 0.005) * bodyPx, roll, kFace);
     fillEllipse(layers, face(0.0, -0.046), cv::Point2d(fa + 0.006, 0.064 * fs) * bodyPx, roll, kHair, 180, 360);
+    // Light catches the cheeks and the nose bridge.
+    for (double s : {-1.0, 1.0})
+        fillEllipse(layers, face(s * 0.036, 0.014), cv::Point2d(0.018, 0.013) * (fs * bodyPx), roll, kFaceLight);
+    capsule(layers, face(0.0, -0.030), face(0.002, 0.010), 0.006 * fs * bodyPx, 0.007 * fs * bodyPx, kFaceLight);
     for (double s : {-1.0, 1.0}) {
-        capsule(layers, face(s * 0.016, -0.036), face(s * 0.046, -0.040), 0.0045 * fs * bodyPx, 0.003 * fs * bodyPx, kBrow);
-        fillEllipse(layers, face(s * 0.030, -0.017), cv::Point2d(0.014, 0.0075) * (fs * bodyPx), roll, kEyeWhite);
-        fillEllipse(layers, face(s * 0.029, -0.017), cv::Point2d(0.0065, 0.0065) * (fs * bodyPx), roll, kIris);
+        // Eye sockets are in shadow: real faces (and face detectors) have dark bands at the eyes
+        // with a lighter nose bridge between them.
+        fillEllipse(layers, face(s * 0.030, -0.021), cv::Point2d(0.021, 0.013) * (fs * bodyPx), roll, kFaceShade);
+        capsule(layers, face(s * 0.014, -0.037), face(s * 0.047, -0.041), 0.0055 * fs * bodyPx, 0.0035 * fs * bodyPx, kBrow);
+        fillEllipse(layers, face(s * 0.030, -0.017), cv::Point2d(0.014, 0.0072) * (fs * bodyPx), roll, kEyeWhite);
+        fillEllipse(layers, face(s * 0.029, -0.017), cv::Point2d(0.0075, 0.0072) * (fs * bodyPx), roll, kIris);
     }
     capsule(layers, face(0.0, -0.008), face(0.005, 0.022), 0.003 * fs * bodyPx, 0.006 * fs * bodyPx, kFaceShade);
+    fillEllipse(layers, face(0.0, 0.027), cv::Point2d(0.013, 0.0045) * (fs * bodyPx), roll, kFaceShade);
     fillEllipse(layers, face(0.0, 0.052), cv::Point2d(0.023, 0.0085) * (fs * bodyPx), roll, kLips);
 
     const cv::Point2d facePx = px(faceC);

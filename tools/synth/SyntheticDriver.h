@@ -39,7 +39,8 @@ inline constexpr std::uint8_t kEyeWhite = 12;
 inline constexpr std::uint8_t kIris = 13;
 inline constexpr std::uint8_t kBrow = 14;
 inline constexpr std::uint8_t kLips = 15;
-inline constexpr std::uint8_t kFaceLast = 15;
+inline constexpr std::uint8_t kFaceLight = 16;  ///< lighter skin: cheeks, nose bridge
+inline constexpr std::uint8_t kFaceLast = 16;
 /// Per arm: base + 0 sleeve, + 1 forearm skin, + 2 forearm shade, + 3 hand skin, + 4 hand shade.
 inline constexpr std::uint8_t kRightArm = 20;
 inline constexpr std::uint8_t kLeftArm = 30;
