@@ -125,6 +125,27 @@ TEST(AccuracyScore, OverlappingHandsAreNotASwap) {
     EXPECT_EQ(r.swapFrames, 0);
 }
 
+TEST(AccuracyScore, SwapSortedOutWithinTheGraceAfterOverlapDoesNotCount) {
+    // True hands overlap in frames 3..6. The tracker has them exchanged until frame 15 (0.3 s
+    // after the hands separate at frame 7): within the 0.5 s grace, no swap. A second run keeps
+    // them exchanged until frame 30 (0.8 s): one swap.
+    for (auto [lastSwapped, swaps] : {std::pair{15, 0}, std::pair{30, 1}}) {
+        std::string truth, tracked;
+        for (int i = 0; i < 40; ++i) {
+            Row t, a;
+            if (i >= 3 && i < 7) t.rx = 150, t.lx = 155;
+            if (i >= 3 && i <= lastSwapped) {
+                a.rx = t.lx, a.lx = t.rx;
+            } else {
+                a.rx = t.rx, a.lx = t.lx;
+            }
+            truth += rows(i, t);
+            tracked += rows(i, a);
+        }
+        EXPECT_EQ(score(truth, tracked).identitySwaps, swaps) << "swapped until frame " << lastSwapped;
+    }
+}
+
 TEST(AccuracyScore, LostFramesAndMissingFramesCount) {
     std::string truth, tracked;
     for (int i = 0; i < 10; ++i) {

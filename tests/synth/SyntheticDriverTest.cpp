@@ -1,6 +1,7 @@
 #include "tools/synth/SyntheticDriver.h"
 
 #include <cmath>
+#include <filesystem>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
@@ -330,6 +331,23 @@ TEST(SyntheticDriver, PhotoBackgroundFallsBackWhenMissing) {
     cv::Mat f;
     MotionFrame t;
     EXPECT_TRUE(d.next(f, t));
+}
+
+TEST(SyntheticDriver, PhotoBackgroundUsesOpencvDocPhotos) {
+    SynthConfig c = smallConfig("steering");
+    c.background = Background::Photo;
+    if (!std::filesystem::exists(c.photoDir)) GTEST_SKIP() << c.photoDir << " missing (install opencv-doc)";
+    SyntheticDriver photo(c);
+    c.background = Background::Cluttered;
+    SyntheticDriver clutter(c);
+    ASSERT_TRUE(photo.ok());
+    EXPECT_TRUE(photo.warning().empty()) << photo.warning();
+    cv::Mat a, b;
+    MotionFrame t;
+    ASSERT_TRUE(photo.next(a, t));
+    ASSERT_TRUE(clutter.next(b, t));
+    // The corners are background: a photograph there, not the generated clutter.
+    EXPECT_GT(cv::norm(a(cv::Rect(0, 0, 40, 40)), b(cv::Rect(0, 0, 40, 40)), cv::NORM_L1), 1000.0);
 }
 
 TEST(SyntheticDriver, BadConfigsAreRejectedWithOneLine) {

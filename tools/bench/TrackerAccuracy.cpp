@@ -4,7 +4,9 @@
 //   tracker_accuracy [--scenarios a,b,...] [--sizes 320x240,640x480] [--background plain]
 //                    [--noise 2] [--seed 1] [--out-dir DIR]
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -23,6 +25,55 @@
 #endif
 
 namespace {
+
+/// One run of one tracker on one clip, with what the target summary needs.
+struct Run {
+    std::string scenario, size, tracker;
+    hd::synth::AccuracyReport report;
+};
+
+bool isFig7(const std::string& scenario) {
+    return scenario == "cross_hands" || scenario == "cross_arms" || scenario == "hands_on_arms" || scenario == "hands_over_face";
+}
+
+/// The targets, per tracker and frame size: measured value and whether it is met.
+std::string targetSummary(const std::vector<Run>& runs, const std::vector<std::string>& sizes,
+                          const std::vector<std::string>& trackers) {
+    std::string out = "Targets (median hand error <= 2% of the diagonal in every scenario; no identity swap in the four\n"
+                      "Fig. 7 cases; shape accuracy >= 95% outside transitions, all scenarios pooled; face-roll median\n"
+                      "error <= 5 deg in every scenario):\n";
+    char line[256];
+    std::snprintf(line, sizeof line, "%-10s %-8s %18s %14s %18s %18s\n", "tracker", "size", "worst median %", "Fig.7 swaps",
+                  "shape % (pooled)", "worst roll deg");
+    out += line;
+    for (const auto& tracker : trackers)
+        for (const auto& size : sizes) {
+            double worstMedian = 0, worstRoll = 0, shapeRight = 0, shapeAll = 0;
+            int swaps = 0;
+            bool shapes = false, any = false;
+            for (const auto& r : runs) {
+                if (r.tracker != tracker || r.size != size) continue;
+                any = true;
+                const auto& a = r.report;
+                worstMedian = std::max(worstMedian, std::isnan(a.medianErrorPct) ? 1e9 : a.medianErrorPct);
+                if (!std::isnan(a.rollMedianErrorDeg)) worstRoll = std::max(worstRoll, a.rollMedianErrorDeg);
+                if (isFig7(r.scenario)) swaps += a.identitySwaps;
+                if (a.trackerGivesShapes) shapes = true;
+                if (a.shapeSamples > 0) shapeRight += a.shapeAccuracy * a.shapeSamples, shapeAll += a.shapeSamples;
+            }
+            if (!any) continue;
+            auto mark = [](bool ok) { return ok ? " ok " : " MISS"; };
+            char shape[32] = "n/a MISS";
+            if (shapes && shapeAll > 0) std::snprintf(shape, sizeof shape, "%.1f%s", 100.0 * shapeRight / shapeAll, mark(shapeRight / shapeAll >= 0.95));
+            char med[32], sw[32], roll[32];
+            std::snprintf(med, sizeof med, "%.2f%s", worstMedian, mark(worstMedian <= 2.0));
+            std::snprintf(sw, sizeof sw, "%d%s", swaps, mark(swaps == 0));
+            std::snprintf(roll, sizeof roll, "%.1f%s", worstRoll, mark(worstRoll <= 5.0));
+            std::snprintf(line, sizeof line, "%-10s %-8s %18s %14s %18s %18s\n", tracker.c_str(), size.c_str(), med, sw, shape, roll);
+            out += line;
+        }
+    return out;
+}
 
 int fail(const std::string& message) {
     std::cerr << "tracker_accuracy: " << message << '\n';
@@ -66,6 +117,8 @@ int main(int argc, char** argv) {
     }
 
     std::vector<AccuracyReport> reports;
+    std::vector<Run> runs;
+    std::vector<std::string> trackerNames;
     std::vector<std::string> timings;
     for (const auto& sizeText : sizes) {
         const auto size = parseSize(sizeText);
@@ -116,6 +169,9 @@ int main(int argc, char** argv) {
                 const auto r = scoreTracking(truth, tracked[k], options, base + " " + trackers[k]->name());
                 if (!r) return fail(r.error());
                 reports.push_back(*r);
+                runs.push_back({scenario, sizeText, trackers[k]->name(), *r});
+                if (std::find(trackerNames.begin(), trackerNames.end(), trackers[k]->name()) == trackerNames.end())
+                    trackerNames.push_back(trackers[k]->name());
                 char line[160];
                 std::snprintf(line, sizeof line, "%-34s %8.3f ms/frame", r->name.c_str(),
                               1000.0 * seconds[k] / static_cast<double>(truth.size()));
@@ -133,6 +189,7 @@ int main(int argc, char** argv) {
     std::cout << "Synthetic set: background " << background << ", noise " << noise << ", seed " << seed << ", skin " << skin
               << (HANDDRIVE_HAS_TRACKER ? "" : "  (HandDrive's tracker is not built in this tree: CamShift only)") << "\n\n";
     std::cout << formatAccuracyTable(reports) << '\n';
+    std::cout << targetSummary(runs, sizes, trackerNames) << '\n';
     std::cout << "Tracking time (this run, this machine; the accuracy run is not a latency benchmark):\n";
     for (const auto& t : timings) std::cout << t << '\n';
     return 0;

@@ -54,6 +54,7 @@ std::expected<AccuracyReport, std::string> scoreTracking(const std::vector<Motio
     std::vector<double> handErr, faceErr, rollErr;
     int shapeRight = 0;
     bool swapped = false;
+    double lastAmbiguousS = -kInf;
     // Per part: index into `truth` where the current occlusion ended and recovery is pending.
     std::array<std::int64_t, 3> pending{-1, -1, -1};
     std::array<bool, 3> wasOccluded{false, false, false};
@@ -106,11 +107,19 @@ std::expected<AccuracyReport, std::string> scoreTracking(const std::vector<Motio
         const PartEstimate &aR = a[PartId::RightHand], &aL = a[PartId::LeftHand];
         if (tR.state != TrackState::Lost && tL.state != TrackState::Lost && aR.state != TrackState::Lost &&
             aL.state != TrackState::Lost) {
-            const bool ambiguous = dist(tR, tL) < double(tR.radius) + tL.radius;
-            if (!ambiguous) {
+            const bool ambiguous = dist(tR, tL) < double(tR.radius) + tL.radius || tR.state == TrackState::Occluded ||
+                                   tL.state == TrackState::Occluded;
+            if (ambiguous) {
+                lastAmbiguousS = t.timeS;
+            } else {
                 const bool now = dist(aR, tL) < dist(aR, tR) || dist(aL, tR) < dist(aL, tL);
-                if (now && !swapped) ++r.identitySwaps;
-                swapped = now;
+                const bool inGrace = t.timeS - lastAmbiguousS <= options.swapGraceS + 1e-9;
+                if (now && !swapped && !inGrace) {
+                    ++r.identitySwaps;
+                    swapped = true;
+                } else if (!now) {
+                    swapped = false;
+                }
             }
             r.swapFrames += swapped;
         }

@@ -5,8 +5,10 @@
 //  - Position error: hands (both pooled), over frames where the truth hand is visible (state
 //    tracking) and the tracker did not say lost.
 //  - Identity swap: the tracked right hand is nearer the true left hand than the true right one,
-//    or vice versa. Counted as events (onsets); frames where the true hands overlap (centres
-//    closer than the sum of their radii) are ambiguous and neither start nor end a swap.
+//    or vice versa. Counted as events (onsets). Frames where the true hands overlap (centres
+//    closer than the sum of their radii) or either hand is occluded are ambiguous and neither
+//    start nor end a swap; a tracker then has `swapGraceS` to sort the identities out after the
+//    hands separate (the target: right identities within 0.5 s) before a swap counts.
 //  - Recovery: after each occlusion of a part ends in the truth, the time until the tracked part
 //    is within tolerance again (max of the part's radius and 2% of the frame diagonal); +inf
 //    when it never is before the next occlusion or the end.
@@ -26,6 +28,7 @@ struct ScoreOptions {
     int width = 640;   ///< frame size in pixels, for the diagonal
     int height = 480;
     double toleranceDiagFraction = 0.02;  ///< recovery tolerance: max(part radius, this x diagonal)
+    double swapGraceS = 0.5;              ///< seconds after an ambiguous frame in which a swap does not count yet
 };
 
 struct AccuracyReport {
