@@ -203,6 +203,29 @@ TEST(SyntheticDriver, HandsOnArmsLaysEachHandOnTheOtherForearm) {
     EXPECT_TRUE(piled[1]);
 }
 
+TEST(SyntheticDriver, CrossArmsCrossesTheForearmsButNotTheHands) {
+    // 1-b: the forearm segments (wrist to elbow) intersect in an X, while the hands stay apart.
+    SyntheticDriver d(smallConfig("cross_arms"));
+    cv::Mat f;
+    MotionFrame t;
+    int crossedFrames = 0;
+    float closest = 1e9f;
+    auto side = [](cv::Point2f a, cv::Point2f b, cv::Point2f p) { return (b - a).cross(p - a); };
+    while (d.next(f, t)) {
+        const PartEstimate &r = t[PartId::RightHand], &l = t[PartId::LeftHand];
+        closest = std::min(closest, std::hypot(r.x - l.x, r.y - l.y) - (r.radius + l.radius));
+        const BodyLayout body;
+        const Pose& pose = d.lastPose();
+        const ArmPose ar = poseArm(body, kRight, pose.palm[0], pose.handScale[0]);
+        const ArmPose al = poseArm(body, kLeft, pose.palm[1], pose.handScale[1]);
+        const cv::Point2f a1(ar.wrist), a2(ar.elbow), b1(al.wrist), b2(al.elbow);
+        const bool intersect = side(a1, a2, b1) * side(a1, a2, b2) < 0 && side(b1, b2, a1) * side(b1, b2, a2) < 0;
+        crossedFrames += intersect;
+    }
+    EXPECT_GT(crossedFrames, 60);  // held crossed for a second in each of the two cycles
+    EXPECT_GT(closest, 0.0f);
+}
+
 TEST(SyntheticDriver, DepthMakesPartsBiggerWhenNearer) {
     SyntheticDriver d(smallConfig("depth"));
     cv::Mat f;

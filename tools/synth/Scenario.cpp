@@ -153,20 +153,21 @@ std::function<Pose(double)> crossHands(const BodyLayout& b) {
 }
 
 std::function<Pose(double)> crossArms(const BodyLayout& b) {
-    // Fig. 7 (1-b): the forearms cross in an X; the hands end on the opposite sides at
-    // different heights, so the arms overlap but the hands do not.
+    // Fig. 7 (1-b): the forearms cross in an X (elbows low at the sides, each hand high on the
+    // other side). The hands move one after the other so they never meet; the forearms overlap.
+    // First the right hand goes over and the left arm crosses in front of it, then the reverse.
     const P r0 = steeringPalm(b, 0.0), l0 = b.leftRest;
-    const P rX(0.21, 0.60), lX(-0.21, 0.88);
-    const P rY(0.21, 0.88), lY(-0.21, 0.60);
+    const P rX(0.20, 0.58), lX(-0.20, 0.62);
     Keys<P> r, l;
-    r.add(0.0, r0).hold(0.8).to(1.6, rX).hold(1.0).to(1.6, r0).hold(0.8).to(1.6, rY).hold(1.0).to(1.6, r0).hold(0.6);
-    l.add(0.0, l0).hold(0.8).to(1.6, lX).hold(1.0).to(1.6, l0).hold(0.8).to(1.6, lY).hold(1.0).to(1.6, l0).hold(0.6);
-    const double half = 0.8 + 1.6 + 1.0 + 1.6 + 0.4;
-    return [b, r, l, half](double t) {
+    r.add(0.0, r0).hold(0.8).to(1.2, rX).hold(3.4).to(1.2, r0);                       // cycle 1: 0 .. 6.6 s
+    l.add(0.0, l0).hold(2.0).to(1.2, lX).hold(1.0).to(1.2, l0).hold(1.2);
+    r.hold(2.0).to(1.2, rX).hold(1.0).to(1.2, r0).hold(1.2 + 0.4);                     // cycle 2: 6.6 .. 13.6 s
+    l.hold(0.8).to(1.2, lX).hold(3.4).to(1.2, l0).hold(0.4);
+    return [b, r, l](double t) {
         Pose p = restPose(b, t);
         p.palm = {r.at(t), l.at(t)};
         p.openness = {0.0, 0.0};
-        p.rightArmInFront = t < half;
+        p.rightArmInFront = t >= 6.6;  // the arm that moves second crosses in front
         return p;
     };
 }
@@ -280,7 +281,7 @@ std::function<Pose(double)> drive(const BodyLayout& b, std::uint64_t seed, doubl
 double scriptLength(const std::string& name) {
     if (name == "drive") return 60.0;
     if (name == "cross_hands") return 2.0 * (0.8 + 1.6 + 0.8 + 1.6) + 0.6;
-    if (name == "cross_arms") return 2.0 * (0.8 + 1.6 + 1.0 + 1.6) + 0.6;
+    if (name == "cross_arms") return 2.0 * 6.6 + 0.4;
     if (name == "hands_on_arms") return 2.0 * 6.2 + 0.4;
     if (name == "hands_over_face") return 0.8 + 3.0 * (1.3 + 1.0 + 1.3 + 0.6);
     return 0.0;
