@@ -1,5 +1,10 @@
 add_executable(tracker_tests
   MotionCsvTest.cpp
+  TrackerMathTest.cpp
+  TrackerDrawnTest.cpp
+  TrackerInputTest.cpp
+  FrameSourceTest.cpp
+  DrawnScene.cpp
 )
-target_link_libraries(tracker_tests PRIVATE handdrive_tracker GTest::gtest_main handdrive_warnings)
+target_link_libraries(tracker_tests PRIVATE handdrive_tracker opencv_videoio GTest::gtest_main handdrive_warnings)
 gtest_discover_tests(tracker_tests)

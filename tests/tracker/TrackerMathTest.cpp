@@ -1,0 +1,196 @@
+// Exact unit tests of the tracker's pure math: Eq. 1-4, z, angles, roll, hysteresis, histograms.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "tracker/Centroid.h"
+#include "tracker/ChainModel.h"
+#include "tracker/HandShapeClassifier.h"
+
+namespace hd {
+namespace {
+
+// ---- Eq. 1 / Eq. 2 ------------------------------------------------------------------------
+TEST(Centroid, EmptyMaskHasNoCentroid) {
+    EXPECT_FALSE(maskCentroid(cv::Mat()).valid());
+    EXPECT_FALSE(maskCentroid(cv::Mat::zeros(8, 8, CV_8UC1)).valid());
+}
+
+TEST(Centroid, WrongTypeHasNoCentroid) { EXPECT_FALSE(maskCentroid(cv::Mat::ones(4, 4, CV_32FC1)).valid()); }
+
+TEST(Centroid, MeanOfSetPixels) {
+    cv::Mat m = cv::Mat::zeros(10, 10, CV_8UC1);
+    m.at<std::uint8_t>(2, 3) = 255;  // (x=3, y=2)
+    m.at<std::uint8_t>(6, 7) = 1;    // any non-zero counts as one pixel
+    const Centroid c = maskCentroid(m);
+    ASSERT_TRUE(c.valid());
+    EXPECT_DOUBLE_EQ(c.mass, 2.0);
+    EXPECT_FLOAT_EQ(c.p.x, 5.0f);
+    EXPECT_FLOAT_EQ(c.p.y, 4.0f);
+}
+
+TEST(Centroid, AccumulatorMatchesMask) {
+    CentroidAccumulator a;
+    EXPECT_FALSE(a.result().valid());
+    a.add(3, 2);
+    a.add(7, 6);
+    EXPECT_FLOAT_EQ(a.result().p.x, 5.0f);
+    EXPECT_FLOAT_EQ(a.result().p.y, 4.0f);
+}
+
+// ---- Eq. 3 --------------------------------------------------------------------------------
+TEST(Blend, WeightedMean) {
+    const Centroid c{{0, 0}, 10}, e{{10, 20}, 5};
+    const auto p = blendCentroids(c, e, 3.0f, 1.0f);
+    ASSERT_TRUE(p);
+    EXPECT_FLOAT_EQ(p->x, 2.5f);
+    EXPECT_FLOAT_EQ(p->y, 5.0f);
+}
+
+TEST(Blend, OneSideMissingGivesTheOther) {
+    const Centroid none{}, e{{10, 20}, 5};
+    EXPECT_EQ(*blendCentroids(none, e, 0.6f, 0.4f), cv::Point2f(10, 20));
+    EXPECT_EQ(*blendCentroids(e, none, 0.6f, 0.4f), cv::Point2f(10, 20));
+    EXPECT_FALSE(blendCentroids(none, none, 0.6f, 0.4f));
+}
+
+TEST(Blend, ZeroOrNegativeWeights) {
+    const Centroid c{{0, 0}, 10}, e{{10, 20}, 5};
+    EXPECT_EQ(*blendCentroids(c, e, 0.0f, 1.0f), cv::Point2f(10, 20));
+    EXPECT_EQ(*blendCentroids(c, e, 1.0f, -2.0f), cv::Point2f(0, 0));
+    EXPECT_EQ(*blendCentroids(c, e, 0.0f, 0.0f), cv::Point2f(0, 0));  // falls back to the colour centroid
+}
+
+// ---- z ------------------------------------------------------------------------------------
+TEST(Depth, ZIsRadiusRatio) {
+    EXPECT_FLOAT_EQ(zFromRadius(12, 10), 1.2f);
+    EXPECT_FLOAT_EQ(zFromRadius(10, 10), 1.0f);
+    EXPECT_FLOAT_EQ(zFromRadius(10, 0), 1.0f);
+    EXPECT_FLOAT_EQ(zFromRadius(NAN, 10), 1.0f);
+}
+
+// ---- angles -------------------------------------------------------------------------------
+TEST(Angles, WrapAtPlusMinus180) {
+    EXPECT_FLOAT_EQ(wrapAngleDeg(180.0f), 180.0f);
+    EXPECT_FLOAT_EQ(wrapAngleDeg(-180.0f), 180.0f);
+    EXPECT_FLOAT_EQ(wrapAngleDeg(190.0f), -170.0f);
+    EXPECT_FLOAT_EQ(wrapAngleDeg(-190.0f), 170.0f);
+    EXPECT_FLOAT_EQ(wrapAngleDeg(720.0f), 0.0f);
+    EXPECT_FLOAT_EQ(wrapAngleDeg(INFINITY), 0.0f);
+    EXPECT_FLOAT_EQ(angleDiffDeg(-175.0f, 175.0f), 10.0f);
+    EXPECT_FLOAT_EQ(angleDiffDeg(175.0f, -175.0f), -10.0f);
+}
+
+cv::Moments ellipseMoments(float rollDeg) {
+    cv::Mat m = cv::Mat::zeros(200, 200, CV_8UC1);
+    // cv::ellipse turns clockwise on screen for positive angles: a counter-clockwise roll is -roll.
+    cv::ellipse(m, cv::Point(100, 100), cv::Size(30, 60), -rollDeg, 0, 360, 255, cv::FILLED);
+    return cv::moments(m, true);
+}
+
+TEST(Roll, UprightEllipseIsZero) {
+    const cv::Moments m = ellipseMoments(0);
+    EXPECT_NEAR(uprightRollDeg(m.mu20, m.mu02, m.mu11), 0.0f, 0.5f);
+    EXPECT_NEAR(elongation(m.mu20, m.mu02, m.mu11), 2.0f, 0.05f);
+}
+
+TEST(Roll, SignIsCounterClockwise) {
+    for (float roll : {-40.0f, -15.0f, 10.0f, 30.0f}) {
+        const cv::Moments m = ellipseMoments(roll);
+        EXPECT_NEAR(uprightRollDeg(m.mu20, m.mu02, m.mu11), roll, 1.0f) << roll;
+    }
+}
+
+TEST(Roll, DegenerateBlobIsZero) {
+    EXPECT_FLOAT_EQ(uprightRollDeg(5, 5, 0), 0.0f);
+    EXPECT_FLOAT_EQ(elongation(0, 0, 0), 1.0f);
+}
+
+// ---- Eq. 4 --------------------------------------------------------------------------------
+TEST(Ring, TouchesParentOnTheLineToItsMeasurement) {
+    // Parent at the origin, R1 = 3, R2 = 2, ring measured 10 px away along +x: X2 = (5, 0).
+    const cv::Point2f p = placeRing({0, 0}, 3, {10, 0}, 2, {0, 1});
+    EXPECT_FLOAT_EQ(p.x, 5.0f);
+    EXPECT_FLOAT_EQ(p.y, 0.0f);
+    // Measured too close (inside the parent): pushed out to touching distance.
+    const cv::Point2f q = placeRing({0, 0}, 3, {0, -1}, 2, {0, 1});
+    EXPECT_FLOAT_EQ(q.x, 0.0f);
+    EXPECT_FLOAT_EQ(q.y, -5.0f);
+}
+
+TEST(Ring, ZeroDistanceUsesFallbackDirection) {
+    const cv::Point2f p = placeRing({4, 4}, 3, {4, 4}, 2, {-2, 0});  // D' = 0
+    EXPECT_FLOAT_EQ(p.x, -1.0f);
+    EXPECT_FLOAT_EQ(p.y, 4.0f);
+    const cv::Point2f q = placeRing({4, 4}, 3, {4, 4}, 2, {0, 0});  // no direction at all: straight down
+    EXPECT_FLOAT_EQ(q.x, 4.0f);
+    EXPECT_FLOAT_EQ(q.y, 9.0f);
+}
+
+TEST(Ring, ChainRelaxesToTouchingRings) {
+    std::vector<SupportRing> rings = straightChain({0, 0}, 4, {0, 100}, 3, 2);
+    ASSERT_EQ(rings.size(), 3u);
+    EXPECT_FLOAT_EQ(rings[0].y, 6.0f);
+    EXPECT_FLOAT_EQ(rings[1].y, 10.0f);
+    EXPECT_FLOAT_EQ(rings[2].y, 14.0f);
+    // Move the hand 10 px right: every ring is pulled to touch its parent again.
+    relaxChain({10, 0}, 4, rings, {{0, 6}, {0, 10}, {0, 14}}, {0, 1});
+    cv::Point2f parent(10, 0);
+    float parentR = 4;
+    for (const SupportRing& r : rings) {
+        EXPECT_NEAR(std::hypot(r.x - parent.x, r.y - parent.y), parentR + r.radius, 1e-4);
+        parent = {r.x, r.y};
+        parentR = r.radius;
+    }
+}
+
+// ---- hand shape ---------------------------------------------------------------------------
+TEST(Shape, EmptyInputsGiveEmptyHistograms) {
+    const ShapeHistogram h = radialHistogram({}, {0, 0}, 1.0f);
+    for (float v : h) EXPECT_EQ(v, 0.0f);
+    const ShapeHistogram m = maskShapeHistogram(cv::Mat::zeros(10, 10, CV_8UC1));
+    for (float v : m) EXPECT_EQ(v, 0.0f);
+    EXPECT_FLOAT_EQ(histogramDistance(h, m), 1.0f);
+}
+
+TEST(Shape, RadialHistogramBins) {
+    // Two points at r = 1 (bin 5 of 10 over [0, 2]) and one beyond 2 (last bin).
+    const ShapeHistogram h = radialHistogram({{1, 0}, {0, 1}, {5, 0}}, {0, 0}, 1.0f);
+    EXPECT_FLOAT_EQ(h[5], 2.0f / 3.0f);
+    EXPECT_FLOAT_EQ(h[9], 1.0f / 3.0f);
+    EXPECT_FLOAT_EQ(histogramDistance(h, h), 0.0f);
+}
+
+TEST(Shape, DefaultTemplatesClassifyDrawnShapes) {
+    HandShapeClassifier c;
+    EXPECT_EQ(c.vote(defaultOpenTemplate()), HandShape::Open);
+    EXPECT_EQ(c.vote(defaultFistTemplate()), HandShape::Fist);
+    cv::Mat disk = cv::Mat::zeros(60, 60, CV_8UC1);
+    cv::circle(disk, {30, 30}, 12, 255, cv::FILLED);
+    EXPECT_EQ(c.vote(maskShapeHistogram(disk)), HandShape::Fist);
+    EXPECT_EQ(c.vote(ShapeHistogram{}), HandShape::Unknown);
+}
+
+TEST(Hysteresis, FlipsOnlyAfterEnoughVotes) {
+    ShapeHysteresis h(3);
+    EXPECT_EQ(h.update(HandShape::Unknown), HandShape::Unknown);
+    EXPECT_EQ(h.update(HandShape::Open), HandShape::Open);  // first decision at once
+    EXPECT_TRUE(h.changed());
+    EXPECT_EQ(h.update(HandShape::Fist), HandShape::Open);
+    EXPECT_EQ(h.update(HandShape::Fist), HandShape::Open);
+    EXPECT_FALSE(h.changed());
+    EXPECT_EQ(h.update(HandShape::Unknown), HandShape::Open);  // unknown neither confirms nor resets
+    EXPECT_EQ(h.update(HandShape::Fist), HandShape::Fist);
+    EXPECT_TRUE(h.changed());
+    // An interrupted run starts over.
+    EXPECT_EQ(h.update(HandShape::Open), HandShape::Fist);
+    EXPECT_EQ(h.update(HandShape::Fist), HandShape::Fist);
+    EXPECT_EQ(h.update(HandShape::Open), HandShape::Fist);
+    EXPECT_EQ(h.update(HandShape::Open), HandShape::Fist);
+    EXPECT_EQ(h.update(HandShape::Open), HandShape::Open);
+}
+
+}  // namespace
+}  // namespace hd

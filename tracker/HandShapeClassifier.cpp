@@ -1,0 +1,135 @@
+#include "tracker/HandShapeClassifier.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+namespace hd {
+
+ShapeHistogram radialHistogram(const std::vector<cv::Point2f>& contour, cv::Point2f centre, float scale) {
+    ShapeHistogram h{};
+    if (contour.empty() || !(scale > 0.0f)) return h;
+    const float binWidth = kShapeMaxRadius / kShapeBins;
+    for (const cv::Point2f& p : contour) {
+        const float r = std::hypot(p.x - centre.x, p.y - centre.y) / scale;
+        const int b = std::clamp(static_cast<int>(r / binWidth), 0, kShapeBins - 1);
+        h[static_cast<std::size_t>(b)] += 1.0f;
+    }
+    const float n = static_cast<float>(contour.size());
+    for (float& v : h) v /= n;
+    return h;
+}
+
+ShapeHistogram maskShapeHistogram(const cv::Mat& mask) {
+    if (mask.empty() || mask.type() != CV_8UC1) return {};
+    const cv::Moments m = cv::moments(mask, true);
+    if (m.m00 <= 0.0) return {};
+    const cv::Point2f c(static_cast<float>(m.m10 / m.m00), static_cast<float>(m.m01 / m.m00));
+    const float scale = static_cast<float>(std::sqrt(m.m00 / CV_PI));
+    // Contour pixels: set pixels with at least one unset 4-neighbour (or on the border).
+    std::vector<cv::Point2f> contour;
+    for (int y = 0; y < mask.rows; ++y) {
+        const std::uint8_t* row = mask.ptr<std::uint8_t>(y);
+        const std::uint8_t* up = y > 0 ? mask.ptr<std::uint8_t>(y - 1) : nullptr;
+        const std::uint8_t* down = y + 1 < mask.rows ? mask.ptr<std::uint8_t>(y + 1) : nullptr;
+        for (int x = 0; x < mask.cols; ++x) {
+            if (!row[x]) continue;
+            const bool edge = x == 0 || x + 1 == mask.cols || !up || !down || !row[x - 1] || !row[x + 1] ||
+                              !up[x] || !down[x];
+            if (edge) contour.emplace_back(static_cast<float>(x), static_cast<float>(y));
+        }
+    }
+    return radialHistogram(contour, c, scale);
+}
+
+float histogramDistance(const ShapeHistogram& a, const ShapeHistogram& b) {
+    float sa = 0, sb = 0, bc = 0;
+    for (int i = 0; i < kShapeBins; ++i) {
+        sa += a[static_cast<std::size_t>(i)];
+        sb += b[static_cast<std::size_t>(i)];
+        bc += std::sqrt(std::max(0.0f, a[static_cast<std::size_t>(i)]) * std::max(0.0f, b[static_cast<std::size_t>(i)]));
+    }
+    if (!(sa > 0.0f) || !(sb > 0.0f)) return 1.0f;
+    bc /= std::sqrt(sa * sb);
+    return std::sqrt(std::max(0.0f, 1.0f - std::min(bc, 1.0f)));
+}
+
+namespace {
+
+// The templates are drawn at the resolution the tracker sees a hand at: a palm of radius ~8 cells
+// on the sampling grid.
+constexpr int kTemplateSize = 48;
+constexpr float kTemplatePalm = 8.0f;
+
+cv::Mat drawOpenHand() {
+    cv::Mat m = cv::Mat::zeros(kTemplateSize, kTemplateSize, CV_8UC1);
+    const cv::Point2f c(24.0f, 26.0f);
+    cv::circle(m, c, static_cast<int>(kTemplatePalm), 255, cv::FILLED, cv::LINE_8);
+    // Five fingers fanned over ~150 degrees, the thumb shorter and off to the side.
+    const float angles[5] = {-165.0f, -125.0f, -95.0f, -65.0f, -35.0f};
+    const float lengths[5] = {1.25f, 2.0f, 2.2f, 2.05f, 1.7f};
+    for (int i = 0; i < 5; ++i) {
+        const float a = angles[i] * static_cast<float>(CV_PI) / 180.0f;
+        const cv::Point2f tip = c + cv::Point2f(std::cos(a), std::sin(a)) * (kTemplatePalm * lengths[i]);
+        cv::line(m, c, tip, 255, 3, cv::LINE_8);
+    }
+    return m;
+}
+
+cv::Mat drawFist() {
+    cv::Mat m = cv::Mat::zeros(kTemplateSize, kTemplateSize, CV_8UC1);
+    cv::ellipse(m, cv::Point(24, 24), cv::Size(9, 8), 0.0, 0.0, 360.0, 255, cv::FILLED, cv::LINE_8);
+    return m;
+}
+
+}  // namespace
+
+ShapeHistogram defaultOpenTemplate() { return maskShapeHistogram(drawOpenHand()); }
+ShapeHistogram defaultFistTemplate() { return maskShapeHistogram(drawFist()); }
+
+HandShape ShapeHysteresis::update(HandShape vote) {
+    changed_ = false;
+    if (vote == HandShape::Unknown) return shape_;
+    if (vote == shape_) {
+        count_ = 0;
+        pending_ = HandShape::Unknown;
+        return shape_;
+    }
+    if (shape_ == HandShape::Unknown) {  // the first decided vote is taken at once
+        shape_ = vote;
+        changed_ = true;
+        return shape_;
+    }
+    if (vote != pending_) {
+        pending_ = vote;
+        count_ = 0;
+    }
+    if (++count_ >= framesToFlip_) {
+        shape_ = vote;
+        pending_ = HandShape::Unknown;
+        count_ = 0;
+        changed_ = true;
+    }
+    return shape_;
+}
+
+HandShapeClassifier::HandShapeClassifier(int framesToFlip, float margin)
+    : open_(defaultOpenTemplate()), fist_(defaultFistTemplate()), margin_(margin), hysteresis_(framesToFlip) {}
+
+HandShape HandShapeClassifier::vote(const ShapeHistogram& h) const {
+    float sum = 0.0f;
+    for (float v : h) sum += v;
+    if (!(sum > 0.0f)) return HandShape::Unknown;
+    const float dOpen = histogramDistance(h, open_);
+    const float dFist = histogramDistance(h, fist_);
+    if (std::abs(dOpen - dFist) < margin_) return HandShape::Unknown;
+    return dOpen < dFist ? HandShape::Open : HandShape::Fist;
+}
+
+void HandShapeClassifier::setTemplate(HandShape shape, const ShapeHistogram& h) {
+    if (shape == HandShape::Open) open_ = h;
+    if (shape == HandShape::Fist) fist_ = h;
+}
+
+}  // namespace hd

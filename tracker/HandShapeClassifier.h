@@ -1,0 +1,98 @@
+#pragma once
+// HandShapeClassifier: open hand ("paper") vs fist ("stone") from the distribution of the hand's
+// contour (edge) pixels, compared with an open and a fist template, with hysteresis.
+//
+// The descriptor is the radial distribution of contour pixels around the palm centre, normalised
+// by the hand's equivalent radius sqrt(area / pi): a fist's contour sits near 1, an open hand's
+// spreads out to the finger tips and in to the gaps between the fingers. It is scale invariant
+// (z changes nothing) and rotation invariant (steering turns the hands).
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
+
+#include "tracker/MotionFrame.h"
+
+namespace hd {
+
+inline constexpr int kShapeBins = 10;
+/// Normalised histogram (sums to 1 when any contour pixel was seen; all zeros otherwise).
+using ShapeHistogram = std::array<float, kShapeBins>;
+
+/// Largest normalised radius the histogram covers; contour pixels further out go in the last bin.
+inline constexpr float kShapeMaxRadius = 2.0f;
+
+/// Radial histogram of `contour` points around `centre`, radii divided by `scale` (> 0).
+/// No points or scale <= 0 gives all zeros.
+ShapeHistogram radialHistogram(const std::vector<cv::Point2f>& contour, cv::Point2f centre, float scale);
+
+/// Histogram of the contour of a binary 8-bit mask (non-zero = hand), around the mask's centroid,
+/// scaled by its equivalent radius. An empty mask gives all zeros.
+ShapeHistogram maskShapeHistogram(const cv::Mat& mask);
+
+/// Bhattacharyya distance-like measure in [0, 1]: 0 for identical histograms, 1 for disjoint or
+/// when either histogram is all zeros.
+float histogramDistance(const ShapeHistogram& a, const ShapeHistogram& b);
+
+/// Built-in templates drawn procedurally (a palm with five spread fingers; a closed fist), through
+/// the same descriptor code, at the given mask size.
+ShapeHistogram defaultOpenTemplate();
+ShapeHistogram defaultFistTemplate();
+
+/// A press (open -> fist) or release (fist -> open) of one hand.
+struct ShapeEvent {
+    enum class Kind : std::uint8_t { Press, Release };
+    PartId hand = PartId::RightHand;
+    Kind kind = Kind::Press;
+    std::int64_t frameIndex = 0;
+};
+
+/// Hysteresis on a per-frame vote: the reported shape flips only after `framesToFlip` votes in a
+/// row for the other shape. Votes of Unknown (no hand, ambiguous) neither confirm nor flip.
+class ShapeHysteresis {
+public:
+    explicit ShapeHysteresis(int framesToFlip = 3) : framesToFlip_(framesToFlip < 1 ? 1 : framesToFlip) {}
+    /// Feeds one vote; returns the reported shape after it.
+    HandShape update(HandShape vote);
+    HandShape shape() const { return shape_; }
+    /// True when the last update changed the reported shape.
+    bool changed() const { return changed_; }
+    void reset() { *this = ShapeHysteresis(framesToFlip_); }
+
+private:
+    int framesToFlip_;
+    HandShape shape_ = HandShape::Unknown;
+    HandShape pending_ = HandShape::Unknown;
+    int count_ = 0;
+    bool changed_ = false;
+};
+
+/// Per-hand classifier: templates (built-in or recalibrated) and a hysteresis.
+class HandShapeClassifier {
+public:
+    HandShapeClassifier(int framesToFlip = 3, float margin = 0.02f);
+    /// The vote for one histogram: the nearer template, or Unknown when the two distances differ by
+    /// less than the margin or the histogram is empty.
+    HandShape vote(const ShapeHistogram& h) const;
+    /// Votes and runs the hysteresis; returns the reported shape.
+    HandShape update(const ShapeHistogram& h) { return hysteresis_.update(vote(h)); }
+    /// Feeds an Unknown vote (hand not measured this frame).
+    HandShape updateUnknown() { return hysteresis_.update(HandShape::Unknown); }
+    const ShapeHysteresis& hysteresis() const { return hysteresis_; }
+    /// Replaces a template (calibration): Open or Fist; Unknown is ignored.
+    void setTemplate(HandShape shape, const ShapeHistogram& h);
+    const ShapeHistogram& openTemplate() const { return open_; }
+    const ShapeHistogram& fistTemplate() const { return fist_; }
+    void resetState() { hysteresis_.reset(); }
+
+private:
+    ShapeHistogram open_, fist_;
+    float margin_;
+    ShapeHysteresis hysteresis_;
+};
+
+}  // namespace hd

@@ -1,0 +1,55 @@
+#pragma once
+// SkinModel: the person's skin colour as a 2-D histogram in the CrCb chroma plane (luma is left
+// out so that shading and slow lighting changes matter less), learned from the face and adapted
+// slowly. It is applied through a 256x256 look-up table: probability = lut[Cr][Cb].
+
+#include <array>
+#include <cstdint>
+
+#include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
+
+namespace hd {
+
+class SkinModel {
+public:
+    static constexpr int kBins = 32;  ///< per chroma axis; 8 Cr/Cb levels per bin
+
+    /// A generic prior (a broad box of typical skin chroma) until the person's face is seen.
+    SkinModel();
+
+    /// Learns (replaces) the model from the pixels of `rect` in an 8-bit BGR image, sampled on a
+    /// grid of at most 64x64. Returns false (model unchanged) for an empty rect/image or one with
+    /// too few pixels.
+    bool learn(const cv::Mat& bgr, cv::Rect rect);
+    /// Blends the histogram of `rect` into the model with weight `rate` (0..1): slow adaptation.
+    bool adapt(const cv::Mat& bgr, cv::Rect rect, float rate);
+    /// Same from chroma samples already converted (YCrCb patch, 8UC3): used by the tracker on
+    /// its face window so that adaptation reads no extra pixels.
+    bool adaptFromYCrCb(const cv::Mat& ycrcb, const cv::Mat& mask, float rate);
+
+    /// Skin probability of one YCrCb pixel, 0..255.
+    std::uint8_t probability(std::uint8_t cr, std::uint8_t cb) const { return lut_[cr][cb]; }
+    /// Probability map (8UC1) of a YCrCb 8UC3 patch.
+    void backProject(const cv::Mat& ycrcb, cv::Mat& prob) const;
+
+    /// True once learned from a person (not the generic prior).
+    bool learned() const { return learned_; }
+    void resetToPrior();
+
+private:
+    using Histogram = std::array<float, kBins * kBins>;
+    static Histogram histogramOf(const cv::Mat& ycrcb, const cv::Mat& mask);
+    void rebuildLut();
+
+    Histogram hist_{};
+    std::array<std::array<std::uint8_t, 256>, 256> lut_{};
+    bool learned_ = false;
+};
+
+/// Samples `rect` of `bgr` (clipped to the image) onto a grid of at most maxSide x maxSide cells
+/// with INTER_LINEAR on the ROI only, so that the cost depends on the grid, not on the frame.
+/// Returns an empty Mat for an empty intersection.
+cv::Mat sampleRoi(const cv::Mat& bgr, cv::Rect rect, int maxSide);
+
+}  // namespace hd

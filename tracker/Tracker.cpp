@@ -1,0 +1,884 @@
+#include "tracker/Tracker.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
+
+#include <opencv2/imgproc.hpp>
+
+#include "tracker/Centroid.h"
+#include "tracker/ChainModel.h"
+#include "tracker/FaceDetector.h"
+#include "tracker/SkinModel.h"
+
+namespace hd {
+
+namespace {
+
+// =============================================================================================
+// Search windows on a bounded sampling grid
+// =============================================================================================
+// Every per-frame measurement reads a square window around a part's predicted centre, resampled
+// (INTER_LINEAR on the ROI only) to a grid of at most gridSize x gridSize cells. The work per
+// frame therefore depends on the grid, not on the frame resolution: a 1280x720 frame costs what a
+// 320x240 one does once the parts are found.
+
+struct Window {
+    cv::Rect roi;            ///< frame pixels covered
+    float cellX = 1, cellY = 1;  ///< frame pixels per cell
+    cv::Mat ycc;             ///< YCrCb cells
+    cv::Mat skin;            ///< 8UC1, 255 = skin cell
+    cv::Mat edge;            ///< 8UC1, 255 = edge cell (skin contour or luminance edge near skin)
+    bool valid() const { return !skin.empty(); }
+    float fx(int i) const { return static_cast<float>(roi.x) + (static_cast<float>(i) + 0.5f) * cellX - 0.5f; }
+    float fy(int j) const { return static_cast<float>(roi.y) + (static_cast<float>(j) + 0.5f) * cellY - 0.5f; }
+};
+
+Window sampleWindow(const cv::Mat& bgr, const SkinModel& skin, cv::Point2f centre, float half, int grid,
+                    int skinThreshold, bool withEdges) {
+    Window w;
+    half = std::max(half, 2.0f);
+    const cv::Rect want(static_cast<int>(std::floor(centre.x - half)), static_cast<int>(std::floor(centre.y - half)),
+                        static_cast<int>(std::ceil(2 * half)) + 1, static_cast<int>(std::ceil(2 * half)) + 1);
+    const cv::Rect r = want & cv::Rect(0, 0, bgr.cols, bgr.rows);
+    if (r.width < 2 || r.height < 2) return w;
+    const float cell = 2.0f * half / static_cast<float>(grid);
+    const cv::Size size(std::clamp(static_cast<int>(std::lround(static_cast<float>(r.width) / cell)), 2, grid),
+                        std::clamp(static_cast<int>(std::lround(static_cast<float>(r.height) / cell)), 2, grid));
+    cv::Mat bgrCells;
+    cv::resize(bgr(r), bgrCells, size, 0, 0, cv::INTER_LINEAR);
+    cv::cvtColor(bgrCells, w.ycc, cv::COLOR_BGR2YCrCb);
+    w.roi = r;
+    w.cellX = static_cast<float>(r.width) / static_cast<float>(size.width);
+    w.cellY = static_cast<float>(r.height) / static_cast<float>(size.height);
+    cv::Mat prob;
+    skin.backProject(w.ycc, prob);
+    cv::threshold(prob, w.skin, skinThreshold, 255, cv::THRESH_BINARY);
+    // One opening removes isolated skin-coloured cells (noise, background specks).
+    cv::morphologyEx(w.skin, w.skin, cv::MORPH_OPEN, cv::Mat());
+    if (withEdges) {
+        // Eq. 2's edge pixels: the contour of the skin region (morphological gradient) plus strong
+        // luminance edges next to skin, which outline a hand lying on other skin (face, arm).
+        cv::Mat grad, dil, ero;
+        cv::dilate(w.skin, dil, cv::Mat());
+        cv::erode(w.skin, ero, cv::Mat());
+        cv::subtract(dil, ero, w.edge);
+        cv::Mat y, gx, gy, mag;
+        cv::extractChannel(w.ycc, y, 0);
+        cv::Sobel(y, gx, CV_16S, 1, 0);
+        cv::Sobel(y, gy, CV_16S, 0, 1);
+        cv::convertScaleAbs(gx, gx);
+        cv::convertScaleAbs(gy, gy);
+        cv::addWeighted(gx, 0.5, gy, 0.5, 0, mag);
+        cv::Mat strong = (mag > 40) & dil;
+        cv::bitwise_or(w.edge, strong, w.edge);
+    }
+    return w;
+}
+
+// A part competing for cells (power-diagram assignment, see assignCell).
+struct Competitor {
+    cv::Point2f p;
+    float r;
+};
+
+// A cell belongs to the part whose normalised distance |p - X| / R is smallest: the hand, the
+// other hand, the face and every support ring compete, so arm pixels go to the arm's rings and
+// face pixels to the face instead of pulling a hand's centroid (the chain model's use here).
+bool ownsCell(cv::Point2f p, cv::Point2f self, float selfR, float maxD, const std::vector<Competitor>& others,
+              float& dOut) {
+    const float dx = p.x - self.x, dy = p.y - self.y;
+    const float d2 = (dx * dx + dy * dy) / (selfR * selfR);
+    if (d2 > maxD * maxD) return false;
+    for (const Competitor& c : others) {
+        const float ex = p.x - c.p.x, ey = p.y - c.p.y;
+        if ((ex * ex + ey * ey) / (c.r * c.r) < d2) return false;
+    }
+    dOut = std::sqrt(d2);
+    return true;
+}
+
+struct Measurement {
+    bool valid = false;
+    cv::Point2f p;          ///< Eq. 3 centre
+    float area = 0;         ///< own skin area, frame px^2
+    float fill = 0;         ///< fraction of the disk of radius R that is skin (any owner)
+    float ownFill = 0;      ///< fraction of the disk of radius R that is own skin
+    cv::Mat ownMask;        ///< own skin cells within maxD (for the shape descriptor)
+    double mu20 = 0, mu02 = 0, mu11 = 0;  ///< second central moments of own skin, frame px^2
+};
+
+// Mean-shift-like iterations of Eq. 1-3 restricted to the part's disk and its power-diagram cell.
+Measurement measurePart(const Window& w, cv::Point2f start, float r, float maxD, const std::vector<Competitor>& others,
+                        float wc, float we, int iterations, bool wantMask) {
+    Measurement m;
+    if (!w.valid() || !(r > 0.5f)) return m;
+    cv::Point2f x = start;
+    const float cellArea = w.cellX * w.cellY;
+    for (int it = 0; it < iterations; ++it) {
+        CentroidAccumulator col, edg;
+        double sxx = 0, syy = 0, sxy = 0;
+        int diskCells = 0, diskSkin = 0, diskOwn = 0;
+        const bool last = it + 1 == iterations;
+        if (last && wantMask) m.ownMask = cv::Mat::zeros(w.skin.size(), CV_8UC1);
+        for (int j = 0; j < w.skin.rows; ++j) {
+            const std::uint8_t* s = w.skin.ptr<std::uint8_t>(j);
+            const std::uint8_t* e = w.edge.empty() ? nullptr : w.edge.ptr<std::uint8_t>(j);
+            const float py = w.fy(j);
+            const float dy = py - x.y;
+            if (std::abs(dy) > maxD * r) continue;
+            for (int i = 0; i < w.skin.cols; ++i) {
+                const float px = w.fx(i);
+                const float dx = px - x.x;
+                if (dx * dx + dy * dy <= r * r) {
+                    ++diskCells;
+                    if (s[i]) ++diskSkin;
+                }
+                if (!s[i] && !(e && e[i])) continue;
+                float d = 0;
+                if (!ownsCell({px, py}, x, r, maxD, others, d)) continue;
+                if (s[i]) {
+                    col.add(px, py);
+                    sxx += dx * dx;
+                    syy += dy * dy;
+                    sxy += dx * dy;
+                    if (d <= 1.0f) ++diskOwn;
+                    if (last && wantMask) m.ownMask.at<std::uint8_t>(j, i) = 255;
+                }
+                if (e && e[i]) edg.add(px, py);
+            }
+        }
+        const Centroid c = col.result();
+        const Centroid ec = edg.result();
+        m.fill = diskCells ? static_cast<float>(diskSkin) / static_cast<float>(diskCells) : 0.0f;
+        m.ownFill = diskCells ? static_cast<float>(diskOwn) / static_cast<float>(diskCells) : 0.0f;
+        // Inside a larger skin region (a hand in front of the face) every cell is skin and the
+        // colour centroid only repeats the disk's centre: trust the edges instead.
+        const float wcEff = m.fill > 0.92f ? wc * 0.2f : wc;
+        const auto blended = blendCentroids(c, ec, wcEff, we);
+        if (!blended || c.mass < 3) {
+            m.valid = false;
+            return m;
+        }
+        m.valid = true;
+        m.area = static_cast<float>(c.mass) * cellArea;
+        // Moments about the running centre, shifted to the colour centroid.
+        const double n = c.mass;
+        const double mx = c.p.x - x.x, my = c.p.y - x.y;
+        m.mu20 = sxx / n - mx * mx;
+        m.mu02 = syy / n - my * my;
+        m.mu11 = sxy / n - mx * my;
+        const cv::Point2f step = *blended - x;
+        x = *blended;
+        if (std::hypot(step.x, step.y) < 0.05f * w.cellX) break;
+    }
+    m.p = x;
+    return m;
+}
+
+float dist(cv::Point2f a, cv::Point2f b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+cv::Point2f unit(cv::Point2f v, cv::Point2f fallback = {0, 1}) {
+    const float n = std::hypot(v.x, v.y);
+    return n > 1e-6f ? v / n : fallback;
+}
+
+// =============================================================================================
+// Per-part state
+// =============================================================================================
+
+struct HandTrack {
+    bool active = false;
+    TrackState state = TrackState::Lost;
+    cv::Point2f pos, vel;
+    float r = 0, rCal = 0;
+    int calFrames = 0;
+    float conf = 0;
+    int missFrames = 0;
+    std::vector<SupportRing> rings;
+    cv::Point2f elbow;        ///< far end of the chain when last seen clear of the other hand
+    HandShapeClassifier shape;
+    ShapeHistogram lastHist{};
+    bool histValid = false;
+};
+
+struct FaceTrack {
+    bool active = false;
+    TrackState state = TrackState::Lost;
+    cv::Point2f pos, vel;
+    float r = 0, rCal = 0;
+    int calFrames = 0;
+    float roll = 0;
+    float conf = 0;
+    int missFrames = 0;
+};
+
+}  // namespace
+
+// =============================================================================================
+// Tracker
+// =============================================================================================
+
+struct Tracker::Impl {
+    TrackerSettings s;
+    FaceDetector detector;
+    SkinModel skin;
+    FaceTrack face;
+    std::array<HandTrack, 2> hands;  // [0] = person's right, [1] = person's left
+    std::vector<ShapeEvent> events;
+    std::string inputMsg;
+    std::int64_t framesSeen = 0;
+    std::int64_t lastDetectorFrame = -1000000;
+    int mergedFrames = 0;   ///< frames the two hands have overlapped (identity ambiguity)
+    int sinceSeparated = 1000;
+    cv::Mat bgr;            ///< the converted frame when the input is not 8UC3
+    cv::Size frameSize;
+
+    explicit Impl(const TrackerSettings& st) : s(sanitise(st)), detector(s.faceCascadePath, s.detectorWidth) {
+        for (HandTrack& h : hands) h.shape = HandShapeClassifier(s.shapeHysteresisFrames, s.shapeMargin);
+    }
+
+    static TrackerSettings sanitise(TrackerSettings st) {
+        st.gridSize = std::clamp(st.gridSize, 16, 128);
+        st.ringsPerArm = std::clamp(st.ringsPerArm, 0, 8);
+        st.detectorRetryFrames = std::max(1, st.detectorRetryFrames);
+        st.skinAdaptFrames = std::max(1, st.skinAdaptFrames);
+        st.maxOccludedFrames = std::max(1, st.maxOccludedFrames);
+        auto finiteOr = [](float v, float d) { return std::isfinite(v) ? v : d; };
+        st.handWindowScale = std::clamp(finiteOr(st.handWindowScale, 2.6f), 1.5f, 6.0f);
+        st.faceWindowScale = std::clamp(finiteOr(st.faceWindowScale, 1.6f), 1.2f, 4.0f);
+        st.colorWeight = std::max(0.0f, finiteOr(st.colorWeight, 0.6f));
+        st.edgeWeight = std::max(0.0f, finiteOr(st.edgeWeight, 0.4f));
+        st.ringRadiusScale = std::clamp(finiteOr(st.ringRadiusScale, 0.62f), 0.2f, 1.5f);
+        st.skinThreshold = std::clamp(finiteOr(st.skinThreshold, 0.12f), 0.01f, 0.99f);
+        st.skinAdaptRate = std::clamp(finiteOr(st.skinAdaptRate, 0.02f), 0.0f, 1.0f);
+        return st;
+    }
+
+    int skinThr() const { return static_cast<int>(std::lround(s.skinThreshold * 255.0f)); }
+    // Image side of a hand: the person's right hand is on the image's left unless mirrored.
+    float sideSign(int hand) const {
+        const float sgn = hand == 0 ? -1.0f : 1.0f;
+        return s.mirrored ? -sgn : sgn;
+    }
+    cv::Point2f shoulder(int hand) const {
+        return face.pos + cv::Point2f(sideSign(hand) * 2.2f * face.r, 2.8f * face.r);
+    }
+
+    void resetAll() {
+        skin.resetToPrior();
+        face = FaceTrack{};
+        for (HandTrack& h : hands) {
+            h = HandTrack{};
+            h.shape = HandShapeClassifier(s.shapeHysteresisFrames, s.shapeMargin);
+        }
+        events.clear();
+        lastDetectorFrame = -1000000;
+        mergedFrames = 0;
+        sinceSeparated = 1000;
+    }
+
+    // ---------------------------------------------------------------------------------------
+    // Input
+    // ---------------------------------------------------------------------------------------
+    const cv::Mat* prepare(const cv::Mat& frame) {
+        inputMsg.clear();
+        if (frame.empty()) {
+            inputMsg = "tracker: empty frame (expected an 8-bit BGR image)";
+            return nullptr;
+        }
+        if (frame.dims != 2 || frame.cols < 16 || frame.rows < 16) {
+            inputMsg = "tracker: frame too small (" + std::to_string(frame.cols) + "x" + std::to_string(frame.rows) +
+                       "; expected at least 16x16)";
+            return nullptr;
+        }
+        const int ch = frame.channels();
+        if (ch != 1 && ch != 3 && ch != 4) {
+            inputMsg = "tracker: frame with " + std::to_string(ch) + " channels (expected 1, 3 or 4)";
+            return nullptr;
+        }
+        try {
+            const cv::Mat* src = &frame;
+            cv::Mat eight;
+            if (frame.depth() != CV_8U) {
+                double scale = 1.0;
+                if (frame.depth() == CV_16U) scale = 1.0 / 257.0;
+                if (frame.depth() == CV_32F || frame.depth() == CV_64F) scale = 255.0;
+                frame.convertTo(eight, CV_8U, scale);
+                src = &eight;
+            }
+            if (ch == 3) {
+                if (src == &frame) return &frame;
+                bgr = eight;
+            } else if (ch == 4) {
+                cv::cvtColor(*src, bgr, cv::COLOR_BGRA2BGR);
+            } else {
+                // Grey carries no chroma: skin cannot be found, the parts will be reported Lost.
+                cv::cvtColor(*src, bgr, cv::COLOR_GRAY2BGR);
+                inputMsg = "tracker: grey frame (no colour: skin cannot be detected)";
+            }
+            return &bgr;
+        } catch (const cv::Exception& e) {
+            inputMsg = std::string("tracker: cannot convert frame: ") + e.what();
+            return nullptr;
+        }
+    }
+
+    // ---------------------------------------------------------------------------------------
+    // Face: acquisition and tracking
+    // ---------------------------------------------------------------------------------------
+    void startFace(cv::Point2f c, float r) {
+        face = FaceTrack{};
+        face.active = true;
+        face.state = TrackState::Tracking;
+        face.pos = c;
+        face.r = r;
+        face.rCal = 0;
+        face.conf = 0.5f;
+    }
+
+    // Fallback face finder: the topmost large skin blob (a driver's face is above the hands).
+    std::optional<cv::Rect> faceFromSkin(const cv::Mat& img) {
+        const int gw = 96;
+        const int gh = std::max(8, static_cast<int>(std::lround(gw * static_cast<double>(img.rows) / img.cols)));
+        cv::Mat cells, ycc, prob, mask;
+        cv::resize(img, cells, cv::Size(gw, gh), 0, 0, cv::INTER_NEAREST);
+        cv::cvtColor(cells, ycc, cv::COLOR_BGR2YCrCb);
+        skin.backProject(ycc, prob);
+        cv::threshold(prob, mask, skinThr() * 2, 255, cv::THRESH_BINARY);
+        cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::Mat());
+        cv::Mat labels, stats, cents;
+        const int n = cv::connectedComponentsWithStats(mask, labels, stats, cents, 8, CV_32S);
+        int best = -1;
+        for (int k = 1; k < n; ++k) {
+            const int area = stats.at<int>(k, cv::CC_STAT_AREA);
+            const int w = stats.at<int>(k, cv::CC_STAT_WIDTH);
+            if (area < gw * gh / 200 || w < 4) continue;
+            if (best < 0 || stats.at<int>(k, cv::CC_STAT_TOP) < stats.at<int>(best, cv::CC_STAT_TOP)) best = k;
+        }
+        if (best < 0) return std::nullopt;
+        // Width of the blob's top part (the face; the neck below is narrower).
+        const int top = stats.at<int>(best, cv::CC_STAT_TOP);
+        int maxW = 0, sumX = 0, cnt = 0;
+        for (int y = top; y < std::min(gh, top + gh / 4); ++y) {
+            int minX = gw, maxX = -1;
+            for (int x = 0; x < gw; ++x)
+                if (labels.at<int>(y, x) == best) {
+                    minX = std::min(minX, x);
+                    maxX = std::max(maxX, x);
+                    sumX += x;
+                    ++cnt;
+                }
+            if (maxX >= minX) maxW = std::max(maxW, maxX - minX + 1);
+        }
+        if (cnt == 0 || maxW < 3) return std::nullopt;
+        const double sx = static_cast<double>(img.cols) / gw, sy = static_cast<double>(img.rows) / gh;
+        const double halfW = 0.5 * maxW * sx;
+        const double cx = (static_cast<double>(sumX) / cnt + 0.5) * sx;
+        const double h = 2.6 * halfW;
+        return cv::Rect(static_cast<int>(cx - halfW), static_cast<int>(top * sy), static_cast<int>(2 * halfW),
+                        static_cast<int>(h)) &
+               cv::Rect(0, 0, img.cols, img.rows);
+    }
+
+    bool acquireFace(const cv::Mat& img, std::int64_t frameIndex) {
+        if (frameIndex - lastDetectorFrame < s.detectorRetryFrames && framesSeen > 1) return false;
+        lastDetectorFrame = frameIndex;
+        std::optional<cv::Rect> rect = detector.detect(img);
+        bool fromHaar = rect.has_value();
+        if (!rect) rect = faceFromSkin(img);
+        if (!rect || rect->width < 6 || rect->height < 6) return false;
+        // The skin model comes from the inner face (cheeks, forehead, nose): the central part of
+        // the detected rectangle, away from hair and background.
+        const cv::Rect inner(rect->x + rect->width / 4, rect->y + rect->height / 4 + (fromHaar ? 0 : rect->height / 10),
+                             rect->width / 2, rect->height / 2);
+        if (!skin.learn(img, inner)) return false;
+        const float r = 0.5f * static_cast<float>(std::sqrt(rect->width * (fromHaar ? rect->width * 1.25 : rect->height * 0.8)));
+        startFace({static_cast<float>(rect->x) + 0.5f * static_cast<float>(rect->width),
+                   static_cast<float>(rect->y) + 0.5f * static_cast<float>(rect->height) * (fromHaar ? 1.0f : 0.85f)},
+                  std::max(4.0f, r));
+        // Settle on the skin blob before the hands are searched for.
+        for (int k = 0; k < 3; ++k) trackFace(img, true);
+        return face.active;
+    }
+
+    std::vector<Competitor> handCompetitors(int except) const {
+        std::vector<Competitor> c;
+        for (int h = 0; h < 2; ++h) {
+            if (!hands[static_cast<std::size_t>(h)].active) continue;
+            if (h != except) c.push_back({hands[static_cast<std::size_t>(h)].pos, hands[static_cast<std::size_t>(h)].r});
+            for (const SupportRing& ring : hands[static_cast<std::size_t>(h)].rings)
+                c.push_back({{ring.x, ring.y}, ring.radius});
+        }
+        return c;
+    }
+
+    void trackFace(const cv::Mat& img, bool acquiring) {
+        if (!face.active) return;
+        const cv::Point2f pred = face.pos + face.vel;
+        const Window w = sampleWindow(img, skin, pred, s.faceWindowScale * face.r, s.gridSize, skinThr(), false);
+        std::vector<Competitor> others;
+        bool handOver = false;
+        for (const HandTrack& h : hands)
+            if (h.active) {
+                others.push_back({h.pos, h.r});
+                if (dist(h.pos, pred) < face.r + 0.6f * h.r) handOver = true;
+            }
+        const Measurement m = measurePart(w, pred, face.r, 1.25f, others, 1.0f, 0.0f, acquiring ? 6 : 3, false);
+        if (!m.valid || m.area < 0.3f * static_cast<float>(CV_PI) * face.r * face.r) {
+            face.vel *= 0.5f;
+            if (++face.missFrames > s.maxOccludedFrames || acquiring) {
+                face = FaceTrack{};
+                return;
+            }
+            face.state = TrackState::Occluded;
+            face.conf = 0.2f;
+            return;
+        }
+        face.missFrames = 0;
+        if (handOver && !acquiring) {
+            // A hand in front of the face: hold the face still (faces move slowly) rather than let
+            // the hand's skin drag it; keep the roll.
+            face.vel = {0, 0};
+            face.state = TrackState::Occluded;
+            face.conf = 0.4f;
+            return;
+        }
+        const cv::Point2f prev = face.pos;
+        face.pos = m.p;
+        face.vel = acquiring ? cv::Point2f{0, 0} : 0.5f * face.vel + 0.5f * (face.pos - prev) * 0.5f;
+        // Equivalent radius from the second moments (robust to the holes of eyes and mouth): a uniform
+        // ellipse with semi-axes a, b has variances a^2/4, b^2/4, so sqrt(ab) = 2 (l1 l2)^(1/4).
+        const double det = std::max(0.0, m.mu20 * m.mu02 - m.mu11 * m.mu11);
+        const float rMeas = static_cast<float>(2.0 * std::pow(det, 0.25));
+        if (rMeas > 2.0f && std::isfinite(rMeas)) face.r = acquiring ? rMeas : 0.85f * face.r + 0.15f * rMeas;
+        const float el = elongation(m.mu20, m.mu02, m.mu11);
+        if (el > 1.08f) {
+            const float roll = uprightRollDeg(m.mu20, m.mu02, m.mu11);
+            face.roll = acquiring ? roll : face.roll + 0.6f * angleDiffDeg(roll, face.roll);
+        }
+        if (face.calFrames < 10 && !acquiring) {
+            face.rCal = face.calFrames == 0 ? face.r : 0.8f * face.rCal + 0.2f * face.r;
+            ++face.calFrames;
+        }
+        face.state = TrackState::Tracking;
+        face.conf = std::clamp(m.ownFill * 1.3f, 0.0f, 1.0f);
+        // Slow adaptation of the skin model to lighting, from the inner face only.
+        if (!acquiring && s.skinAdaptRate > 0 && framesSeen % s.skinAdaptFrames == 0 && w.valid()) {
+            cv::Mat inner = cv::Mat::zeros(w.ycc.size(), CV_8UC1);
+            const cv::Point c(static_cast<int>((face.pos.x - static_cast<float>(w.roi.x)) / w.cellX),
+                              static_cast<int>((face.pos.y - static_cast<float>(w.roi.y)) / w.cellY));
+            cv::circle(inner, c, std::max(1, static_cast<int>(0.55f * face.r / w.cellX)), 255, cv::FILLED);
+            skin.adaptFromYCrCb(w.ycc, inner, s.skinAdaptRate);
+        }
+    }
+
+    // ---------------------------------------------------------------------------------------
+    // Hands: acquisition
+    // ---------------------------------------------------------------------------------------
+    void startHand(int h, cv::Point2f palm, cv::Point2f forearmTowards, float r) {
+        HandTrack& t = hands[static_cast<std::size_t>(h)];
+        HandShapeClassifier keep = t.shape;
+        keep.resetState();
+        const float rCal = t.rCal;
+        t = HandTrack{};
+        t.shape = keep;
+        t.active = true;
+        t.state = TrackState::Tracking;
+        t.pos = palm;
+        t.r = r;
+        t.rCal = rCal;
+        t.calFrames = rCal > 0 ? 10 : 0;
+        t.conf = 0.5f;
+        t.rings = straightChain(palm, r, forearmTowards, s.ringsPerArm, s.ringRadiusScale * r);
+        t.elbow = t.rings.empty() ? forearmTowards : cv::Point2f{t.rings.back().x, t.rings.back().y};
+    }
+
+    void acquireHands(const cv::Mat& img) {
+        if (!face.active) return;
+        const bool needR = !hands[0].active, needL = !hands[1].active;
+        if (!needR && !needL) return;
+        const int gw = 96;
+        const int gh = std::max(8, static_cast<int>(std::lround(gw * static_cast<double>(img.rows) / img.cols)));
+        const float sx = static_cast<float>(img.cols) / static_cast<float>(gw), sy = static_cast<float>(img.rows) / static_cast<float>(gh);
+        cv::Mat cells, ycc, prob, mask;
+        cv::resize(img, cells, cv::Size(gw, gh), 0, 0, cv::INTER_NEAREST);
+        cv::cvtColor(cells, ycc, cv::COLOR_BGR2YCrCb);
+        skin.backProject(ycc, prob);
+        cv::threshold(prob, mask, skinThr(), 255, cv::THRESH_BINARY);
+        // Remove what is already explained: the face with its neck, the tracked hand and its arm.
+        auto toCell = [&](cv::Point2f p) { return cv::Point(static_cast<int>(p.x / sx), static_cast<int>(p.y / sy)); };
+        cv::ellipse(mask, toCell(face.pos), cv::Size(static_cast<int>(1.35f * face.r / sx), static_cast<int>(1.5f * face.r / sy)),
+                    face.roll * -1.0, 0, 360, 0, cv::FILLED);
+        cv::rectangle(mask, toCell(face.pos + cv::Point2f(-0.9f * face.r, 0)), toCell(face.pos + cv::Point2f(0.9f * face.r, 2.4f * face.r)),
+                      0, cv::FILLED);
+        for (const HandTrack& t : hands) {
+            if (!t.active) continue;
+            cv::circle(mask, toCell(t.pos), static_cast<int>(1.6f * t.r / sx) + 1, 0, cv::FILLED);
+            for (const SupportRing& ring : t.rings)
+                cv::circle(mask, toCell({ring.x, ring.y}), static_cast<int>(1.3f * ring.radius / sx) + 1, 0, cv::FILLED);
+        }
+        cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::Mat());
+        cv::Mat labels, stats, cents;
+        const int n = cv::connectedComponentsWithStats(mask, labels, stats, cents, 8, CV_32S);
+        const float rGuess = hands[0].rCal > 0 ? hands[0].rCal : (hands[1].rCal > 0 ? hands[1].rCal : 0.45f * face.r);
+        const float minArea = 0.35f * static_cast<float>(CV_PI) * rGuess * rGuess / (sx * sy);
+        struct Cand {
+            cv::Point2f palm, towards;
+            float area;
+            float side;  // image x relative to the face
+        };
+        std::vector<Cand> cands;
+        for (int k = 1; k < n; ++k) {
+            const float area = static_cast<float>(stats.at<int>(k, cv::CC_STAT_AREA));
+            if (area < minArea) continue;
+            const cv::Point2f cen((static_cast<float>(cents.at<double>(k, 0)) + 0.5f) * sx,
+                                  (static_cast<float>(cents.at<double>(k, 1)) + 0.5f) * sy);
+            // The blob is forearm + hand (the sleeve ends it at the elbow). Of its two ends along
+            // the principal axis, the hand is the one nearer the body's working area in front of
+            // the chest: elbows hang outwards, hands hold the wheel or rest near the lap.
+            const cv::Rect bb(stats.at<int>(k, cv::CC_STAT_LEFT), stats.at<int>(k, cv::CC_STAT_TOP),
+                              stats.at<int>(k, cv::CC_STAT_WIDTH), stats.at<int>(k, cv::CC_STAT_HEIGHT));
+            double sxx = 0, syy = 0, sxy = 0;
+            for (int y = bb.y; y < bb.y + bb.height; ++y)
+                for (int x = bb.x; x < bb.x + bb.width; ++x) {
+                    if (labels.at<int>(y, x) != k) continue;
+                    const double dx = (x + 0.5) * sx - cen.x, dy = (y + 0.5) * sy - cen.y;
+                    sxx += dx * dx;
+                    syy += dy * dy;
+                    sxy += dx * dy;
+
+                }
+            const double theta = 0.5 * std::atan2(2 * sxy, sxx - syy);
+            const cv::Point2f axis(static_cast<float>(std::cos(theta)), static_cast<float>(std::sin(theta)));
+            float pMin = 0, pMax = 0;
+            cv::Point2f eMin = cen, eMax = cen;
+            for (int y = bb.y; y < bb.y + bb.height; ++y)
+                for (int x = bb.x; x < bb.x + bb.width; ++x) {
+                    if (labels.at<int>(y, x) != k) continue;
+                    const cv::Point2f p((static_cast<float>(x) + 0.5f) * sx, (static_cast<float>(y) + 0.5f) * sy);
+                    const float proj = (p - cen).dot(axis);
+                    if (proj < pMin) { pMin = proj; eMin = p; }
+                    if (proj > pMax) { pMax = proj; eMax = p; }
+                }
+            const cv::Point2f lap = face.pos + cv::Point2f(0, 5.0f * face.r);
+            const cv::Point2f far = dist(eMin, lap) < dist(eMax, lap) ? eMin : eMax;
+            const cv::Point2f inward = unit(cen - far);
+            const float blobLen = dist(far, cen);
+            const cv::Point2f palm = far + inward * std::min(rGuess, blobLen);
+            cands.push_back({palm, cen + inward * rGuess, area, cen.x - face.pos.x});
+        }
+        std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) { return a.area > b.area; });
+        std::array<bool, 2> used{false, false};
+        std::vector<bool> taken(cands.size(), false);
+        // First by side (right hand on the image's left when unmirrored), then anything left.
+        for (int h = 0; h < 2; ++h) {
+            if (hands[static_cast<std::size_t>(h)].active) continue;
+            for (std::size_t c = 0; c < cands.size(); ++c) {
+                if (taken[c]) continue;
+                const bool bothLost = needR && needL;
+                if (bothLost && cands[c].side * sideSign(h) < 0) continue;
+                startHand(h, cands[c].palm, cands[c].towards, rGuess);
+                taken[c] = true;
+                used[static_cast<std::size_t>(h)] = true;
+                break;
+            }
+        }
+        for (int h = 0; h < 2; ++h)
+            if (used[static_cast<std::size_t>(h)]) {
+                // Settle the new hand on its blob within this frame.
+                trackHand(img, h, true);
+            }
+    }
+
+    // ---------------------------------------------------------------------------------------
+    // Hands: tracking
+    // ---------------------------------------------------------------------------------------
+    void trackHand(const cv::Mat& img, int h, bool acquiring) {
+        HandTrack& t = hands[static_cast<std::size_t>(h)];
+        if (!t.active) return;
+        const HandTrack& o = hands[static_cast<std::size_t>(1 - h)];
+        const cv::Point2f pred = t.pos + t.vel;
+        const Window w = sampleWindow(img, skin, pred, s.handWindowScale * t.r, s.gridSize, skinThr(), true);
+        std::vector<Competitor> others = handCompetitors(h);
+        if (face.active) others.push_back({face.pos, face.r});
+        const bool nearOther = o.active && dist(pred, o.pos) < 1.0f * (t.r + o.r);
+        const bool nearFace = face.active && dist(pred, face.pos) < face.r + 0.8f * t.r;
+        Measurement m = measurePart(w, pred, t.r, 1.3f, others, s.colorWeight, s.edgeWeight, acquiring ? 8 : 3, true);
+        const float diskArea = static_cast<float>(CV_PI) * t.r * t.r;
+        if (!m.valid || m.area < 0.2f * diskArea) {
+            // No own skin: predicted (occluded) for a while, then lost and searched for again.
+            t.pos = pred;
+            t.vel *= 0.7f;
+            t.conf = 0.1f;
+            t.state = TrackState::Occluded;
+            t.shape.updateUnknown();
+            t.histValid = false;
+            if (++t.missFrames > s.maxOccludedFrames || acquiring) {
+                t.active = false;
+                t.state = TrackState::Lost;
+                t.rings.clear();
+            }
+            return;
+        }
+        t.missFrames = 0;
+        const cv::Point2f prev = t.pos;
+        const bool ambiguous = nearOther || (nearFace && m.fill > 0.85f);
+        if (ambiguous && !acquiring) {
+            // Two skin parts overlap: the split of the cells between them is uncertain, so the
+            // motion prediction weighs as much as the measurement and the velocity is kept.
+            t.pos = 0.5f * pred + 0.5f * m.p;
+            t.state = nearOther ? TrackState::Occluded : TrackState::Tracking;
+            t.conf = 0.4f;
+        } else {
+            t.pos = m.p;
+            t.vel = acquiring ? cv::Point2f{0, 0} : 0.6f * t.vel + 0.4f * (t.pos - prev);
+            t.state = TrackState::Tracking;
+            t.conf = std::clamp(m.ownFill * 1.4f, 0.0f, 1.0f);
+            // R1 follows the part's size: equivalent radius of its own skin (palm + finger bases).
+            const float rMeas = std::sqrt(m.area / static_cast<float>(CV_PI));
+            float rNew = acquiring ? rMeas : 0.85f * t.r + 0.15f * rMeas;
+            if (t.rCal > 0) rNew = std::clamp(rNew, 0.5f * t.rCal, 2.0f * t.rCal);
+            t.r = std::max(2.0f, rNew);
+            if (!acquiring && t.calFrames < 10) {
+                t.rCal = t.calFrames == 0 ? t.r : 0.8f * t.rCal + 0.2f * t.r;
+                ++t.calFrames;
+            }
+        }
+        // Hand shape from the distribution of the hand's own contour cells.
+        if (!ambiguous && !m.ownMask.empty()) {
+            t.lastHist = maskShapeHistogram(m.ownMask);
+            t.histValid = true;
+            const HandShape before = t.shape.hysteresis().shape();
+            const HandShape now = t.shape.update(t.lastHist);
+            if (t.shape.hysteresis().changed() && before != HandShape::Unknown)
+                events.push_back({h == 0 ? PartId::RightHand : PartId::LeftHand,
+                                  now == HandShape::Fist ? ShapeEvent::Kind::Press : ShapeEvent::Kind::Release,
+                                  framesSeen});
+        } else {
+            t.shape.updateUnknown();
+            t.histValid = false;
+        }
+    }
+
+    // Eq. 4 chain: each ring measures its own skin centroid (X2') in a small window, then is
+    // pulled back to touch its parent.
+    void trackRings(const cv::Mat& img, int h) {
+        HandTrack& t = hands[static_cast<std::size_t>(h)];
+        if (!t.active || t.rings.empty()) return;
+        std::vector<cv::Point2f> measured;
+        cv::Point2f parent = t.pos;
+        float parentR = t.r;
+        cv::Point2f dir = unit(cv::Point2f{t.rings[0].x, t.rings[0].y} - t.pos);
+        for (std::size_t k = 0; k < t.rings.size(); ++k) {
+            SupportRing& ring = t.rings[k];
+            // Predict the ring first by keeping the chain's shape relative to the moved parent.
+            const cv::Point2f guess = placeRing(parent, parentR, {ring.x, ring.y}, ring.radius, dir);
+            const Window w = sampleWindow(img, skin, guess, 1.6f * ring.radius, 12, skinThr(), false);
+            std::vector<Competitor> others;
+            others.push_back({parent, parentR});
+            for (int g = 0; g < 2; ++g) {
+                const HandTrack& u = hands[static_cast<std::size_t>(g)];
+                if (!u.active) continue;
+                if (g != h) others.push_back({u.pos, u.r});
+                for (std::size_t q = 0; q < u.rings.size(); ++q)
+                    if (g != h || q != k) others.push_back({{u.rings[q].x, u.rings[q].y}, u.rings[q].radius});
+            }
+            if (face.active) others.push_back({face.pos, face.r});
+            const Measurement m = measurePart(w, guess, ring.radius, 1.5f, others, 1.0f, 0.0f, 2, false);
+            const cv::Point2f x2 = m.valid ? m.p : guess;
+            const cv::Point2f placed = placeRing(parent, parentR, x2, ring.radius, dir);
+            dir = placed - parent;
+            ring.x = placed.x;
+            ring.y = placed.y;
+            measured.push_back(placed);
+            parent = placed;
+            parentR = ring.radius;
+        }
+    }
+
+    // ---------------------------------------------------------------------------------------
+    // Identities when the hands meet and part (Fig. 7 cases 1-a, 1-b)
+    // ---------------------------------------------------------------------------------------
+    // Direction from a hand to the skin that continues it (its forearm): the skin centroid of the
+    // annulus just outside the hand, away from the other hand and the face.
+    std::optional<cv::Point2f> forearmDirection(const cv::Mat& img, int h) const {
+        const HandTrack& t = hands[static_cast<std::size_t>(h)];
+        const HandTrack& o = hands[static_cast<std::size_t>(1 - h)];
+        const Window w = sampleWindow(img, skin, t.pos, 3.0f * t.r, 24, skinThr(), false);
+        if (!w.valid()) return std::nullopt;
+        CentroidAccumulator acc;
+        for (int j = 0; j < w.skin.rows; ++j)
+            for (int i = 0; i < w.skin.cols; ++i) {
+                if (!w.skin.at<std::uint8_t>(j, i)) continue;
+                const cv::Point2f p(w.fx(i), w.fy(j));
+                const float d = dist(p, t.pos) / t.r;
+                if (d < 1.4f || d > 3.0f) continue;
+                if (o.active && dist(p, o.pos) < 1.4f * o.r) continue;
+                if (face.active && dist(p, face.pos) < 1.3f * face.r) continue;
+                acc.add(p.x, p.y);
+            }
+        const Centroid c = acc.result();
+        if (!c.valid() || c.mass < 4) return std::nullopt;
+        return unit(c.p - t.pos);
+    }
+
+    void resolveIdentities(const cv::Mat& img) {
+        HandTrack& a = hands[0];
+        HandTrack& b = hands[1];
+        if (!a.active || !b.active) {
+            mergedFrames = 0;
+            return;
+        }
+        const float d = dist(a.pos, b.pos);
+        if (d < 1.2f * (a.r + b.r)) {
+            ++mergedFrames;
+            sinceSeparated = 0;
+            return;
+        }
+        if (mergedFrames == 0) {
+            // Clear of each other: remember where each chain ends (towards the elbow).
+            for (HandTrack* t : {&a, &b})
+                if (!t->rings.empty()) t->elbow = 0.9f * t->elbow + 0.1f * cv::Point2f{t->rings.back().x, t->rings.back().y};
+            return;
+        }
+        // Just separated after overlapping: check that each hand still continues into the forearm
+        // that leads to its own elbow; if the swapped pairing fits clearly better, swap.
+        const auto ua = forearmDirection(img, 0);
+        const auto ub = forearmDirection(img, 1);
+        ++sinceSeparated;
+        if (ua && ub) {
+            auto fit = [](cv::Point2f u, cv::Point2f hand, cv::Point2f elbow) { return u.dot(unit(elbow - hand)); };
+            const float keep = fit(*ua, a.pos, a.elbow) + fit(*ub, b.pos, b.elbow);
+            const float swap = fit(*ua, a.pos, b.elbow) + fit(*ub, b.pos, a.elbow);
+            if (swap > keep + 0.5f) {
+                std::swap(a.pos, b.pos);
+                std::swap(a.vel, b.vel);
+                std::swap(a.r, b.r);
+                a.rings = straightChain(a.pos, a.r, a.elbow, s.ringsPerArm, s.ringRadiusScale * a.rCal);
+                b.rings = straightChain(b.pos, b.r, b.elbow, s.ringsPerArm, s.ringRadiusScale * b.rCal);
+                a.shape.resetState();
+                b.shape.resetState();
+            }
+        }
+        if (sinceSeparated >= 3) mergedFrames = 0;
+    }
+
+    // ---------------------------------------------------------------------------------------
+    // One frame
+    // ---------------------------------------------------------------------------------------
+    MotionFrame run(const cv::Mat& frame, std::int64_t frameIndex, double timeS) {
+        events.clear();
+        MotionFrame out;
+        out.frameIndex = frameIndex;
+        out.timeS = std::isfinite(timeS) ? timeS : 0.0;
+        for (PartId id : kAllParts) out[id].part = id;
+        const cv::Mat* imgp = prepare(frame);
+        ++framesSeen;
+        if (!imgp) {
+            markAllLost(out);
+            return out;
+        }
+        const cv::Mat& img = *imgp;
+        if (frameSize != img.size()) {
+            // A new resolution: positions are meaningless in the new frame. Start again but keep
+            // the skin model (the person did not change).
+            const bool keepSkin = skin.learned();
+            SkinModel kept = skin;
+            resetAll();
+            if (keepSkin) skin = kept;
+            frameSize = img.size();
+        }
+        try {
+            if (!face.active) acquireFace(img, frameIndex);
+            else trackFace(img, false);
+            for (int h = 0; h < 2; ++h) trackHand(img, h, false);
+            for (int h = 0; h < 2; ++h) trackRings(img, h);
+            resolveIdentities(img);
+            acquireHands(img);
+            if (!face.active) {
+                for (HandTrack& t : hands) t.active = false;
+            }
+        } catch (const cv::Exception& e) {
+            inputMsg = std::string("tracker: OpenCV error, parts reset: ") + e.what();
+            resetAll();
+        }
+        fill(out);
+        return out;
+    }
+
+    void markAllLost(MotionFrame& out) const {
+        for (PartId id : kAllParts) {
+            out[id].state = TrackState::Lost;
+            out[id].confidence = 0.0f;
+        }
+    }
+
+    void fill(MotionFrame& out) const {
+        PartEstimate& f = out[PartId::Face];
+        if (face.active) {
+            f.state = face.state;
+            f.x = face.pos.x;
+            f.y = face.pos.y;
+            f.radius = face.r;
+            f.z = zFromRadius(face.r, face.rCal > 0 ? face.rCal : face.r);
+            f.confidence = face.conf;
+            f.rollDeg = face.roll;
+        }
+        for (int h = 0; h < 2; ++h) {
+            const HandTrack& t = hands[static_cast<std::size_t>(h)];
+            PartEstimate& e = out[h == 0 ? PartId::RightHand : PartId::LeftHand];
+            if (!t.active) continue;
+            e.state = t.state;
+            e.x = t.pos.x;
+            e.y = t.pos.y;
+            e.radius = t.r;
+            e.z = zFromRadius(t.r, t.rCal > 0 ? t.rCal : t.r);
+            e.confidence = t.conf;
+            e.shape = t.shape.hysteresis().shape();
+            out.chains[static_cast<std::size_t>(h)] = t.rings;
+        }
+    }
+};
+
+Tracker::Tracker(const TrackerSettings& settings) : impl_(new Impl(settings)) {}
+Tracker::~Tracker() { delete impl_; }
+
+MotionFrame Tracker::track(const cv::Mat& frame, std::int64_t frameIndex, double timeS) {
+    return impl_->run(frame, frameIndex, timeS);
+}
+
+void Tracker::reset() {
+    impl_->resetAll();
+    impl_->frameSize = {};
+    impl_->framesSeen = 0;
+}
+
+bool Tracker::seedFace(const cv::Mat& frame, cv::Rect faceRect) {
+    const cv::Mat* img = impl_->prepare(frame);
+    if (!img) return false;
+    const cv::Rect r = faceRect & cv::Rect(0, 0, img->cols, img->rows);
+    if (r.width < 4 || r.height < 4) return false;
+    const cv::Rect inner(r.x + r.width / 4, r.y + r.height / 4, std::max(1, r.width / 2), std::max(1, r.height / 2));
+    if (!impl_->skin.learn(*img, inner)) return false;
+    impl_->frameSize = img->size();
+    impl_->startFace({static_cast<float>(r.x) + 0.5f * static_cast<float>(r.width),
+                      static_cast<float>(r.y) + 0.5f * static_cast<float>(r.height)},
+                     0.5f * std::sqrt(static_cast<float>(r.width * r.height)));
+    return true;
+}
+
+bool Tracker::calibrateShape(PartId hand, HandShape shape) {
+    if (hand == PartId::Face || shape == HandShape::Unknown) return false;
+    HandTrack& t = impl_->hands[hand == PartId::RightHand ? 0 : 1];
+    if (!t.active || !t.histValid) return false;
+    for (HandTrack& u : impl_->hands) u.shape.setTemplate(shape, t.lastHist);
+    return true;
+}
+
+const std::vector<ShapeEvent>& Tracker::shapeEvents() const { return impl_->events; }
+const std::string& Tracker::faceDetectorMessage() const { return impl_->detector.message(); }
+const std::string& Tracker::inputMessage() const { return impl_->inputMsg; }
+
+}  // namespace hd
