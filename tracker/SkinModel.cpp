@@ -7,6 +7,17 @@
 
 namespace hd {
 
+namespace {
+
+// Grey, white and black have no chroma (Cr = Cb = 128): eye whites, teeth, walls, a grey sweater.
+// Skin never sits there, however pale, so such pixels are kept out of the model and never match it.
+bool nearNeutral(int cr, int cb) {
+    const int dr = cr - 128, db = cb - 128;
+    return dr * dr + db * db < 7 * 7;
+}
+
+}  // namespace
+
 cv::Mat sampleRoi(const cv::Mat& bgr, cv::Rect rect, int maxSide) {
     const cv::Rect r = rect & cv::Rect(0, 0, bgr.cols, bgr.rows);
     if (r.empty() || maxSide < 1) return {};
@@ -47,6 +58,7 @@ SkinModel::Histogram SkinModel::histogramOf(const cv::Mat& ycrcb, const cv::Mat&
             if (m && !m[x]) continue;
             // Very dark or saturated-bright pixels carry no reliable chroma (eyes, hair, highlights).
             if (row[x][0] < 30 || row[x][0] > 245) continue;
+            if (nearNeutral(row[x][1], row[x][2])) continue;
             h[static_cast<std::size_t>((row[x][1] >> 3) * kBins + (row[x][2] >> 3))] += 1.0f;
         }
     }
@@ -130,7 +142,7 @@ void SkinModel::backProject(const cv::Mat& ycrcb, cv::Mat& prob) const {
         std::uint8_t* out = prob.ptr<std::uint8_t>(y);
         for (int x = 0; x < ycrcb.cols; ++x) {
             // Dark pixels (eyes, shadows, hair) have unstable chroma: never skin.
-            out[x] = in[x][0] < 30 ? 0 : lut_[in[x][1]][in[x][2]];
+            out[x] = (in[x][0] < 30 || nearNeutral(in[x][1], in[x][2])) ? 0 : lut_[in[x][1]][in[x][2]];
         }
     }
 }

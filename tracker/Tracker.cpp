@@ -77,10 +77,24 @@ Window sampleWindow(const cv::Mat& bgr, const SkinModel& skin, cv::Point2f centr
     return w;
 }
 
-// A part competing for cells (power-diagram assignment, see assignCell).
+// A part competing for cells (power-diagram assignment, see ownsCell): a disk (a == b) or a
+// capsule (a forearm segment between two consecutive support rings).
 struct Competitor {
-    cv::Point2f p;
+    cv::Point2f p;   ///< centre, or one end of the segment
     float r;
+    cv::Point2f b{std::nanf(""), 0.0f};  ///< other end of the segment; NaN for a disk
+    bool capsule() const { return !std::isnan(b.x); }
+    float dist2(cv::Point2f q) const {
+        cv::Point2f c = p;
+        if (capsule()) {
+            const cv::Point2f ab = b - p;
+            const float l2 = ab.dot(ab);
+            const float t = l2 > 0 ? std::clamp((q - p).dot(ab) / l2, 0.0f, 1.0f) : 0.0f;
+            c = p + ab * t;
+        }
+        const float dx = q.x - c.x, dy = q.y - c.y;
+        return dx * dx + dy * dy;
+    }
 };
 
 // A cell belongs to the part whose normalised distance |p - X| / R is smallest: the hand, the
@@ -91,10 +105,8 @@ bool ownsCell(cv::Point2f p, cv::Point2f self, float selfR, float maxD, const st
     const float dx = p.x - self.x, dy = p.y - self.y;
     const float d2 = (dx * dx + dy * dy) / (selfR * selfR);
     if (d2 > maxD * maxD) return false;
-    for (const Competitor& c : others) {
-        const float ex = p.x - c.p.x, ey = p.y - c.p.y;
-        if ((ex * ex + ey * ey) / (c.r * c.r) < d2) return false;
-    }
+    for (const Competitor& c : others)
+        if (c.dist2(p) / (c.r * c.r) < d2) return false;
     dOut = std::sqrt(d2);
     return true;
 }
@@ -178,6 +190,38 @@ Measurement measurePart(const Window& w, cv::Point2f start, float r, float maxD,
 }
 
 float dist(cv::Point2f a, cv::Point2f b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+// Roll from the eye line: the non-skin cells (eyes, brows) of the face's upper half form a
+// left and a right cluster; the line through their centroids turns with the head. Its angle is
+// far less biased than the blob's axis, which the neck, the ears and the hair line all pull
+// towards upright. Cells are split in face coordinates of the previous roll.
+std::optional<float> eyeLineRoll(const Window& w, cv::Point2f centre, float r, float rollPrevDeg) {
+    if (!w.valid()) return std::nullopt;
+    const float t = rollPrevDeg * static_cast<float>(CV_PI) / 180.0f;
+    // Image -> face coordinates (u right, v down, upright): rotate by +roll (y down flips the sense).
+    const float c = std::cos(t), sn = std::sin(t);
+    CentroidAccumulator left, right;
+    for (int j = 0; j < w.skin.rows; ++j) {
+        const std::uint8_t* sk = w.skin.ptr<std::uint8_t>(j);
+        for (int i = 0; i < w.skin.cols; ++i) {
+            if (sk[i]) continue;
+            const float dx = w.fx(i) - centre.x, dy = w.fy(j) - centre.y;
+            const float u = c * dx - sn * dy;
+            const float v = sn * dx + c * dy;
+            if (v < -0.45f * r || v > 0.02f * r) continue;
+            const float au = std::abs(u);
+            if (au < 0.12f * r || au > 0.68f * r) continue;
+            (u < 0 ? left : right).add(w.fx(i), w.fy(j));
+        }
+    }
+    const Centroid l = left.result(), rr = right.result();
+    if (l.mass < 2 || rr.mass < 2) return std::nullopt;
+    // Balanced clusters only: a hand or hair covering one eye would tilt the line.
+    if (l.mass > 2.5 * rr.mass || rr.mass > 2.5 * l.mass) return std::nullopt;
+    const cv::Point2f d = rr.p - l.p;
+    if (std::hypot(d.x, d.y) < 0.3f * r) return std::nullopt;
+    return static_cast<float>(std::atan2(-d.y, d.x) * 180.0 / CV_PI);
+}
 
 cv::Point2f unit(cv::Point2f v, cv::Point2f fallback = {0, 1}) {
     const float n = std::hypot(v.x, v.y);
@@ -403,13 +447,29 @@ struct Tracker::Impl {
         return face.active;
     }
 
+    // The forearm as the chain draws it: capsules between consecutive rings, continued one ring
+    // beyond the last (the forearm goes on towards the elbow).
+    static void appendArm(std::vector<Competitor>& c, const HandTrack& t) {
+        for (std::size_t k = 0; k < t.rings.size(); ++k) {
+            const SupportRing& r = t.rings[k];
+            cv::Point2f next;
+            if (k + 1 < t.rings.size()) {
+                next = {t.rings[k + 1].x, t.rings[k + 1].y};
+            } else {
+                const cv::Point2f prev = k > 0 ? cv::Point2f{t.rings[k - 1].x, t.rings[k - 1].y} : t.pos;
+                next = cv::Point2f{r.x, r.y} + (cv::Point2f{r.x, r.y} - prev);
+            }
+            c.push_back({{r.x, r.y}, r.radius, next});
+        }
+    }
+
     std::vector<Competitor> handCompetitors(int except) const {
         std::vector<Competitor> c;
         for (int h = 0; h < 2; ++h) {
             if (!hands[static_cast<std::size_t>(h)].active) continue;
-            if (h != except) c.push_back({hands[static_cast<std::size_t>(h)].pos, hands[static_cast<std::size_t>(h)].r});
-            for (const SupportRing& ring : hands[static_cast<std::size_t>(h)].rings)
-                c.push_back({{ring.x, ring.y}, ring.radius});
+            const HandTrack& t = hands[static_cast<std::size_t>(h)];
+            if (h != except) c.push_back({t.pos, t.r});
+            appendArm(c, t);
         }
         return c;
     }
@@ -453,11 +513,11 @@ struct Tracker::Impl {
         const double det = std::max(0.0, m.mu20 * m.mu02 - m.mu11 * m.mu11);
         const float rMeas = static_cast<float>(2.0 * std::pow(det, 0.25));
         if (rMeas > 2.0f && std::isfinite(rMeas)) face.r = acquiring ? rMeas : 0.85f * face.r + 0.15f * rMeas;
-        const float el = elongation(m.mu20, m.mu02, m.mu11);
-        if (el > 1.08f) {
-            const float roll = uprightRollDeg(m.mu20, m.mu02, m.mu11);
-            face.roll = acquiring ? roll : face.roll + 0.6f * angleDiffDeg(roll, face.roll);
-        }
+        // Roll: the eye line when both eyes are seen, else the blob's major axis.
+        std::optional<float> roll = eyeLineRoll(w, face.pos, face.r, face.roll);
+        if (roll && std::abs(angleDiffDeg(*roll, face.roll)) > 40.0f && !acquiring) roll.reset();
+        if (!roll && elongation(m.mu20, m.mu02, m.mu11) > 1.08f) roll = uprightRollDeg(m.mu20, m.mu02, m.mu11);
+        if (roll) face.roll = acquiring ? *roll : face.roll + 0.6f * angleDiffDeg(*roll, face.roll);
         if (face.calFrames < 10 && !acquiring) {
             face.rCal = face.calFrames == 0 ? face.r : 0.8f * face.rCal + 0.2f * face.r;
             ++face.calFrames;
@@ -523,7 +583,7 @@ struct Tracker::Impl {
         cv::Mat labels, stats, cents;
         const int n = cv::connectedComponentsWithStats(mask, labels, stats, cents, 8, CV_32S);
         const float rGuess = hands[0].rCal > 0 ? hands[0].rCal : (hands[1].rCal > 0 ? hands[1].rCal : 0.45f * face.r);
-        const float minArea = 0.35f * static_cast<float>(CV_PI) * rGuess * rGuess / (sx * sy);
+        const float minArea = 0.6f * static_cast<float>(CV_PI) * rGuess * rGuess / (sx * sy);
         struct Cand {
             cv::Point2f palm, towards;
             float area;
@@ -615,7 +675,15 @@ struct Tracker::Impl {
             t.state = TrackState::Occluded;
             t.shape.updateUnknown();
             t.histValid = false;
-            if (++t.missFrames > s.maxOccludedFrames || acquiring) {
+            // Hidden behind something that can hide a hand (the other hand or arm, the face):
+            // occluded, predicted, for up to maxOccludedFrames. Gone with nothing in front of it
+            // (out of the picture, dropped to the lap): lost after a few frames, and searched for.
+            bool occluder = nearOther || nearFace;
+            if (o.active)
+                for (const SupportRing& ring : o.rings)
+                    if (dist(pred, {ring.x, ring.y}) < t.r + 1.5f * ring.radius) occluder = true;
+            const int limit = occluder ? s.maxOccludedFrames : 4;
+            if (++t.missFrames > limit || acquiring) {
                 t.active = false;
                 t.state = TrackState::Lost;
                 t.rings.clear();

@@ -32,7 +32,7 @@ struct TrackerSettings {
     float colorWeight = 0.6f;
     float edgeWeight = 0.4f;
     /// Number of support rings up each forearm (Eq. 4 chain), 0..8.
-    int ringsPerArm = 3;
+    int ringsPerArm = 5;
     /// Ring radius R2 relative to the hand radius at calibration (a constant once calibrated).
     float ringRadiusScale = 0.62f;
 

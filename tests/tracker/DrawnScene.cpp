@@ -10,8 +10,13 @@ namespace {
 
 cv::Point ip(cv::Point2f p) { return {static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y))}; }
 
-void drawArm(cv::Mat& img, const DrawnScene& s, const DrawnArm& a) {
+void drawArm(cv::Mat& img, const DrawnScene& s, DrawnArm a) {
     if (!a.visible) return;
+    if (s.forearmLength > 0) {
+        const cv::Point2f e = a.elbow - a.palm;
+        const float n = std::hypot(e.x, e.y);
+        if (n > 0) a.elbow = a.palm + e * (s.forearmLength / n);
+    }
     const cv::Point2f d = a.palm - a.elbow;
     const float len = std::hypot(d.x, d.y);
     const cv::Point2f u = len > 0 ? d / len : cv::Point2f(0, -1);
@@ -54,6 +59,7 @@ DrawnScene scaled(DrawnScene s, float k) {
         a->elbow *= k;
     }
     s.palmRadius *= k;
+    s.forearmLength *= k;
     return s;
 }
 

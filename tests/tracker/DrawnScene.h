@@ -11,7 +11,7 @@ namespace hd::test {
 
 struct DrawnArm {
     cv::Point2f palm;        ///< palm centre, pixels (ground truth)
-    cv::Point2f elbow;       ///< where the sleeve ends
+    cv::Point2f elbow;       ///< where the sleeve ends (the direction of the forearm, see forearmLength)
     HandShape shape = HandShape::Fist;
     bool visible = true;
 };
@@ -25,6 +25,7 @@ struct DrawnScene {
     DrawnArm right{{110, 170}, {70, 225}};  ///< person's right: image left (unmirrored)
     DrawnArm left{{210, 170}, {250, 225}};
     float palmRadius = 9;
+    float forearmLength = 60;               ///< palm to elbow, pixels; <= 0: use the elbow as given
     cv::Scalar skin{120, 150, 205};         ///< BGR
     cv::Scalar background{90, 110, 60};
     bool leftInFront = true;                ///< draw order when arms cross

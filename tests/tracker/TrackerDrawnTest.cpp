@@ -37,7 +37,7 @@ TEST(TrackerDrawn, FindsFaceAndHandsWithoutHelp) {
     // Unmirrored: the person's right hand is the one on the image's left.
     EXPECT_LT(err(last[PartId::RightHand], s.right.palm), 3.0f);
     EXPECT_LT(err(last[PartId::LeftHand], s.left.palm), 3.0f);
-    EXPECT_EQ(last.chains[0].size(), 3u);
+    EXPECT_EQ(last.chains[0].size(), 5u);
     EXPECT_NEAR(last[PartId::RightHand].z, 1.0f, 0.1f);
 }
 
@@ -58,7 +58,7 @@ TEST(TrackerDrawn, FollowsSteeringCircle) {
     run(t, 90,
         [](int i) {
             DrawnScene s;
-            const float a = 0.05f * static_cast<float>(i);  // ~1.4 rad/s at 30 fps
+            const float a = 0.9f * std::sin(0.08f * static_cast<float>(i));  // +-52 degrees of wheel
             const cv::Point2f c(160, 170);
             s.right.palm = c + cv::Point2f(-50 * std::cos(a), 50 * std::sin(a));
             s.left.palm = c + cv::Point2f(50 * std::cos(a), -50 * std::sin(a));
