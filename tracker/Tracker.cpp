@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <optional>
+#include <cstdio>
+#include <cstdlib>
 
 #include <opencv2/imgproc.hpp>
 
@@ -463,6 +465,16 @@ struct Tracker::Impl {
         }
     }
 
+    // The face and, below it, the neck (skin too: a hand passing in front of the chin must not
+    // stay on it). The neck runs down the face's axis, so it turns with the roll.
+    void appendFace(std::vector<Competitor>& c) const {
+        if (!face.active) return;
+        c.push_back({face.pos, face.r});
+        const float t = face.roll * static_cast<float>(CV_PI) / 180.0f;
+        const cv::Point2f down(-std::sin(t), std::cos(t));
+        c.push_back({face.pos + down * (1.1f * face.r), 0.5f * face.r, face.pos + down * (2.2f * face.r)});
+    }
+
     std::vector<Competitor> handCompetitors(int except) const {
         std::vector<Competitor> c;
         for (int h = 0; h < 2; ++h) {
@@ -662,11 +674,12 @@ struct Tracker::Impl {
         const cv::Point2f pred = t.pos + t.vel;
         const Window w = sampleWindow(img, skin, pred, s.handWindowScale * t.r, s.gridSize, skinThr(), true);
         std::vector<Competitor> others = handCompetitors(h);
-        if (face.active) others.push_back({face.pos, face.r});
+        appendFace(others);
         const bool nearOther = o.active && dist(pred, o.pos) < 1.0f * (t.r + o.r);
         const bool nearFace = face.active && dist(pred, face.pos) < face.r + 0.8f * t.r;
         Measurement m = measurePart(w, pred, t.r, 1.3f, others, s.colorWeight, s.edgeWeight, acquiring ? 8 : 3, true);
         const float diskArea = static_cast<float>(CV_PI) * t.r * t.r;
+        if (std::getenv("HD_DEBUG")) std::fprintf(stderr, "f%lld h%d pred %.1f,%.1f r %.1f valid %d p %.1f,%.1f area %.1f fill %.2f own %.2f nearO %d nearF %d\n", (long long)framesSeen, h, pred.x, pred.y, t.r, m.valid, m.p.x, m.p.y, m.area, m.fill, m.ownFill, nearOther, nearFace);
         if (!m.valid || m.area < 0.2f * diskArea) {
             // No own skin: predicted (occluded) for a while, then lost and searched for again.
             t.pos = pred;
@@ -707,7 +720,7 @@ struct Tracker::Impl {
             // R1 follows the part's size: equivalent radius of its own skin (palm + finger bases).
             const float rMeas = std::sqrt(m.area / static_cast<float>(CV_PI));
             float rNew = acquiring ? rMeas : 0.85f * t.r + 0.15f * rMeas;
-            if (t.rCal > 0) rNew = std::clamp(rNew, 0.5f * t.rCal, 2.0f * t.rCal);
+            if (t.rCal > 0) rNew = std::clamp(rNew, 0.7f * t.rCal, 1.8f * t.rCal);
             t.r = std::max(2.0f, rNew);
             if (!acquiring && t.calFrames < 10) {
                 t.rCal = t.calFrames == 0 ? t.r : 0.8f * t.rCal + 0.2f * t.r;
@@ -731,39 +744,65 @@ struct Tracker::Impl {
     }
 
     // Eq. 4 chain: each ring measures its own skin centroid (X2') in a small window, then is
-    // pulled back to touch its parent.
+    // pulled back to touch its parent. Beyond the paper, the forearm is treated as rigid: the
+    // rings' measurements vote (weighted by their skin mass) for one forearm direction, which may
+    // turn by at most kMaxTurnDeg per frame, and the rings are placed along it. Left free, a ring
+    // that catches skin of the hand itself wraps round the hand and then steals the hand's pixels.
     void trackRings(const cv::Mat& img, int h) {
         HandTrack& t = hands[static_cast<std::size_t>(h)];
         if (!t.active || t.rings.empty()) return;
-        std::vector<cv::Point2f> measured;
-        cv::Point2f parent = t.pos;
-        float parentR = t.r;
-        cv::Point2f dir = unit(cv::Point2f{t.rings[0].x, t.rings[0].y} - t.pos);
-        for (std::size_t k = 0; k < t.rings.size(); ++k) {
-            SupportRing& ring = t.rings[k];
-            // Predict the ring first by keeping the chain's shape relative to the moved parent.
-            const cv::Point2f guess = placeRing(parent, parentR, {ring.x, ring.y}, ring.radius, dir);
-            const Window w = sampleWindow(img, skin, guess, 1.6f * ring.radius, 12, skinThr(), false);
+        constexpr float kMaxTurnDeg = 30.0f;
+        const std::size_t n = t.rings.size();
+        const cv::Point2f mid{t.rings[n / 2].x, t.rings[n / 2].y};
+        const cv::Point2f u0 = unit(mid - t.pos);
+        cv::Point2f vote(0, 0);
+        double mass = 0;
+        float along = t.r;
+        for (std::size_t k = 0; k < n; ++k) {
+            const float r2 = t.rings[k].radius;
+            along += r2;
+            const cv::Point2f guess = t.pos + u0 * along;
+            along += r2;
+            const Window w = sampleWindow(img, skin, guess, 1.6f * r2, 12, skinThr(), false);
             std::vector<Competitor> others;
-            others.push_back({parent, parentR});
+            others.push_back({t.pos, 1.3f * t.r});
             for (int g = 0; g < 2; ++g) {
                 const HandTrack& u = hands[static_cast<std::size_t>(g)];
-                if (!u.active) continue;
-                if (g != h) others.push_back({u.pos, u.r});
-                for (std::size_t q = 0; q < u.rings.size(); ++q)
-                    if (g != h || q != k) others.push_back({{u.rings[q].x, u.rings[q].y}, u.rings[q].radius});
+                if (!u.active || g == h) continue;
+                others.push_back({u.pos, u.r});
+                appendArm(others, u);
             }
-            if (face.active) others.push_back({face.pos, face.r});
-            const Measurement m = measurePart(w, guess, ring.radius, 1.5f, others, 1.0f, 0.0f, 2, false);
-            const cv::Point2f x2 = m.valid ? m.p : guess;
-            const cv::Point2f placed = placeRing(parent, parentR, x2, ring.radius, dir);
-            dir = placed - parent;
-            ring.x = placed.x;
-            ring.y = placed.y;
-            measured.push_back(placed);
-            parent = placed;
-            parentR = ring.radius;
+            appendFace(others);
+            const Measurement m = measurePart(w, guess, r2, 1.5f, others, 1.0f, 0.0f, 2, false);
+            if (!m.valid) continue;
+            const float w8 = m.area / (r2 * r2);
+            vote += unit(m.p - t.pos) * w8;
+            mass += w8;
         }
+        cv::Point2f u = u0;
+        if (mass > 0.5) {
+            u = unit(vote, u0);
+        } else if (const auto f = forearmDirection(img, h)) {
+            // The chain has slid off the forearm: point it again along the skin that continues the
+            // hand (no turn limit: this is a re-start of the chain).
+            t.rings = straightChain(t.pos, t.r, t.pos + *f * (4.0f * t.r), static_cast<int>(n), t.rings[0].radius);
+            return;
+        }
+        const float turn = angleDiffDeg(std::atan2(u.y, u.x) * 180.0f / static_cast<float>(CV_PI),
+                                        std::atan2(u0.y, u0.x) * 180.0f / static_cast<float>(CV_PI));
+        if (std::abs(turn) > kMaxTurnDeg) {
+            const float a = (std::atan2(u0.y, u0.x) * 180.0f / static_cast<float>(CV_PI) +
+                             std::copysign(kMaxTurnDeg, turn)) * static_cast<float>(CV_PI) / 180.0f;
+            u = {std::cos(a), std::sin(a)};
+        }
+        // Eq. 4 down the chain, each ring's X2' taken on the forearm's line.
+        std::vector<cv::Point2f> onLine;
+        float d = t.r;
+        for (std::size_t k = 0; k < n; ++k) {
+            d += 2.0f * t.rings[k].radius;
+            onLine.push_back(t.pos + u * d);
+        }
+        relaxChain(t.pos, t.r, t.rings, onLine, u);
     }
 
     // ---------------------------------------------------------------------------------------
