@@ -230,6 +230,16 @@ cv::Point2f unit(cv::Point2f v, cv::Point2f fallback = {0, 1}) {
     return n > 1e-6f ? v / n : fallback;
 }
 
+float angleDeg(cv::Point2f v) { return std::atan2(v.y, v.x) * 180.0f / static_cast<float>(CV_PI); }
+
+// Direction u turned back to within maxDeg of the reference direction.
+cv::Point2f limitTurn(cv::Point2f u, cv::Point2f ref, float maxDeg) {
+    const float turn = angleDiffDeg(angleDeg(u), angleDeg(ref));
+    if (std::abs(turn) <= maxDeg) return u;
+    const float a = (angleDeg(ref) + std::copysign(maxDeg, turn)) * static_cast<float>(CV_PI) / 180.0f;
+    return {std::cos(a), std::sin(a)};
+}
+
 // =============================================================================================
 // Per-part state
 // =============================================================================================
@@ -242,6 +252,8 @@ struct HandTrack {
     int calFrames = 0;
     float conf = 0;
     int missFrames = 0;
+    int overlapFrames = 0;    ///< frames in a row this hand has overlapped the other one
+    float chainMass = 0;      ///< forearm skin the rings saw this frame (ring areas)
     std::vector<SupportRing> rings;
     cv::Point2f elbow;        ///< far end of the chain when last seen clear of the other hand
     HandShapeClassifier shape;
@@ -475,12 +487,12 @@ struct Tracker::Impl {
         c.push_back({face.pos + down * (1.1f * face.r), 0.5f * face.r, face.pos + down * (2.2f * face.r)});
     }
 
-    std::vector<Competitor> handCompetitors(int except) const {
+    std::vector<Competitor> handCompetitors(int except, bool withOtherHand = true) const {
         std::vector<Competitor> c;
         for (int h = 0; h < 2; ++h) {
             if (!hands[static_cast<std::size_t>(h)].active) continue;
             const HandTrack& t = hands[static_cast<std::size_t>(h)];
-            if (h != except) c.push_back({t.pos, t.r});
+            if (h != except && withOtherHand) c.push_back({t.pos, t.r});
             appendArm(c, t);
         }
         return c;
@@ -673,9 +685,13 @@ struct Tracker::Impl {
         const HandTrack& o = hands[static_cast<std::size_t>(1 - h)];
         const cv::Point2f pred = t.pos + t.vel;
         const Window w = sampleWindow(img, skin, pred, s.handWindowScale * t.r, s.gridSize, skinThr(), true);
-        std::vector<Competitor> others = handCompetitors(h);
-        appendFace(others);
+        // Two hands on top of each other (Fig. 7, 1-a): the cells cannot be split between them, and
+        // letting them compete deadlocks each estimate on the other's path. Both then read the
+        // merged blob and lean on their motion prediction; identities are checked when they part.
         const bool nearOther = o.active && dist(pred, o.pos) < 1.0f * (t.r + o.r);
+        t.overlapFrames = nearOther ? t.overlapFrames + 1 : 0;
+        std::vector<Competitor> others = handCompetitors(h, !nearOther);
+        appendFace(others);
         const bool nearFace = face.active && dist(pred, face.pos) < face.r + 0.8f * t.r;
         Measurement m = measurePart(w, pred, t.r, 1.3f, others, s.colorWeight, s.edgeWeight, acquiring ? 8 : 3, true);
         const float diskArea = static_cast<float>(CV_PI) * t.r * t.r;
@@ -683,7 +699,7 @@ struct Tracker::Impl {
         if (!m.valid || m.area < 0.2f * diskArea) {
             // No own skin: predicted (occluded) for a while, then lost and searched for again.
             t.pos = pred;
-            t.vel *= 0.7f;
+            t.vel *= nearOther && t.overlapFrames < 20 ? 1.0f : 0.7f;
             t.conf = 0.1f;
             t.state = TrackState::Occluded;
             t.shape.updateUnknown();
@@ -709,9 +725,18 @@ struct Tracker::Impl {
         if (ambiguous && !acquiring) {
             // Two skin parts overlap: the split of the cells between them is uncertain, so the
             // motion prediction weighs as much as the measurement and the velocity is kept.
-            t.pos = 0.5f * pred + 0.5f * m.p;
-            t.state = nearOther ? TrackState::Occluded : TrackState::Tracking;
-            t.conf = 0.4f;
+            if (nearOther) {
+                // Constant velocity carries a hand through the crossing; the merged blob only
+                // corrects it a little, and after ~0.7 s of overlap the motion is allowed to die out.
+                t.pos = pred + 0.25f * (m.p - pred);
+                if (t.overlapFrames >= 20) t.vel *= 0.9f;
+                t.state = TrackState::Occluded;
+                t.conf = 0.3f;
+            } else {
+                t.pos = 0.5f * pred + 0.5f * m.p;
+                t.state = TrackState::Tracking;
+                t.conf = 0.4f;
+            }
         } else {
             t.pos = m.p;
             t.vel = acquiring ? cv::Point2f{0, 0} : 0.6f * t.vel + 0.4f * (t.pos - prev);
@@ -752,6 +777,7 @@ struct Tracker::Impl {
         HandTrack& t = hands[static_cast<std::size_t>(h)];
         if (!t.active || t.rings.empty()) return;
         constexpr float kMaxTurnDeg = 30.0f;
+        constexpr float kMaxElbowDeg = 70.0f;
         const std::size_t n = t.rings.size();
         const cv::Point2f mid{t.rings[n / 2].x, t.rings[n / 2].y};
         const cv::Point2f u0 = unit(mid - t.pos);
@@ -779,22 +805,14 @@ struct Tracker::Impl {
             vote += unit(m.p - t.pos) * w8;
             mass += w8;
         }
-        cv::Point2f u = u0;
-        if (mass > 0.5) {
-            u = unit(vote, u0);
-        } else if (const auto f = forearmDirection(img, h)) {
-            // The chain has slid off the forearm: point it again along the skin that continues the
-            // hand (no turn limit: this is a re-start of the chain).
-            t.rings = straightChain(t.pos, t.r, t.pos + *f * (4.0f * t.r), static_cast<int>(n), t.rings[0].radius);
-            return;
-        }
-        const float turn = angleDiffDeg(std::atan2(u.y, u.x) * 180.0f / static_cast<float>(CV_PI),
-                                        std::atan2(u0.y, u0.x) * 180.0f / static_cast<float>(CV_PI));
-        if (std::abs(turn) > kMaxTurnDeg) {
-            const float a = (std::atan2(u0.y, u0.x) * 180.0f / static_cast<float>(CV_PI) +
-                             std::copysign(kMaxTurnDeg, turn)) * static_cast<float>(CV_PI) / 180.0f;
-            u = {std::cos(a), std::sin(a)};
-        }
+        // No forearm seen (a sleeve over it, or out of the picture): the chain keeps its direction.
+        cv::Point2f u = mass > 0.5 ? unit(vote, u0) : u0;
+        t.chainMass = static_cast<float>(mass);
+        u = limitTurn(u, u0, kMaxTurnDeg);
+        // Topology: the forearm leads from the hand to its own elbow, which moves slowly; a chain
+        // that points away from it has been captured by the other arm (Fig. 7, 1-b and 2-a).
+        const cv::Point2f toElbow = t.elbow - t.pos;
+        if (std::hypot(toElbow.x, toElbow.y) > t.r) u = limitTurn(u, unit(toElbow), kMaxElbowDeg);
         // Eq. 4 down the chain, each ring's X2' taken on the forearm's line.
         std::vector<cv::Point2f> onLine;
         float d = t.r;
@@ -847,7 +865,8 @@ struct Tracker::Impl {
         if (mergedFrames == 0) {
             // Clear of each other: remember where each chain ends (towards the elbow).
             for (HandTrack* t : {&a, &b})
-                if (!t->rings.empty()) t->elbow = 0.9f * t->elbow + 0.1f * cv::Point2f{t->rings.back().x, t->rings.back().y};
+                if (!t->rings.empty() && t->chainMass > 1.5f)
+                    t->elbow = 0.9f * t->elbow + 0.1f * cv::Point2f{t->rings.back().x, t->rings.back().y};
             return;
         }
         // Just separated after overlapping: check that each hand still continues into the forearm
