@@ -131,7 +131,8 @@ void SkinModel::rebuildLut() {
             const float v = peak > 0 ? s[static_cast<std::size_t>((cr >> 3) * kBins + (cb >> 3))] / peak : 0.0f;
             // Square root: the histogram's tail (less common skin shades) still counts as skin.
             lut_[static_cast<std::size_t>(cr)][static_cast<std::size_t>(cb)] =
-                static_cast<std::uint8_t>(std::lround(255.0f * std::sqrt(std::clamp(v, 0.0f, 1.0f))));
+                nearNeutral(cr, cb) ? 0
+                                    : static_cast<std::uint8_t>(std::lround(255.0f * std::sqrt(std::clamp(v, 0.0f, 1.0f))));
         }
 }
 
@@ -142,7 +143,7 @@ void SkinModel::backProject(const cv::Mat& ycrcb, cv::Mat& prob) const {
         std::uint8_t* out = prob.ptr<std::uint8_t>(y);
         for (int x = 0; x < ycrcb.cols; ++x) {
             // Dark pixels (eyes, shadows, hair) have unstable chroma: never skin.
-            out[x] = (in[x][0] < 30 || nearNeutral(in[x][1], in[x][2])) ? 0 : lut_[in[x][1]][in[x][2]];
+            out[x] = probability(in[x][0], in[x][1], in[x][2]);
         }
     }
 }

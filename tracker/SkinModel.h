@@ -28,8 +28,8 @@ public:
     /// its face window so that adaptation reads no extra pixels.
     bool adaptFromYCrCb(const cv::Mat& ycrcb, const cv::Mat& mask, float rate);
 
-    /// Skin probability of one YCrCb pixel, 0..255.
-    std::uint8_t probability(std::uint8_t cr, std::uint8_t cb) const { return lut_[cr][cb]; }
+    /// Skin probability of one YCrCb pixel, 0..255 (0 for dark pixels and neutral chroma).
+    std::uint8_t probability(std::uint8_t y, std::uint8_t cr, std::uint8_t cb) const { return y < 30 ? 0 : lut_[cr][cb]; }
     /// Probability map (8UC1) of a YCrCb 8UC3 patch.
     void backProject(const cv::Mat& ycrcb, cv::Mat& prob) const;
 

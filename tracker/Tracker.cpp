@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <optional>
-#include <cstdio>
-#include <cstdlib>
 
 #include <opencv2/imgproc.hpp>
 
@@ -37,8 +36,14 @@ struct Window {
     float fy(int j) const { return static_cast<float>(roi.y) + (static_cast<float>(j) + 0.5f) * cellY - 0.5f; }
 };
 
+enum class Edges : std::uint8_t {
+    None,
+    Contour,         ///< the skin region's contour only
+    ContourAndLuma,  ///< plus strong luminance edges next to skin (a hand lying on other skin)
+};
+
 Window sampleWindow(const cv::Mat& bgr, const SkinModel& skin, cv::Point2f centre, float half, int grid,
-                    int skinThreshold, bool withEdges) {
+                    int skinThreshold, Edges edges) {
     Window w;
     half = std::max(half, 2.0f);
     const cv::Rect want(static_cast<int>(std::floor(centre.x - half)), static_cast<int>(std::floor(centre.y - half)),
@@ -49,32 +54,38 @@ Window sampleWindow(const cv::Mat& bgr, const SkinModel& skin, cv::Point2f centr
     const cv::Size size(std::clamp(static_cast<int>(std::lround(static_cast<float>(r.width) / cell)), 2, grid),
                         std::clamp(static_cast<int>(std::lround(static_cast<float>(r.height) / cell)), 2, grid));
     cv::Mat bgrCells;
+    // INTER_LINEAR on the ROI computes each grid cell from its 2x2 source neighbourhood only: the
+    // cost is that of the grid, whatever the frame size.
     cv::resize(bgr(r), bgrCells, size, 0, 0, cv::INTER_LINEAR);
     cv::cvtColor(bgrCells, w.ycc, cv::COLOR_BGR2YCrCb);
     w.roi = r;
     w.cellX = static_cast<float>(r.width) / static_cast<float>(size.width);
     w.cellY = static_cast<float>(r.height) / static_cast<float>(size.height);
-    cv::Mat prob;
-    skin.backProject(w.ycc, prob);
-    cv::threshold(prob, w.skin, skinThreshold, 255, cv::THRESH_BINARY);
+    // Back-projection and threshold in one pass (a table look-up per cell).
+    w.skin.create(size, CV_8UC1);
+    const int thr = std::clamp(skinThreshold, 0, 255);
+    for (int y = 0; y < size.height; ++y) {
+        const cv::Vec3b* in = w.ycc.ptr<cv::Vec3b>(y);
+        std::uint8_t* out = w.skin.ptr<std::uint8_t>(y);
+        for (int x = 0; x < size.width; ++x) out[x] = skin.probability(in[x][0], in[x][1], in[x][2]) > thr ? 255 : 0;
+    }
     // One opening removes isolated skin-coloured cells (noise, background specks).
     cv::morphologyEx(w.skin, w.skin, cv::MORPH_OPEN, cv::Mat());
-    if (withEdges) {
-        // Eq. 2's edge pixels: the contour of the skin region (morphological gradient) plus strong
-        // luminance edges next to skin, which outline a hand lying on other skin (face, arm).
-        cv::Mat grad, dil, ero;
-        cv::dilate(w.skin, dil, cv::Mat());
-        cv::erode(w.skin, ero, cv::Mat());
-        cv::subtract(dil, ero, w.edge);
-        cv::Mat y, gx, gy, mag;
-        cv::extractChannel(w.ycc, y, 0);
-        cv::Sobel(y, gx, CV_16S, 1, 0);
-        cv::Sobel(y, gy, CV_16S, 0, 1);
-        cv::convertScaleAbs(gx, gx);
-        cv::convertScaleAbs(gy, gy);
-        cv::addWeighted(gx, 0.5, gy, 0.5, 0, mag);
-        cv::Mat strong = (mag > 40) & dil;
-        cv::bitwise_or(w.edge, strong, w.edge);
+    if (edges != Edges::None) {
+        // Eq. 2's edge pixels: the contour of the skin region (morphological gradient).
+        cv::morphologyEx(w.skin, w.edge, cv::MORPH_GRADIENT, cv::Mat());
+        if (edges == Edges::ContourAndLuma) {
+            cv::Mat y, gx, gy, mag, dil;
+            cv::extractChannel(w.ycc, y, 0);
+            cv::Sobel(y, gx, CV_16S, 1, 0);
+            cv::Sobel(y, gy, CV_16S, 0, 1);
+            cv::convertScaleAbs(gx, gx);
+            cv::convertScaleAbs(gy, gy);
+            cv::addWeighted(gx, 0.5, gy, 0.5, 0, mag);
+            cv::dilate(w.skin, dil, cv::Mat());
+            cv::Mat strong = (mag > 40) & dil;
+            cv::bitwise_or(w.edge, strong, w.edge);
+        }
     }
     return w;
 }
@@ -99,20 +110,6 @@ struct Competitor {
     }
 };
 
-// A cell belongs to the part whose normalised distance |p - X| / R is smallest: the hand, the
-// other hand, the face and every support ring compete, so arm pixels go to the arm's rings and
-// face pixels to the face instead of pulling a hand's centroid (the chain model's use here).
-bool ownsCell(cv::Point2f p, cv::Point2f self, float selfR, float maxD, const std::vector<Competitor>& others,
-              float& dOut) {
-    const float dx = p.x - self.x, dy = p.y - self.y;
-    const float d2 = (dx * dx + dy * dy) / (selfR * selfR);
-    if (d2 > maxD * maxD) return false;
-    for (const Competitor& c : others)
-        if (c.dist2(p) / (c.r * c.r) < d2) return false;
-    dOut = std::sqrt(d2);
-    return true;
-}
-
 struct Measurement {
     bool valid = false;
     cv::Point2f p;          ///< Eq. 3 centre
@@ -124,40 +121,79 @@ struct Measurement {
 };
 
 // Mean-shift-like iterations of Eq. 1-3 restricted to the part's disk and its power-diagram cell.
+// The competitors do not move during the iterations, so each cell's best competitor distance is
+// computed once (for skin and edge cells near the start only), and competitors that cannot win
+// any cell of the window are dropped first.
 Measurement measurePart(const Window& w, cv::Point2f start, float r, float maxD, const std::vector<Competitor>& others,
                         float wc, float we, int iterations, bool wantMask) {
     Measurement m;
     if (!w.valid() || !(r > 0.5f)) return m;
+    const float reach = (maxD + 0.5f) * r;  // the centre moves less than r/2 over the iterations
+    const cv::Rect2f box(start.x - reach, start.y - reach, 2 * reach, 2 * reach);
+    std::vector<Competitor> near;
+    for (const Competitor& c : others) {
+        // Nearest point of the competitor to the box, against the box's farthest reach of self.
+        const cv::Point2f q(std::clamp(c.p.x, box.x, box.x + box.width), std::clamp(c.p.y, box.y, box.y + box.height));
+        float d2 = c.dist2(q);
+        if (c.capsule()) {
+            const cv::Point2f q2(std::clamp(c.b.x, box.x, box.x + box.width), std::clamp(c.b.y, box.y, box.y + box.height));
+            d2 = std::min(d2, c.dist2(q2));
+            const cv::Point2f mid = 0.5f * (c.p + c.b);
+            const cv::Point2f q3(std::clamp(mid.x, box.x, box.x + box.width), std::clamp(mid.y, box.y, box.y + box.height));
+            d2 = std::min(d2, c.dist2(q3));
+        }
+        if (d2 < (maxD * 2.2f * c.r) * (maxD * 2.2f * c.r)) near.push_back(c);
+    }
+    // limit2[cell]: squared normalised distance of the nearest competitor (cells out of reach: -1).
+    const int cols = w.skin.cols, rows = w.skin.rows;
+    std::vector<float> limit2(static_cast<std::size_t>(cols * rows), -1.0f);
+    for (int j = 0; j < rows; ++j) {
+        const std::uint8_t* sk = w.skin.ptr<std::uint8_t>(j);
+        const std::uint8_t* e = w.edge.empty() ? nullptr : w.edge.ptr<std::uint8_t>(j);
+        const float py = w.fy(j);
+        if (std::abs(py - start.y) > reach) continue;
+        for (int i = 0; i < cols; ++i) {
+            if (!sk[i] && !(e && e[i])) continue;
+            const cv::Point2f q(w.fx(i), py);
+            if (std::abs(q.x - start.x) > reach) continue;
+            float best = std::numeric_limits<float>::max();
+            for (const Competitor& c : near) best = std::min(best, c.dist2(q) / (c.r * c.r));
+            limit2[static_cast<std::size_t>(j * cols + i)] = best;
+        }
+    }
     cv::Point2f x = start;
     const float cellArea = w.cellX * w.cellY;
+    const float r2 = r * r, max2 = maxD * maxD;
     for (int it = 0; it < iterations; ++it) {
         CentroidAccumulator col, edg;
         double sxx = 0, syy = 0, sxy = 0;
         int diskCells = 0, diskSkin = 0, diskOwn = 0;
         const bool last = it + 1 == iterations;
         if (last && wantMask) m.ownMask = cv::Mat::zeros(w.skin.size(), CV_8UC1);
-        for (int j = 0; j < w.skin.rows; ++j) {
-            const std::uint8_t* s = w.skin.ptr<std::uint8_t>(j);
+        for (int j = 0; j < rows; ++j) {
+            const std::uint8_t* sk = w.skin.ptr<std::uint8_t>(j);
             const std::uint8_t* e = w.edge.empty() ? nullptr : w.edge.ptr<std::uint8_t>(j);
             const float py = w.fy(j);
             const float dy = py - x.y;
-            if (std::abs(dy) > maxD * r) continue;
-            for (int i = 0; i < w.skin.cols; ++i) {
+            if (dy * dy > max2 * r2) continue;
+            const float* lim = &limit2[static_cast<std::size_t>(j * cols)];
+            for (int i = 0; i < cols; ++i) {
                 const float px = w.fx(i);
                 const float dx = px - x.x;
-                if (dx * dx + dy * dy <= r * r) {
+                const float dd = dx * dx + dy * dy;
+                if (dd <= r2) {
                     ++diskCells;
-                    if (s[i]) ++diskSkin;
+                    if (sk[i]) ++diskSkin;
                 }
-                if (!s[i] && !(e && e[i])) continue;
-                float d = 0;
-                if (!ownsCell({px, py}, x, r, maxD, others, d)) continue;
-                if (s[i]) {
+                if (lim[i] < 0.0f) continue;  // neither skin nor edge, or out of reach
+                const float d2 = dd / r2;
+                if (d2 > max2 || lim[i] < d2) continue;
+                if (sk[i]) {
                     col.add(px, py);
                     sxx += dx * dx;
                     syy += dy * dy;
                     sxy += dx * dy;
-                    if (d <= 1.0f) ++diskOwn;
+                    if (d2 <= 1.0f) ++diskOwn;
                     if (last && wantMask) m.ownMask.at<std::uint8_t>(j, i) = 255;
                 }
                 if (e && e[i]) edg.add(px, py);
@@ -183,9 +219,12 @@ Measurement measurePart(const Window& w, cv::Point2f start, float r, float maxD,
         m.mu20 = sxx / n - mx * mx;
         m.mu02 = syy / n - my * my;
         m.mu11 = sxy / n - mx * my;
-        const cv::Point2f step = *blended - x;
-        x = *blended;
-        if (std::hypot(step.x, step.y) < 0.05f * w.cellX) break;
+        cv::Point2f step = *blended - x;
+        // Stay within the precomputed reach.
+        const float sl = std::hypot(step.x, step.y);
+        if (sl > 0.5f * r) step *= 0.5f * r / sl;
+        x += step;
+        if (sl < 0.05f * w.cellX) break;
     }
     m.p = x;
     return m;
@@ -501,7 +540,7 @@ struct Tracker::Impl {
     void trackFace(const cv::Mat& img, bool acquiring) {
         if (!face.active) return;
         const cv::Point2f pred = face.pos + face.vel;
-        const Window w = sampleWindow(img, skin, pred, s.faceWindowScale * face.r, s.gridSize, skinThr(), false);
+        const Window w = sampleWindow(img, skin, pred, s.faceWindowScale * face.r, s.gridSize, skinThr(), Edges::None);
         std::vector<Competitor> others;
         bool handOver = false;
         for (const HandTrack& h : hands)
@@ -684,18 +723,18 @@ struct Tracker::Impl {
         if (!t.active) return;
         const HandTrack& o = hands[static_cast<std::size_t>(1 - h)];
         const cv::Point2f pred = t.pos + t.vel;
-        const Window w = sampleWindow(img, skin, pred, s.handWindowScale * t.r, s.gridSize, skinThr(), true);
+        const bool nearOther = o.active && dist(pred, o.pos) < 1.0f * (t.r + o.r);
+        const bool nearFace = face.active && dist(pred, face.pos) < face.r + 0.8f * t.r;
+        const Window w = sampleWindow(img, skin, pred, s.handWindowScale * t.r, s.gridSize, skinThr(),
+                                      nearFace || nearOther ? Edges::ContourAndLuma : Edges::Contour);
         // Two hands on top of each other (Fig. 7, 1-a): the cells cannot be split between them, and
         // letting them compete deadlocks each estimate on the other's path. Both then read the
         // merged blob and lean on their motion prediction; identities are checked when they part.
-        const bool nearOther = o.active && dist(pred, o.pos) < 1.0f * (t.r + o.r);
         t.overlapFrames = nearOther ? t.overlapFrames + 1 : 0;
         std::vector<Competitor> others = handCompetitors(h, !nearOther);
         appendFace(others);
-        const bool nearFace = face.active && dist(pred, face.pos) < face.r + 0.8f * t.r;
         Measurement m = measurePart(w, pred, t.r, 1.3f, others, s.colorWeight, s.edgeWeight, acquiring ? 8 : 3, true);
         const float diskArea = static_cast<float>(CV_PI) * t.r * t.r;
-        if (std::getenv("HD_DEBUG")) std::fprintf(stderr, "f%lld h%d pred %.1f,%.1f r %.1f valid %d p %.1f,%.1f area %.1f fill %.2f own %.2f nearO %d nearF %d\n", (long long)framesSeen, h, pred.x, pred.y, t.r, m.valid, m.p.x, m.p.y, m.area, m.fill, m.ownFill, nearOther, nearFace);
         if (!m.valid || m.area < 0.2f * diskArea) {
             // No own skin: predicted (occluded) for a while, then lost and searched for again.
             t.pos = pred;
@@ -781,29 +820,44 @@ struct Tracker::Impl {
         const std::size_t n = t.rings.size();
         const cv::Point2f mid{t.rings[n / 2].x, t.rings[n / 2].y};
         const cv::Point2f u0 = unit(mid - t.pos);
+        const float r2 = t.rings[0].radius;
+        const float len = 2.0f * r2 * static_cast<float>(n);
+        // One window over the whole forearm (not one per ring): the rings' X2' all come from it.
+        const cv::Point2f centre = t.pos + u0 * (t.r + 0.5f * len);
+        const Window w = sampleWindow(img, skin, centre, 0.5f * len + 2.0f * r2, 24, skinThr(), Edges::None);
+        std::vector<Competitor> others;
+        others.push_back({t.pos, 1.3f * t.r});
+        for (int g = 0; g < 2; ++g) {
+            const HandTrack& u = hands[static_cast<std::size_t>(g)];
+            if (!u.active || g == h) continue;
+            others.push_back({u.pos, u.r});
+            appendArm(others, u);
+        }
+        appendFace(others);
         cv::Point2f vote(0, 0);
         double mass = 0;
-        float along = t.r;
-        for (std::size_t k = 0; k < n; ++k) {
-            const float r2 = t.rings[k].radius;
-            along += r2;
-            const cv::Point2f guess = t.pos + u0 * along;
-            along += r2;
-            const Window w = sampleWindow(img, skin, guess, 1.6f * r2, 12, skinThr(), false);
-            std::vector<Competitor> others;
-            others.push_back({t.pos, 1.3f * t.r});
-            for (int g = 0; g < 2; ++g) {
-                const HandTrack& u = hands[static_cast<std::size_t>(g)];
-                if (!u.active || g == h) continue;
-                others.push_back({u.pos, u.r});
-                appendArm(others, u);
+        if (w.valid()) {
+            const cv::Point2f nrm(-u0.y, u0.x);
+            for (int j = 0; j < w.skin.rows; ++j) {
+                const std::uint8_t* sk = w.skin.ptr<std::uint8_t>(j);
+                for (int i = 0; i < w.skin.cols; ++i) {
+                    if (!sk[i]) continue;
+                    const cv::Point2f q(w.fx(i), w.fy(j));
+                    const cv::Point2f d = q - t.pos;
+                    const float along = d.dot(u0), perp = std::abs(d.dot(nrm));
+                    if (along < t.r || along > t.r + len + r2 || perp > 2.5f * r2) continue;
+                    bool taken = false;
+                    for (const Competitor& c : others)
+                        if (c.dist2(q) < c.r * c.r) {
+                            taken = true;
+                            break;
+                        }
+                    if (taken) continue;
+                    vote += unit(d);
+                    mass += 1.0;
+                }
             }
-            appendFace(others);
-            const Measurement m = measurePart(w, guess, r2, 1.5f, others, 1.0f, 0.0f, 2, false);
-            if (!m.valid) continue;
-            const float w8 = m.area / (r2 * r2);
-            vote += unit(m.p - t.pos) * w8;
-            mass += w8;
+            mass *= static_cast<double>(w.cellX * w.cellY) / (r2 * r2);
         }
         // No forearm seen (a sleeve over it, or out of the picture): the chain keeps its direction.
         cv::Point2f u = mass > 0.5 ? unit(vote, u0) : u0;
@@ -831,7 +885,7 @@ struct Tracker::Impl {
     std::optional<cv::Point2f> forearmDirection(const cv::Mat& img, int h) const {
         const HandTrack& t = hands[static_cast<std::size_t>(h)];
         const HandTrack& o = hands[static_cast<std::size_t>(1 - h)];
-        const Window w = sampleWindow(img, skin, t.pos, 3.0f * t.r, 24, skinThr(), false);
+        const Window w = sampleWindow(img, skin, t.pos, 3.0f * t.r, 24, skinThr(), Edges::None);
         if (!w.valid()) return std::nullopt;
         CentroidAccumulator acc;
         for (int j = 0; j < w.skin.rows; ++j)

@@ -9,3 +9,7 @@ if(EXISTS "${CMAKE_SOURCE_DIR}/tracker/Tracker.cpp")
 else()
   target_compile_definitions(tracker_accuracy PRIVATE HANDDRIVE_HAS_TRACKER=0)
 endif()
+
+# tracker_latency (tracker): the paper's Table 1, beside one full-frame cvtColor of the same frames.
+add_executable(tracker_latency TrackerLatency.cpp)
+target_link_libraries(tracker_latency PRIVATE handdrive_tracker handdrive_synth CLI11::CLI11 handdrive_warnings)

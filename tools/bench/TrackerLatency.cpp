@@ -1,0 +1,112 @@
+// tracker_latency: the paper's Table 1 for HandDrive's tracker. Tracking time per frame at
+// 160x120, 320x240, 640x480 and 1280x720, in steady state (after the tracker has found the person),
+// beside the paper's figures and beside one full-frame cv::cvtColor BGR->YCrCb of the same frames,
+// measured in the same run. Frames come from the synthetic `steering` scenario, rendered up front.
+//
+//   tracker_latency [--frames 150] [--warmup 30] [--scenario steering]
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "tools/synth/SyntheticDriver.h"
+#include "tracker/Tracker.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double medianMs(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+}
+
+struct Row {
+    cv::Size size;
+    double paperMs;
+    double trackMs = 0, cvtMs = 0;
+    int tracked = 0, frames = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    int frames = 150, warmup = 30;
+    std::string scenario = "steering";
+    CLI::App app{"Tracker latency per frame (the paper's Table 1) beside one full-frame cvtColor"};
+    app.add_option("--frames", frames, "timed frames per size")->check(CLI::Range(10, 5000));
+    app.add_option("--warmup", warmup, "untimed frames first (the tracker finds the person)")->check(CLI::Range(1, 1000));
+    app.add_option("--scenario", scenario, "synthetic scenario");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::cerr << "tracker_latency: " << e.what() << " (see --help)\n";
+        return 2;
+    }
+    cv::setNumThreads(1);  // one core, like the paper's measurement and the figures in ENVIRONMENT.md
+    std::vector<Row> rows = {{{160, 120}, 3.9}, {{320, 240}, 15.5}, {{640, 480}, 67.3}, {{1280, 720}, -1.0}};
+    for (Row& row : rows) {
+        hd::synth::SynthConfig cfg;
+        cfg.scenario = scenario;
+        cfg.width = row.size.width;
+        cfg.height = row.size.height;
+        cfg.frames = warmup + frames;
+        cfg.noiseSigma = 2.0;
+        hd::synth::SyntheticDriver driver(cfg);
+        if (!driver.ok()) {
+            std::cerr << "tracker_latency: " << driver.error() << '\n';
+            return 2;
+        }
+        std::vector<cv::Mat> clip;
+        cv::Mat f;
+        hd::MotionFrame truth;
+        while (driver.next(f, truth)) clip.push_back(f.clone());
+        hd::Tracker tracker;
+        std::vector<double> trackMs, cvtMs;
+        cv::Mat ycc;
+        for (std::size_t i = 0; i < clip.size(); ++i) {
+            const auto t0 = Clock::now();
+            const hd::MotionFrame m = tracker.track(clip[i], static_cast<std::int64_t>(i), static_cast<double>(i) / 30.0);
+            const auto t1 = Clock::now();
+            cv::cvtColor(clip[i], ycc, cv::COLOR_BGR2YCrCb);
+            const auto t2 = Clock::now();
+            if (static_cast<int>(i) < warmup) continue;
+            trackMs.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+            cvtMs.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+            ++row.frames;
+            if (m[hd::PartId::RightHand].state == hd::TrackState::Tracking &&
+                m[hd::PartId::LeftHand].state == hd::TrackState::Tracking)
+                ++row.tracked;
+        }
+        row.trackMs = medianMs(trackMs);
+        row.cvtMs = medianMs(cvtMs);
+    }
+    std::printf("Tracking time per frame, median of %d steady-state frames (scenario %s, one thread)\n", frames,
+                scenario.c_str());
+    std::printf("%-10s %12s %14s %18s %14s %14s\n", "frame", "paper ms", "HandDrive ms", "cvtColor YCrCb ms",
+                "track/cvtColor", "both hands ok");
+    for (const Row& r : rows) {
+        char paper[32];
+        if (r.paperMs > 0)
+            std::snprintf(paper, sizeof paper, "%.1f", r.paperMs);
+        else
+            std::snprintf(paper, sizeof paper, "-");
+        std::printf("%4dx%-5d %12s %14.4f %18.4f %14.2f %9d/%d\n", r.size.width, r.size.height, paper, r.trackMs, r.cvtMs,
+                    r.cvtMs > 0 ? r.trackMs / r.cvtMs : 0.0, r.tracked, r.frames);
+    }
+    const double ratio = rows[1].trackMs > 0 ? rows[3].trackMs / rows[1].trackMs : 0.0;
+    std::printf("1280x720 / 320x240 tracking time: %.2f (goal <= 1.5)\n", ratio);
+    std::printf("640x480 tracking / one full-frame cvtColor: %.2f (goal <= 1.0)\n",
+                rows[2].cvtMs > 0 ? rows[2].trackMs / rows[2].cvtMs : 0.0);
+    return 0;
+}
