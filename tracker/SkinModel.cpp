@@ -126,13 +126,15 @@ void SkinModel::rebuildLut() {
             s[static_cast<std::size_t>(i * kBins + j)] = acc;
         }
     const float peak = *std::max_element(s.begin(), s.end());
-    for (int cr = 0; cr < 256; ++cr)
-        for (int cb = 0; cb < 256; ++cb) {
-            const float v = peak > 0 ? s[static_cast<std::size_t>((cr >> 3) * kBins + (cb >> 3))] / peak : 0.0f;
+    // One value per bin, then copied to its 8x8 block of the table.
+    for (int i = 0; i < kBins; ++i)
+        for (int j = 0; j < kBins; ++j) {
+            const float v = peak > 0 ? s[static_cast<std::size_t>(i * kBins + j)] / peak : 0.0f;
             // Square root: the histogram's tail (less common skin shades) still counts as skin.
-            lut_[static_cast<std::size_t>(cr)][static_cast<std::size_t>(cb)] =
-                nearNeutral(cr, cb) ? 0
-                                    : static_cast<std::uint8_t>(std::lround(255.0f * std::sqrt(std::clamp(v, 0.0f, 1.0f))));
+            const auto value = static_cast<std::uint8_t>(std::lround(255.0f * std::sqrt(std::clamp(v, 0.0f, 1.0f))));
+            for (int cr = i * 8; cr < i * 8 + 8; ++cr)
+                for (int cb = j * 8; cb < j * 8 + 8; ++cb)
+                    lut_[static_cast<std::size_t>(cr)][static_cast<std::size_t>(cb)] = nearNeutral(cr, cb) ? 0 : value;
         }
 }
 

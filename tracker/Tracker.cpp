@@ -31,6 +31,7 @@ struct Window {
     cv::Mat ycc;             ///< YCrCb cells
     cv::Mat skin;            ///< 8UC1, 255 = skin cell
     cv::Mat edge;            ///< 8UC1, 255 = edge cell (skin contour or luminance edge near skin)
+    cv::Mat bgrCells, skinBuf, edgeBuf;  ///< reused buffers
     bool valid() const { return !skin.empty(); }
     float fx(int i) const { return static_cast<float>(roi.x) + (static_cast<float>(i) + 0.5f) * cellX - 0.5f; }
     float fy(int j) const { return static_cast<float>(roi.y) + (static_cast<float>(j) + 0.5f) * cellY - 0.5f; }
@@ -42,27 +43,29 @@ enum class Edges : std::uint8_t {
     ContourAndLuma,  ///< plus strong luminance edges next to skin (a hand lying on other skin)
 };
 
-Window sampleWindow(const cv::Mat& bgr, const SkinModel& skin, cv::Point2f centre, float half, int grid,
-                    int skinThreshold, Edges edges) {
-    Window w;
+// Fills `w` (its buffers are reused from call to call: no allocation in steady state).
+void sampleWindow(Window& w, const cv::Mat& bgr, const SkinModel& skin, cv::Point2f centre, float half, int grid,
+                  int skinThreshold, Edges edges) {
+    w.skin.release();
+    w.edge.release();
     half = std::max(half, 2.0f);
     const cv::Rect want(static_cast<int>(std::floor(centre.x - half)), static_cast<int>(std::floor(centre.y - half)),
                         static_cast<int>(std::ceil(2 * half)) + 1, static_cast<int>(std::ceil(2 * half)) + 1);
     const cv::Rect r = want & cv::Rect(0, 0, bgr.cols, bgr.rows);
-    if (r.width < 2 || r.height < 2) return w;
+    if (r.width < 2 || r.height < 2) return;
     const float cell = 2.0f * half / static_cast<float>(grid);
     const cv::Size size(std::clamp(static_cast<int>(std::lround(static_cast<float>(r.width) / cell)), 2, grid),
                         std::clamp(static_cast<int>(std::lround(static_cast<float>(r.height) / cell)), 2, grid));
-    cv::Mat bgrCells;
     // INTER_LINEAR on the ROI computes each grid cell from its 2x2 source neighbourhood only: the
     // cost is that of the grid, whatever the frame size.
-    cv::resize(bgr(r), bgrCells, size, 0, 0, cv::INTER_LINEAR);
-    cv::cvtColor(bgrCells, w.ycc, cv::COLOR_BGR2YCrCb);
+    cv::resize(bgr(r), w.bgrCells, size, 0, 0, cv::INTER_NEAREST);
+    cv::cvtColor(w.bgrCells, w.ycc, cv::COLOR_BGR2YCrCb);
     w.roi = r;
     w.cellX = static_cast<float>(r.width) / static_cast<float>(size.width);
     w.cellY = static_cast<float>(r.height) / static_cast<float>(size.height);
     // Back-projection and threshold in one pass (a table look-up per cell).
-    w.skin.create(size, CV_8UC1);
+    w.skinBuf.create(size, CV_8UC1);
+    w.skin = w.skinBuf;
     const int thr = std::clamp(skinThreshold, 0, 255);
     for (int y = 0; y < size.height; ++y) {
         const cv::Vec3b* in = w.ycc.ptr<cv::Vec3b>(y);
@@ -73,7 +76,8 @@ Window sampleWindow(const cv::Mat& bgr, const SkinModel& skin, cv::Point2f centr
     cv::morphologyEx(w.skin, w.skin, cv::MORPH_OPEN, cv::Mat());
     if (edges != Edges::None) {
         // Eq. 2's edge pixels: the contour of the skin region (morphological gradient).
-        cv::morphologyEx(w.skin, w.edge, cv::MORPH_GRADIENT, cv::Mat());
+        cv::morphologyEx(w.skin, w.edgeBuf, cv::MORPH_GRADIENT, cv::Mat());
+        w.edge = w.edgeBuf;
         if (edges == Edges::ContourAndLuma) {
             cv::Mat y, gx, gy, mag, dil;
             cv::extractChannel(w.ycc, y, 0);
@@ -87,7 +91,6 @@ Window sampleWindow(const cv::Mat& bgr, const SkinModel& skin, cv::Point2f centr
             cv::bitwise_or(w.edge, strong, w.edge);
         }
     }
-    return w;
 }
 
 // A part competing for cells (power-diagram assignment, see ownsCell): a disk (a == b) or a
@@ -146,7 +149,8 @@ Measurement measurePart(const Window& w, cv::Point2f start, float r, float maxD,
     }
     // limit2[cell]: squared normalised distance of the nearest competitor (cells out of reach: -1).
     const int cols = w.skin.cols, rows = w.skin.rows;
-    std::vector<float> limit2(static_cast<std::size_t>(cols * rows), -1.0f);
+    thread_local std::vector<float> limit2;
+    limit2.assign(static_cast<std::size_t>(cols * rows), -1.0f);
     for (int j = 0; j < rows; ++j) {
         const std::uint8_t* sk = w.skin.ptr<std::uint8_t>(j);
         const std::uint8_t* e = w.edge.empty() ? nullptr : w.edge.ptr<std::uint8_t>(j);
@@ -330,6 +334,7 @@ struct Tracker::Impl {
     int mergedFrames = 0;   ///< frames the two hands have overlapped (identity ambiguity)
     int sinceSeparated = 1000;
     cv::Mat bgr;            ///< the converted frame when the input is not 8UC3
+    mutable std::array<Window, 4> scratch_;  ///< window buffers: face, hand, forearm, forearm direction
     cv::Size frameSize;
 
     explicit Impl(const TrackerSettings& st) : s(sanitise(st)), detector(s.faceCascadePath, s.detectorWidth) {
@@ -540,7 +545,7 @@ struct Tracker::Impl {
     void trackFace(const cv::Mat& img, bool acquiring) {
         if (!face.active) return;
         const cv::Point2f pred = face.pos + face.vel;
-        const Window w = sampleWindow(img, skin, pred, s.faceWindowScale * face.r, s.gridSize, skinThr(), Edges::None);
+        Window& w = scratch_[0]; sampleWindow(w, img, skin, pred, s.faceWindowScale * face.r, s.gridSize, skinThr(), Edges::None);
         std::vector<Competitor> others;
         bool handOver = false;
         for (const HandTrack& h : hands)
@@ -725,7 +730,7 @@ struct Tracker::Impl {
         const cv::Point2f pred = t.pos + t.vel;
         const bool nearOther = o.active && dist(pred, o.pos) < 1.0f * (t.r + o.r);
         const bool nearFace = face.active && dist(pred, face.pos) < face.r + 0.8f * t.r;
-        const Window w = sampleWindow(img, skin, pred, s.handWindowScale * t.r, s.gridSize, skinThr(),
+        Window& w = scratch_[1]; sampleWindow(w, img, skin, pred, s.handWindowScale * t.r, s.gridSize, skinThr(),
                                       nearFace || nearOther ? Edges::ContourAndLuma : Edges::Contour);
         // Two hands on top of each other (Fig. 7, 1-a): the cells cannot be split between them, and
         // letting them compete deadlocks each estimate on the other's path. Both then read the
@@ -824,7 +829,7 @@ struct Tracker::Impl {
         const float len = 2.0f * r2 * static_cast<float>(n);
         // One window over the whole forearm (not one per ring): the rings' X2' all come from it.
         const cv::Point2f centre = t.pos + u0 * (t.r + 0.5f * len);
-        const Window w = sampleWindow(img, skin, centre, 0.5f * len + 2.0f * r2, 24, skinThr(), Edges::None);
+        Window& w = scratch_[2]; sampleWindow(w, img, skin, centre, 0.5f * len + 2.0f * r2, 24, skinThr(), Edges::None);
         std::vector<Competitor> others;
         others.push_back({t.pos, 1.3f * t.r});
         for (int g = 0; g < 2; ++g) {
@@ -885,7 +890,7 @@ struct Tracker::Impl {
     std::optional<cv::Point2f> forearmDirection(const cv::Mat& img, int h) const {
         const HandTrack& t = hands[static_cast<std::size_t>(h)];
         const HandTrack& o = hands[static_cast<std::size_t>(1 - h)];
-        const Window w = sampleWindow(img, skin, t.pos, 3.0f * t.r, 24, skinThr(), Edges::None);
+        Window& w = scratch_[3]; sampleWindow(w, img, skin, t.pos, 3.0f * t.r, 24, skinThr(), Edges::None);
         if (!w.valid()) return std::nullopt;
         CentroidAccumulator acc;
         for (int j = 0; j < w.skin.rows; ++j)

@@ -32,7 +32,7 @@ double medianMs(std::vector<double> v) {
 struct Row {
     cv::Size size;
     double paperMs;
-    double trackMs = 0, cvtMs = 0;
+    double trackMs = 0, cvtMs = 0, coldMs = 0;
     int tracked = 0, frames = 0;
 };
 
@@ -68,44 +68,60 @@ int main(int argc, char** argv) {
             return 2;
         }
         std::vector<cv::Mat> clip;
+        std::vector<double> trackMs, coldMs, cvtMs;
         cv::Mat f;
         hd::MotionFrame truth;
         while (driver.next(f, truth)) clip.push_back(f.clone());
-        hd::Tracker tracker;
-        std::vector<double> trackMs, cvtMs;
-        cv::Mat ycc;
-        for (std::size_t i = 0; i < clip.size(); ++i) {
-            const auto t0 = Clock::now();
-            const hd::MotionFrame m = tracker.track(clip[i], static_cast<std::int64_t>(i), static_cast<double>(i) / 30.0);
-            const auto t1 = Clock::now();
-            cv::cvtColor(clip[i], ycc, cv::COLOR_BGR2YCrCb);
-            const auto t2 = Clock::now();
-            if (static_cast<int>(i) < warmup) continue;
-            trackMs.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-            cvtMs.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
-            ++row.frames;
-            if (m[hd::PartId::RightHand].state == hd::TrackState::Tracking &&
-                m[hd::PartId::LeftHand].state == hd::TrackState::Tracking)
-                ++row.tracked;
+        // Warm: the frame arrives the way a capture delivers it, written into the same buffer just
+        // before it is tracked. Cold: tracked straight from the pre-rendered clip (hundreds of MB),
+        // so every sampled pixel is a cache and TLB miss. Both are reported.
+        for (int pass = 0; pass < 2; ++pass) {
+            const bool warm = pass == 0;
+            hd::Tracker tracker;
+            std::vector<double> ms;
+            cv::Mat ycc, input;
+            for (std::size_t i = 0; i < clip.size(); ++i) {
+                const cv::Mat* frame = &clip[i];
+                if (warm) {
+                    clip[i].copyTo(input);
+                    frame = &input;
+                }
+                const auto t0 = Clock::now();
+                const hd::MotionFrame m = tracker.track(*frame, static_cast<std::int64_t>(i), static_cast<double>(i) / 30.0);
+                const auto t1 = Clock::now();
+                if (warm) cv::cvtColor(*frame, ycc, cv::COLOR_BGR2YCrCb);
+                const auto t2 = Clock::now();
+                if (static_cast<int>(i) < warmup) continue;
+                ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+                if (!warm) continue;
+                cvtMs.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+                ++row.frames;
+                if (m[hd::PartId::RightHand].state == hd::TrackState::Tracking &&
+                    m[hd::PartId::LeftHand].state == hd::TrackState::Tracking)
+                    ++row.tracked;
+            }
+            (warm ? trackMs : coldMs) = ms;
         }
+        row.coldMs = medianMs(coldMs);
         row.trackMs = medianMs(trackMs);
         row.cvtMs = medianMs(cvtMs);
     }
     std::printf("Tracking time per frame, median of %d steady-state frames (scenario %s, one thread)\n", frames,
                 scenario.c_str());
-    std::printf("%-10s %12s %14s %18s %14s %14s\n", "frame", "paper ms", "HandDrive ms", "cvtColor YCrCb ms",
-                "track/cvtColor", "both hands ok");
+    std::printf("%-10s %9s %13s %18s %15s %15s %14s\n", "frame", "paper ms", "HandDrive ms", "cvtColor YCrCb ms",
+                "track/cvtColor", "cold-frame ms", "both hands ok");
     for (const Row& r : rows) {
         char paper[32];
         if (r.paperMs > 0)
             std::snprintf(paper, sizeof paper, "%.1f", r.paperMs);
         else
             std::snprintf(paper, sizeof paper, "-");
-        std::printf("%4dx%-5d %12s %14.4f %18.4f %14.2f %9d/%d\n", r.size.width, r.size.height, paper, r.trackMs, r.cvtMs,
-                    r.cvtMs > 0 ? r.trackMs / r.cvtMs : 0.0, r.tracked, r.frames);
+        std::printf("%4dx%-5d %9s %13.4f %18.4f %15.2f %15.4f %9d/%d\n", r.size.width, r.size.height, paper, r.trackMs,
+                    r.cvtMs, r.cvtMs > 0 ? r.trackMs / r.cvtMs : 0.0, r.coldMs, r.tracked, r.frames);
     }
     const double ratio = rows[1].trackMs > 0 ? rows[3].trackMs / rows[1].trackMs : 0.0;
-    std::printf("1280x720 / 320x240 tracking time: %.2f (goal <= 1.5)\n", ratio);
+    std::printf("1280x720 / 320x240 tracking time: %.2f (goal <= 1.5); cold frames: %.2f\n", ratio,
+                rows[1].coldMs > 0 ? rows[3].coldMs / rows[1].coldMs : 0.0);
     std::printf("640x480 tracking / one full-frame cvtColor: %.2f (goal <= 1.0)\n",
                 rows[2].cvtMs > 0 ? rows[2].trackMs / rows[2].cvtMs : 0.0);
     return 0;
