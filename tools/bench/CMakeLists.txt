@@ -1,4 +1,8 @@
 # Benchmarks: each prints a table. Targets for speed live here, never in timed unit tests.
+# sim_bench (sim): simulation speed, one car on the default circuit driven by the autopilot.
+add_executable(sim_bench sim_bench.cpp)
+target_link_libraries(sim_bench PRIVATE handdrive_sim handdrive_warnings)
+target_compile_definitions(sim_bench PRIVATE HANDDRIVE_DATA_DIR="${HANDDRIVE_DATA_DIR}")
 
 # tracker_accuracy (synth): HandDrive's tracker vs the CamShift baseline on the synthetic set.
 # HandDrive's tracker joins in as soon as its implementation is in the tree.
@@ -15,3 +19,7 @@ endif()
 add_executable(render_frame_bench RenderFrameBench.cpp)
 target_link_libraries(render_frame_bench PRIVATE handdrive_render handdrive_sim PkgConfig::EPOXY CLI11::CLI11 handdrive_warnings)
 target_compile_definitions(render_frame_bench PRIVATE HANDDRIVE_DATA_DIR="${HANDDRIVE_DATA_DIR}")
+
+# tracker_latency (tracker): the paper's Table 1, beside one full-frame cvtColor of the same frames.
+add_executable(tracker_latency TrackerLatency.cpp)
+target_link_libraries(tracker_latency PRIVATE handdrive_tracker handdrive_synth CLI11::CLI11 handdrive_warnings)
