@@ -2,11 +2,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "app/DriveSession.h"
+#include "app/GameLoop.h"
 
 #ifndef HANDDRIVE_DATA_DIR
 #define HANDDRIVE_DATA_DIR "."
@@ -16,9 +20,35 @@ namespace hd {
 
 namespace {
 
-int runDrive(const DriveOptions& options, bool headless) {
-    if (!headless) {
-        std::fputs("drive: only --headless is available in this build (expected --headless)\n", stderr);
+// Rendering options (the renderer's part of `drive`): screenshots, video, window.
+struct RenderArgs {
+    std::vector<std::string> screenshots;  // "T:FILE.png"
+    std::string record;
+    double fps = 30.0;
+    int width = 1280;
+    int height = 720;
+    std::string camera = "chase";
+};
+
+int runDrive(const DriveOptions& options, bool headless, const RenderArgs& r) {
+    GameOptions g;
+    g.dataDir = options.dataDir;
+    g.trackName = options.track;
+    g.width = r.width;
+    g.height = r.height;
+    g.videoFps = r.fps;
+    g.camera = r.camera == "cockpit" ? CameraMode::Cockpit : r.camera == "orbit" ? CameraMode::Orbit : CameraMode::Chase;
+    for (const auto& spec : r.screenshots) {
+        auto shot = parseScreenshotSpec(spec);
+        if (!shot) {
+            std::fprintf(stderr, "drive: %s\n", shot.error().c_str());
+            return 2;
+        }
+        g.screenshots.push_back(*shot);
+    }
+    if (!r.record.empty()) g.video = r.record;
+    if (!headless && !std::getenv("DISPLAY")) {
+        std::fputs("drive: no display (DISPLAY is unset); expected --headless\n", stderr);
         return 2;
     }
     auto session = DriveSession::create(options);
@@ -26,9 +56,23 @@ int runDrive(const DriveOptions& options, bool headless) {
         std::fprintf(stderr, "%s\n", session.error().c_str());
         return 1;
     }
-    const double wall = runHeadless(**session);
-    std::fputs(driveSummary(**session, wall).c_str(), stdout);
-    return 0;
+    DriveSession& s = **session;
+    const auto planner = [&s](const Simulation&) { return s.plannedControls(); };
+    const auto tick = [&s](const Controls& c) { s.step(c); };
+    const auto finished = [&s] { return s.finished(); };
+    const auto start = std::chrono::steady_clock::now();
+    int rc = 0;
+    if (!headless) {
+        rc = runWindowedGame(g, s.simulation(), planner, tick, finished);
+    } else if (!g.screenshots.empty() || g.video) {
+        rc = runRenderedDrive(g, s.simulation(), planner, tick, finished);
+    } else {
+        const double wall = runHeadless(s);
+        std::fputs(driveSummary(s, wall).c_str(), stdout);
+        return 0;
+    }
+    std::fputs(driveSummary(s, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()).c_str(), stdout);
+    return rc;
 }
 
 }  // namespace
@@ -44,7 +88,7 @@ void addDriveCommand(CLI::App& app) {
     auto duration = std::make_shared<double>(0.0);
     auto laps = std::make_shared<int>(0);
 
-    cmd->add_flag("--headless", *headless, "Run without a window, as fast as possible");
+    cmd->add_flag("--headless", *headless, "Run without a window (as fast as possible; rendered offscreen if --screenshot/--record)");
     auto* scriptOpt = cmd->add_option("--script", *scriptStr, "JSON drive script (see game/sim/DRIVE_SCRIPT.md)");
     auto* autoOpt = cmd->add_flag("--autopilot", options->autopilot, "Let the built-in autopilot drive");
     scriptOpt->excludes(autoOpt);
@@ -57,6 +101,13 @@ void addDriveCommand(CLI::App& app) {
         ->capture_default_str();
     cmd->add_option("--hz", options->tickRateHz, "Physics ticks per second")->check(CLI::Range(60.0, 1000.0))->capture_default_str();
     cmd->add_option("--data-dir", *dataDirStr, "Folder that holds assets/")->capture_default_str();
+    auto render = std::make_shared<RenderArgs>();
+    cmd->add_option("--screenshot", render->screenshots, "T:FILE.png: the rendered frame at simulated time T s (repeatable)");
+    cmd->add_option("--record", render->record, "Write a video (.mp4 or .avi) of the drive, frame rate in simulated time");
+    cmd->add_option("--fps", render->fps, "Video frames per simulated second")->check(CLI::Range(1.0, 240.0))->capture_default_str();
+    cmd->add_option("--width", render->width, "Rendered frame width, pixels")->check(CLI::Range(64, 8192))->capture_default_str();
+    cmd->add_option("--height", render->height, "Rendered frame height, pixels")->check(CLI::Range(64, 8192))->capture_default_str();
+    cmd->add_option("--camera", render->camera, "chase, cockpit or orbit")->check(CLI::IsMember({"chase", "cockpit", "orbit"}));
 
     cmd->callback([=] {
         DriveOptions o = *options;
@@ -65,7 +116,7 @@ void addDriveCommand(CLI::App& app) {
         o.dataDir = *dataDirStr;
         if (durationOpt->count() > 0) o.durationS = *duration;
         if (lapsOpt->count() > 0) o.laps = *laps;
-        const int rc = runDrive(o, *headless);
+        const int rc = runDrive(o, *headless, *render);
         if (rc != 0) {
             std::fflush(stdout);
             std::exit(rc);  // the error line is already printed; CLI11 would add a --help hint

@@ -1,6 +1,6 @@
 #pragma once
-// `handdrive drive`: scripted or autopilot drives. Headless for now; the windowed game, screenshots and
-// recording are added to the same subcommand by the renderer (they reuse DriveSession).
+// `handdrive drive`: scripted or autopilot drives, headless (as fast as possible, or rendered offscreen
+// with --screenshot T:FILE / --record FILE) or in a window without --headless (game/app/GameLoop.h).
 
 namespace CLI {
 class App;

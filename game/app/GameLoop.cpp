@@ -18,6 +18,8 @@
 #include "render/GameScene.h"
 #include "render/GlfwWindow.h"
 #include "render/ImageIo.h"
+#include "sim/Autopilot.h"
+#include "sim/FixedTimestep.h"
 
 namespace hd {
 
@@ -93,22 +95,9 @@ std::expected<std::pair<double, std::filesystem::path>, std::string> parseScreen
     return std::make_pair(v, std::filesystem::path(spec.substr(colon + 1)));
 }
 
-ControlPlanner centreLinePlanner(const Track& track, float cruiseMps) {
-    return [&track, cruiseMps, hint = TrackProjection{}](const Simulation& sim) mutable {
-        const CarState& car = sim.car();
-        hint = track.project(car.position, &hint);
-        const double look = 8.0 + 0.6 * std::max(0.0f, car.speedMps);
-        const TrackSample target = track.sampleAt(hint.s + look);
-        const glm::mat3 r = glm::mat3_cast(car.orientation);
-        const glm::vec3 d = target.position - car.position;
-        const float x = glm::dot(d, r[0]), z = glm::dot(d, r[2]);
-        Controls c;
-        c.steer = std::clamp(-2.0f * std::atan2(x, std::max(z, 0.1f)), -1.0f, 1.0f);  // + steer = right = -X
-        const float err = cruiseMps - car.speedMps;
-        c.throttle = std::clamp(err * 0.3f, 0.0f, 1.0f);
-        c.brake = std::clamp(-err * 0.2f, 0.0f, 1.0f);
-        return c;
-    };
+ControlPlanner autopilotPlanner(const Simulation& sim) {
+    auto pilot = std::make_shared<Autopilot>(*sim.track(), sim.settings().car);
+    return [pilot](const Simulation& s) { return pilot->drive(s.car(), s.trackStatus().projection); };
 }
 
 int runRenderedDrive(const GameOptions& o, Simulation& sim, const ControlPlanner& planner, const TickFunction& tick,
@@ -205,19 +194,18 @@ int runWindowedGame(const GameOptions& o, Simulation& sim, const ControlPlanner&
     }
     KeyboardDriver keyboard;
     bool paused = false;
-    double accumulator = 0.0;
+    // At most this many ticks per frame: a slow frame slows the game down rather than making the
+    // physics take a bigger step (or spiral into ever more catch-up).
+    FixedTimestep clock(sim.dt(), std::max(1, static_cast<int>(std::ceil(0.1 / sim.dt()))));
     double last = window.timeS();
     float fps = 60.0f;
     int frames = 0;
     Controls live;
-    // At most this many ticks per frame: a slow frame slows the game down rather than making the
-    // physics take a bigger step (or spiral into ever more catch-up).
-    const int maxTicksPerFrame = std::max(1, static_cast<int>(std::ceil(0.1 / sim.dt())));
     auto reset = [&] {
         sim.resetToTrack();
         keyboard.reset();
         (*scene)->snapCamera(sim.car());
-        accumulator = 0.0;
+        clock.reset();
     };
     while (!window.shouldClose()) {
         for (GameKey k : window.pollEvents()) {
@@ -245,18 +233,14 @@ int runWindowedGame(const GameOptions& o, Simulation& sim, const ControlPlanner&
                     if (std::fabs(g.steer) > 0.0f || g.throttle > 0.0f || g.brake > 0.0f || g.reverse) live = g;
                 }
             }
-            accumulator += frameDt;
-            int ticks = 0;
-            while (accumulator >= sim.dt() && ticks < maxTicksPerFrame) {
+            const int ticks = clock.advance(frameDt);
+            for (int i = 0; i < ticks; ++i) {
                 const Controls c = planner ? planner(sim) : live;
                 if (tick) tick(c);
                 else sim.step(c);
-                accumulator -= sim.dt();
-                ++ticks;
             }
-            if (ticks == maxTicksPerFrame) accumulator = std::min(accumulator, sim.dt());
         }
-        const float alpha = static_cast<float>(std::clamp(accumulator / sim.dt(), 0.0, 1.0));
+        const float alpha = static_cast<float>(std::clamp(clock.alpha(), 0.0, 1.0));
         const CarState car = interpolate(sim.previousCar(), sim.car(), alpha);
         (*scene)->updateCamera(paused ? 0.0f : static_cast<float>(frameDt), car);
         const HudData hud = hudFor(sim, car, sim.appliedControls(), fps, paused, (*scene)->camera());

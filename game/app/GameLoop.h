@@ -59,8 +59,7 @@ int runRenderedDrive(const GameOptions& options, Simulation& sim, const ControlP
 /// Parses "T:path" (T in simulated seconds, >= 0) for --screenshot. One-line error.
 std::expected<std::pair<double, std::filesystem::path>, std::string> parseScreenshotSpec(const std::string& spec);
 
-/// A planner that follows the centre line at a modest speed (pure pursuit). Used where no autopilot
-/// is given; needs a track.
-ControlPlanner centreLinePlanner(const Track& track, float cruiseMps = 16.0f);
+/// The simulation's autopilot as a planner (needs a track). The returned planner owns its Autopilot.
+ControlPlanner autopilotPlanner(const Simulation& sim);
 
 }  // namespace hd

@@ -1,5 +1,6 @@
 #include "app/PlayCommand.h"
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -8,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/DriveSession.h"
 #include "app/GameLoop.h"
 
 namespace hd {
@@ -57,9 +59,9 @@ int runPlay(PlayArgs& a) {
             for (const auto& s : o.screenshots) last = std::max(last, s.first);
             o.durationS = o.video ? std::max(last, 20.0) : last;
         }
-        return runRenderedDrive(o, sim, centreLinePlanner(*shared));
+        return runRenderedDrive(o, sim, autopilotPlanner(sim));
     }
-    return runWindowedGame(o, sim, a.autopilot ? centreLinePlanner(*shared) : ControlPlanner{});
+    return runWindowedGame(o, sim, a.autopilot ? autopilotPlanner(sim) : ControlPlanner{});
 }
 
 }  // namespace
@@ -90,15 +92,34 @@ void addPlayCommand(CLI::App& app) {
 }
 
 int runDefaultGame(const std::filesystem::path& dataDir) {
-    PlayArgs a;
-    a.dataDir = dataDir.string();
-    if (!std::getenv("DISPLAY")) {
-        a.headless = true;
-        a.record = "out/drive.mp4";
-        a.game.durationS = 60.0;
-        std::printf("handdrive: no display; recording a 60 s autopilot drive to out/drive.mp4\n");
+    if (std::getenv("DISPLAY")) {
+        PlayArgs a;
+        a.dataDir = dataDir.string();
+        return runPlay(a);
     }
-    return runPlay(a);
+    // No display: one autopilot lap, rendered to a video, with the simulation's telemetry beside it.
+    DriveOptions d;
+    d.dataDir = dataDir;
+    d.autopilot = true;
+    d.laps = 1;
+    d.telemetry = "out/drive_telemetry.csv";
+    std::error_code ec;
+    std::filesystem::create_directories("out", ec);
+    auto session = DriveSession::create(d);
+    if (!session) {
+        std::fprintf(stderr, "handdrive: %s\n", session.error().c_str());
+        return 1;
+    }
+    std::printf("handdrive: no display; recording one autopilot lap to out/drive.mp4 (telemetry: out/drive_telemetry.csv)\n");
+    GameOptions o;
+    o.dataDir = dataDir;
+    o.video = "out/drive.mp4";
+    DriveSession& s = **session;
+    const auto start = std::chrono::steady_clock::now();
+    const int rc = runRenderedDrive(o, s.simulation(), [&s](const Simulation&) { return s.plannedControls(); },
+                                    [&s](const Controls& c) { s.step(c); }, [&s] { return s.finished(); });
+    std::fputs(driveSummary(s, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()).c_str(), stdout);
+    return rc;
 }
 
 }  // namespace hd

@@ -47,8 +47,9 @@ void ChaseCamera::snap(glm::vec3 car, float yaw) {
     init_ = true;
 }
 
-void ChaseCamera::update(float dt, glm::vec3 car, float yaw) {
+void ChaseCamera::update(float dt, glm::vec3 car, float yaw, glm::vec3 carVel) {
     if (!std::isfinite(dt) || !std::isfinite(yaw) || !std::isfinite(car.x + car.y + car.z)) return;
+    if (!std::isfinite(carVel.x + carVel.y + carVel.z)) carVel = glm::vec3(0.0f);
     if (!init_) {
         snap(car, yaw);
         return;
@@ -57,9 +58,11 @@ void ChaseCamera::update(float dt, glm::vec3 car, float yaw) {
     // The heading follows the car's yaw with first-order lag, taking the short way round.
     heading_ += wrapPi(yaw - heading_) * (1.0f - std::exp(-s_.headingRate * dt));
     heading_ = wrapPi(heading_);
-    // Critically damped spring, closed form: x(t) = (x0 + (v0 + w x0) t) e^{-w t}.
+    // Critically damped spring, closed form: x(t) = (x0 + (v0 + w x0) t) e^{-w t}. Following a goal
+    // that moves at speed v it settles 2v/w behind; leading the goal by that much cancels the lag
+    // (less half a step, because the goal is held still during each step).
     const float w = s_.stiffness;
-    const glm::vec3 goal = desired(car);
+    const glm::vec3 goal = desired(car) + carVel * (2.0f / w - 0.5f * dt);
     const glm::vec3 x0 = pos_ - goal;
     const float e = std::exp(-w * dt);
     const glm::vec3 temp = (vel_ + w * x0) * dt;

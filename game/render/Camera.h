@@ -20,8 +20,8 @@ struct ChaseSettings {
     float heightM = 2.3f;         ///< above the car's origin
     float lookAheadM = 3.0f;      ///< the camera looks at a point this far ahead of the car
     float lookHeightM = 0.9f;
-    float stiffness = 6.0f;       ///< spring angular frequency, 1/s (critically damped)
-    float headingRate = 4.0f;     ///< how fast the camera swings behind the car, 1/s
+    float stiffness = 8.0f;       ///< spring angular frequency, 1/s (critically damped)
+    float headingRate = 5.0f;     ///< how fast the camera swings behind the car, 1/s
     float fovYRad = 1.05f;
 };
 
@@ -31,7 +31,9 @@ class ChaseCamera {
 public:
     explicit ChaseCamera(ChaseSettings s = {}) : s_(s) {}
     /// Advances by dtS seconds towards the car's pose (position, yaw in radians as in CarState).
-    void update(float dtS, glm::vec3 carPosition, float carYawRad);
+    /// carVelocity (m/s) feeds forward so that at a steady speed the camera keeps its distance; it
+    /// falls back when the car accelerates and closes in when it brakes.
+    void update(float dtS, glm::vec3 carPosition, float carYawRad, glm::vec3 carVelocity = glm::vec3(0.0f));
     /// Jumps to the rest position (after a reset or at start).
     void snap(glm::vec3 carPosition, float carYawRad);
     CameraView view() const;

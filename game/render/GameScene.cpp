@@ -75,7 +75,7 @@ void GameScene::snapCamera(const CarState& car) {
 }
 
 void GameScene::updateCamera(float dtS, const CarState& car) {
-    chase_.update(dtS, car.position, car.yawRad);
+    chase_.update(dtS, car.position, car.yawRad, car.velocity);
     orbit_.target = car.position;
     orbit_.distanceM = 9.0f;
     orbit_.pitchRad = 0.35f;

@@ -44,6 +44,20 @@ TEST(ChaseCamera, SpringFollowsWithoutOvershootAndSettles) {
     EXPECT_NEAR(cam.position().z, goalZ, 1e-3f);
 }
 
+TEST(ChaseCamera, KeepsItsDistanceAtSteadySpeed) {
+    ChaseCamera cam;
+    const glm::vec3 v(0.0f, 0.0f, 30.0f);  // 108 km/h along +Z
+    glm::vec3 car(0.0f);
+    cam.snap(car, 0.0f);
+    const float rest = glm::length(cam.position() - car);
+    for (int i = 0; i < 600; ++i) {
+        car += v / 60.0f;
+        cam.update(1.0f / 60.0f, car, 0.0f, v);
+    }
+    EXPECT_NEAR(glm::length(cam.position() - car), rest, 0.05f);
+    // Without the velocity feed-forward the same spring would trail 2 v / w = 10 m further back.
+}
+
 TEST(ChaseCamera, FrameRateIndependent) {
     ChaseCamera a, b;
     a.snap(glm::vec3(0.0f), 0.0f);

@@ -19,6 +19,7 @@
 
 #include "render/EglContext.h"
 #include "render/GameScene.h"
+#include "sim/Autopilot.h"
 #include "sim/Simulation.h"
 
 using namespace hd;
@@ -43,19 +44,6 @@ double p95(std::vector<double> v) {
     return v[std::min(v.size() - 1, static_cast<std::size_t>(0.95 * static_cast<double>(v.size())))];
 }
 double mean(const std::vector<double>& v) { return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()); }
-
-// Simple follower for the benchmark drive: steer towards the centre line 10 m ahead, ~60 km/h.
-Controls follow(const Simulation& sim, TrackProjection& hint) {
-    const CarState& car = sim.car();
-    hint = sim.track()->project(car.position, &hint);
-    const TrackSample t = sim.track()->sampleAt(hint.s + 10.0 + 0.5 * car.speedMps);
-    const glm::mat3 r = glm::mat3_cast(car.orientation);
-    const glm::vec3 d = t.position - car.position;
-    Controls c;
-    c.steer = std::clamp(-2.0f * std::atan2(glm::dot(d, r[0]), std::max(glm::dot(d, r[2]), 0.1f)), -1.0f, 1.0f);
-    c.throttle = car.speedMps < 16.0f ? 0.7f : 0.0f;
-    return c;
-}
 
 }  // namespace
 
@@ -114,13 +102,13 @@ int main(int argc, char** argv) {
             return 1;
         }
         Simulation sim(track);
-        TrackProjection hint;
+        const Autopilot pilot(*track, sim.settings().car);
         (*scene)->snapCamera(sim.car());
         Stats st;
         const int warmup = 5;
         for (int f = 0; f < frames + warmup; ++f) {
             const auto t0 = Clock::now();
-            for (int k = 0; k < 4; ++k) sim.step(follow(sim, hint));
+            for (int k = 0; k < 4; ++k) sim.step(pilot.drive(sim.car(), sim.trackStatus().projection));
             (*scene)->updateCamera(1.0f / 60.0f, sim.car());
             const auto t1 = Clock::now();
             if (cfg.empty) {
