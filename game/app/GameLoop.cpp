@@ -192,7 +192,8 @@ int runWindowedGame(const GameOptions& o, Simulation& sim, const ControlPlanner&
         std::fprintf(stderr, "play: %s\n", scene.error().c_str());
         return 1;
     }
-    KeyboardDriver keyboard;
+    window.setKeyBindings(o.input.keys);
+    KeyboardDriver keyboard(o.input.keyboard);
     bool paused = false;
     // At most this many ticks per frame: a slow frame slows the game down rather than making the
     // physics take a bigger step (or spiral into ever more catch-up).
@@ -228,7 +229,7 @@ int runWindowedGame(const GameOptions& o, Simulation& sim, const ControlPlanner&
             } else {
                 live = keyboard.update(window.driveKeys(), static_cast<float>(frameDt), sim.car().speedMps);
                 if (auto pad = window.gamepad()) {
-                    const Controls g = mapGamepad(*pad);
+                    const Controls g = mapGamepad(*pad, o.input.gamepad);
                     // The pad takes over while it is being used; the keyboard otherwise.
                     if (std::fabs(g.steer) > 0.0f || g.throttle > 0.0f || g.brake > 0.0f || g.reverse) live = g;
                 }

@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "input/InputConfig.h"
 #include "render/Camera.h"
 #include "sim/Simulation.h"
 
@@ -34,6 +35,7 @@ struct GameOptions {
     std::optional<std::filesystem::path> video;                          ///< .mp4 / .avi
     double videoFps = 30.0;          ///< frames per simulated second
     double durationS = 0.0;          ///< headless: stop after this many simulated seconds (0 = when `finished` says)
+    InputConfig input;               ///< keys, keyboard steering feel, gamepad dead zones
     int maxFrames = 0;               ///< window: close after this many frames (0 = never; for automated runs)
 };
 

@@ -26,6 +26,7 @@ struct PlayArgs {
     bool autopilot = false;
     bool noVsync = false;
     bool noHud = false;
+    std::string controls;
 };
 
 int runPlay(PlayArgs& a) {
@@ -45,6 +46,19 @@ int runPlay(PlayArgs& a) {
         o.screenshots.push_back(*spec);
     }
     if (!a.record.empty()) o.video = a.record;
+    {
+        // Keys and sensitivity: --controls FILE, else the defaults shipped in assets/config/controls.json.
+        const std::filesystem::path file = a.controls.empty() ? o.dataDir / "assets/config/controls.json" : std::filesystem::path(a.controls);
+        std::error_code ec;
+        if (!a.controls.empty() || std::filesystem::exists(file, ec)) {
+            auto cfg = loadInputConfig(file);
+            if (!cfg) {
+                std::fprintf(stderr, "play: %s\n", cfg.error().c_str());
+                return 2;
+            }
+            o.input = *cfg;
+        }
+    }
     auto track = Track::load(trackPath(o.dataDir, o.trackName));
     if (!track) {
         std::fprintf(stderr, "play: %s\n", track.error().c_str());
@@ -83,6 +97,7 @@ void addPlayCommand(CLI::App& app) {
     cmd->add_flag("--no-vsync", a->noVsync, "do not wait for the display refresh");
     cmd->add_flag("--fullscreen", a->game.fullscreen, "start fullscreen (F11 toggles)");
     cmd->add_flag("--no-hud", a->noHud, "hide the HUD");
+    cmd->add_option("--controls", a->controls, "JSON file with key bindings and steering sensitivity (default assets/config/controls.json)");
     cmd->add_option("--max-frames", a->game.maxFrames, "window: quit after this many frames (automated runs)");
     cmd->add_option("--data-dir", a->dataDir, "folder holding shaders/ and assets/");
     cmd->callback([a] {

@@ -4,9 +4,37 @@
 // epoxy must come first: it replaces the system GL header GLFW would otherwise include.
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
+#include <cstdlib>
+
 namespace hd {
 
 namespace {
+int glfwKeyCode(const std::string& n) {
+    if (n.size() == 1 && n[0] >= 'A' && n[0] <= 'Z') return GLFW_KEY_A + (n[0] - 'A');
+    if (n.size() == 1 && n[0] >= '0' && n[0] <= '9') return GLFW_KEY_0 + (n[0] - '0');
+    if (n.size() >= 2 && n[0] == 'F') {
+        const int k = std::atoi(n.c_str() + 1);
+        if (k >= 1 && k <= 12) return GLFW_KEY_F1 + (k - 1);
+    }
+    static const std::pair<const char*, int> kTable[] = {
+        {"LEFT", GLFW_KEY_LEFT}, {"RIGHT", GLFW_KEY_RIGHT}, {"UP", GLFW_KEY_UP}, {"DOWN", GLFW_KEY_DOWN},
+        {"SPACE", GLFW_KEY_SPACE}, {"ESCAPE", GLFW_KEY_ESCAPE}, {"ENTER", GLFW_KEY_ENTER}, {"TAB", GLFW_KEY_TAB},
+        {"BACKSPACE", GLFW_KEY_BACKSPACE}, {"LEFT_SHIFT", GLFW_KEY_LEFT_SHIFT}, {"RIGHT_SHIFT", GLFW_KEY_RIGHT_SHIFT},
+        {"LEFT_CONTROL", GLFW_KEY_LEFT_CONTROL}, {"RIGHT_CONTROL", GLFW_KEY_RIGHT_CONTROL}, {"LEFT_ALT", GLFW_KEY_LEFT_ALT},
+        {"RIGHT_ALT", GLFW_KEY_RIGHT_ALT}};
+    for (const auto& [name, code] : kTable)
+        if (n == name) return code;
+    return -1;
+}
+std::vector<int> codesFor(const std::vector<std::string>& names) {
+    std::vector<int> out;
+    for (const auto& n : names)
+        if (const int c = glfwKeyCode(n); c >= 0) out.push_back(c);
+    return out;
+}
+bool contains(const std::vector<int>& v, int k) { return std::find(v.begin(), v.end(), k) != v.end(); }
+
 std::string lastGlfwError() {
     const char* desc = nullptr;
     glfwGetError(&desc);
@@ -43,6 +71,7 @@ std::expected<std::unique_ptr<GlfwWindow>, std::string> GlfwWindow::create(const
     glfwSwapInterval(s.vsync ? 1 : 0);
     glfwSetWindowUserPointer(self->window_, self.get());
     glfwSetKeyCallback(self->window_, &GlfwWindow::keyCallback);
+    self->setKeyBindings(KeyBindings{});
     return self;
 }
 
@@ -54,14 +83,17 @@ GlfwWindow::~GlfwWindow() {
 void GlfwWindow::keyCallback(GLFWwindow* w, int key, int, int action, int) {
     auto* self = static_cast<GlfwWindow*>(glfwGetWindowUserPointer(w));
     if (!self || action != GLFW_PRESS) return;
-    switch (key) {
-        case GLFW_KEY_ESCAPE: self->pressed_.push_back(GameKey::Quit); break;
-        case GLFW_KEY_P: self->pressed_.push_back(GameKey::Pause); break;
-        case GLFW_KEY_R: self->pressed_.push_back(GameKey::Reset); break;
-        case GLFW_KEY_C: self->pressed_.push_back(GameKey::Camera); break;
-        case GLFW_KEY_F11: self->pressed_.push_back(GameKey::Fullscreen); break;
-        default: break;
-    }
+    const Codes& c = self->codes_;
+    if (contains(c.quit, key)) self->pressed_.push_back(GameKey::Quit);
+    if (contains(c.pause, key)) self->pressed_.push_back(GameKey::Pause);
+    if (contains(c.reset, key)) self->pressed_.push_back(GameKey::Reset);
+    if (contains(c.camera, key)) self->pressed_.push_back(GameKey::Camera);
+    if (contains(c.fullscreen, key)) self->pressed_.push_back(GameKey::Fullscreen);
+}
+
+void GlfwWindow::setKeyBindings(const KeyBindings& k) {
+    codes_ = {codesFor(k.left), codesFor(k.right), codesFor(k.throttle), codesFor(k.back), codesFor(k.brake),
+              codesFor(k.reset), codesFor(k.pause), codesFor(k.camera), codesFor(k.fullscreen), codesFor(k.quit)};
 }
 
 glm::ivec2 GlfwWindow::framebufferSize() const {
@@ -99,13 +131,15 @@ void GlfwWindow::toggleFullscreen() {
 }
 
 DriveKeys GlfwWindow::driveKeys() const {
-    auto down = [&](int k) { return glfwGetKey(window_, k) == GLFW_PRESS; };
+    auto down = [&](const std::vector<int>& keys) {
+        return std::any_of(keys.begin(), keys.end(), [&](int k) { return glfwGetKey(window_, k) == GLFW_PRESS; });
+    };
     DriveKeys k;
-    k.left = down(GLFW_KEY_LEFT) || down(GLFW_KEY_A);
-    k.right = down(GLFW_KEY_RIGHT) || down(GLFW_KEY_D);
-    k.throttle = down(GLFW_KEY_UP) || down(GLFW_KEY_W);
-    k.back = down(GLFW_KEY_DOWN) || down(GLFW_KEY_S);
-    k.handbrake = down(GLFW_KEY_SPACE);
+    k.left = down(codes_.left);
+    k.right = down(codes_.right);
+    k.throttle = down(codes_.throttle);
+    k.back = down(codes_.back);
+    k.handbrake = down(codes_.brake);
     return k;
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "input/GamepadMapping.h"
+#include "input/InputConfig.h"
 #include "input/KeyboardDriver.h"
 #include "render/GlContext.h"
 
@@ -46,8 +47,10 @@ public:
     bool shouldClose() const;
     void requestClose();
     void toggleFullscreen();
-    /// Driving keys held now (arrows and WASD, Space).
+    /// Driving keys held now (default: arrows and WASD, Space).
     DriveKeys driveKeys() const;
+    /// Replaces the key bindings (names validated by parseInputConfig; unknown names are ignored).
+    void setKeyBindings(const KeyBindings& keys);
     /// The first connected gamepad with a standard mapping, if any.
     std::optional<GamepadReading> gamepad() const;
     /// Seconds since GLFW started (monotonic), for the frame clock of the game loop.
@@ -62,6 +65,9 @@ private:
     int windowedPos_[2] = {100, 100};
     int windowedSize_[2] = {1280, 720};
     bool vsync_ = true;
+    struct Codes {
+        std::vector<int> left, right, throttle, back, brake, reset, pause, camera, fullscreen, quit;
+    } codes_;
     static void keyCallback(GLFWwindow* w, int key, int scancode, int action, int mods);
 };
 

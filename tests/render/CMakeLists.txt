@@ -6,6 +6,7 @@ add_executable(render_unit_tests
   GamepadMappingTest.cpp
   GltfLoaderTest.cpp
   HudFormatTest.cpp
+  InputConfigTest.cpp
   KeyboardDriverTest.cpp
   MeshBuilderTest.cpp
   ShaderLogTest.cpp

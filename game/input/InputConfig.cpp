@@ -1,0 +1,124 @@
+#include "input/InputConfig.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace hd {
+
+bool isKnownKeyName(std::string_view n) {
+    if (n.size() == 1 && ((n[0] >= 'A' && n[0] <= 'Z') || (n[0] >= '0' && n[0] <= '9'))) return true;
+    if (n.size() >= 2 && n.size() <= 3 && n[0] == 'F') {
+        const int k = std::atoi(std::string(n.substr(1)).c_str());
+        if (k >= 1 && k <= 12 && std::to_string(k) == n.substr(1)) return true;
+    }
+    static const char* kNames[] = {"LEFT", "RIGHT", "UP", "DOWN", "SPACE", "ESCAPE", "ENTER", "TAB", "BACKSPACE",
+                                   "LEFT_SHIFT", "RIGHT_SHIFT", "LEFT_CONTROL", "RIGHT_CONTROL", "LEFT_ALT", "RIGHT_ALT"};
+    for (const char* k : kNames)
+        if (n == k) return true;
+    return false;
+}
+
+namespace {
+
+using json = nlohmann::json;
+
+std::expected<float, std::string> number(const json& o, const char* key, float lo, float hi, float fallback, const std::string& where) {
+    if (!o.contains(key)) return fallback;
+    const json& v = o.at(key);
+    if (!v.is_number()) return std::unexpected(where + "." + key + ": expected a number");
+    const double d = v.get<double>();
+    if (!std::isfinite(d) || d < lo || d > hi)
+        return std::unexpected(where + "." + key + ": expected " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + v.dump());
+    return static_cast<float>(d);
+}
+
+std::expected<void, std::string> onlyKeys(const json& o, std::initializer_list<const char*> allowed, const std::string& where) {
+    if (!o.is_object()) return std::unexpected(where + ": expected an object");
+    for (auto it = o.begin(); it != o.end(); ++it) {
+        bool ok = false;
+        for (const char* a : allowed) ok = ok || it.key() == a;
+        if (!ok) return std::unexpected(where + ": unknown field '" + it.key() + "'");
+    }
+    return {};
+}
+
+}  // namespace
+
+std::expected<InputConfig, std::string> parseInputConfig(std::string_view text, std::string_view source) {
+    const std::string src(source);
+    json root;
+    try {
+        root = json::parse(text);
+    } catch (const json::exception& e) {
+        return std::unexpected(src + ": not valid JSON (" + std::string(e.what()) + ")");
+    }
+    InputConfig c;
+    if (auto r = onlyKeys(root, {"keyboard", "gamepad"}, src); !r) return std::unexpected(r.error());
+    if (root.contains("keyboard")) {
+        const json& k = root["keyboard"];
+        const std::string w = src + ": keyboard";
+        if (auto r = onlyKeys(k, {"steer_rate", "centre_rate", "high_speed_kmh", "high_speed_rate_scale", "high_speed_lock", "keys"}, w); !r)
+            return std::unexpected(r.error());
+        KeyboardSettings& s = c.keyboard;
+        auto sr = number(k, "steer_rate", 0.1f, 50.0f, s.steerRatePerS, w);
+        auto cr = number(k, "centre_rate", 0.1f, 50.0f, s.centreRatePerS, w);
+        auto hs = number(k, "high_speed_kmh", 1.0f, 400.0f, s.highSpeedMps * 3.6f, w);
+        auto rs = number(k, "high_speed_rate_scale", 0.05f, 1.0f, s.highSpeedRateScale, w);
+        auto hl = number(k, "high_speed_lock", 0.05f, 1.0f, s.highSpeedLock, w);
+        for (auto* r : {&sr, &cr, &hs, &rs, &hl})
+            if (!*r) return std::unexpected(r->error());
+        s.steerRatePerS = *sr;
+        s.centreRatePerS = *cr;
+        s.highSpeedMps = *hs / 3.6f;
+        s.highSpeedRateScale = *rs;
+        s.highSpeedLock = *hl;
+        if (k.contains("keys")) {
+            const json& keys = k["keys"];
+            const std::string kw = w + ".keys";
+            if (auto r = onlyKeys(keys, {"left", "right", "throttle", "back", "brake", "reset", "pause", "camera", "fullscreen", "quit"}, kw); !r)
+                return std::unexpected(r.error());
+            const std::pair<const char*, std::vector<std::string>*> slots[] = {
+                {"left", &c.keys.left},   {"right", &c.keys.right},   {"throttle", &c.keys.throttle}, {"back", &c.keys.back},
+                {"brake", &c.keys.brake}, {"reset", &c.keys.reset},   {"pause", &c.keys.pause},       {"camera", &c.keys.camera},
+                {"fullscreen", &c.keys.fullscreen}, {"quit", &c.keys.quit}};
+            for (const auto& [name, slot] : slots) {
+                if (!keys.contains(name)) continue;
+                const json& list = keys[name];
+                if (!list.is_array() || list.empty()) return std::unexpected(kw + "." + name + ": expected a non-empty list of key names");
+                slot->clear();
+                for (const auto& v : list) {
+                    if (!v.is_string() || !isKnownKeyName(v.get<std::string>()))
+                        return std::unexpected(kw + "." + name + ": unknown key " + v.dump() + " (expected e.g. \"A\", \"LEFT\", \"SPACE\", \"F11\")");
+                    slot->push_back(v.get<std::string>());
+                }
+            }
+        }
+    }
+    if (root.contains("gamepad")) {
+        const json& g = root["gamepad"];
+        const std::string w = src + ": gamepad";
+        if (auto r = onlyKeys(g, {"stick_dead_zone", "trigger_dead_zone", "steer_exponent"}, w); !r) return std::unexpected(r.error());
+        auto sd = number(g, "stick_dead_zone", 0.0f, 0.9f, c.gamepad.stickDeadZone, w);
+        auto td = number(g, "trigger_dead_zone", 0.0f, 0.9f, c.gamepad.triggerDeadZone, w);
+        auto ex = number(g, "steer_exponent", 1.0f, 4.0f, c.gamepad.steerExponent, w);
+        for (auto* r : {&sd, &td, &ex})
+            if (!*r) return std::unexpected(r->error());
+        c.gamepad.stickDeadZone = *sd;
+        c.gamepad.triggerDeadZone = *td;
+        c.gamepad.steerExponent = *ex;
+    }
+    return c;
+}
+
+std::expected<InputConfig, std::string> loadInputConfig(const std::filesystem::path& file) {
+    std::ifstream f(file, std::ios::binary);
+    if (!f) return std::unexpected(file.string() + ": cannot read the controls file");
+    std::ostringstream ss;
+    ss << f.rdbuf();
+    return parseInputConfig(ss.str(), file.string());
+}
+
+}  // namespace hd

@@ -1,0 +1,55 @@
+#include "input/InputConfig.h"
+
+#include <gtest/gtest.h>
+
+namespace hd {
+namespace {
+
+const std::filesystem::path kSource = HANDDRIVE_SOURCE_DIR;
+
+TEST(InputConfig, ShippedDefaultsMatchTheBuiltInOnes) {
+    auto c = loadInputConfig(kSource / "assets/config/controls.json");
+    ASSERT_TRUE(c) << c.error();
+    const KeyboardSettings d;
+    EXPECT_FLOAT_EQ(c->keyboard.steerRatePerS, d.steerRatePerS);
+    EXPECT_NEAR(c->keyboard.highSpeedMps, d.highSpeedMps, 1e-4f);
+    EXPECT_EQ(c->keys.left, KeyBindings{}.left);
+    EXPECT_EQ(c->keys.quit, std::vector<std::string>{"ESCAPE"});
+    EXPECT_FLOAT_EQ(c->gamepad.stickDeadZone, GamepadSettings{}.stickDeadZone);
+}
+
+TEST(InputConfig, PartialFileOverridesOnlyWhatItNames) {
+    auto c = parseInputConfig(R"({"keyboard": {"steer_rate": 1.5, "keys": {"left": ["J"], "right": ["L"]}}})", "test");
+    ASSERT_TRUE(c) << c.error();
+    EXPECT_FLOAT_EQ(c->keyboard.steerRatePerS, 1.5f);
+    EXPECT_FLOAT_EQ(c->keyboard.centreRatePerS, KeyboardSettings{}.centreRatePerS);
+    EXPECT_EQ(c->keys.left, std::vector<std::string>{"J"});
+    EXPECT_EQ(c->keys.throttle, KeyBindings{}.throttle);
+}
+
+TEST(InputConfig, BadFilesNameTheFieldInOneLine) {
+    auto bad = [](const char* text) {
+        auto c = parseInputConfig(text, "controls.json");
+        EXPECT_FALSE(c) << text;
+        return c ? std::string() : c.error();
+    };
+    EXPECT_NE(bad("{not json").find("controls.json: not valid JSON"), std::string::npos);
+    EXPECT_NE(bad(R"({"keyboard": {"steer_rate": -1}})").find("keyboard.steer_rate"), std::string::npos);
+    EXPECT_NE(bad(R"({"keyboard": {"steer_rate": "fast"}})").find("expected a number"), std::string::npos);
+    EXPECT_NE(bad(R"({"keyboard": {"keys": {"left": ["NOPE"]}}})").find("unknown key \"NOPE\""), std::string::npos);
+    EXPECT_NE(bad(R"({"keyboard": {"keys": {"left": []}}})").find("non-empty list"), std::string::npos);
+    EXPECT_NE(bad(R"({"mouse": {}})").find("unknown field 'mouse'"), std::string::npos);
+    EXPECT_NE(bad(R"({"gamepad": {"stick_dead_zone": 2}})").find("gamepad.stick_dead_zone"), std::string::npos);
+    for (const char* t : {"{not json", R"({"mouse": {}})"}) EXPECT_EQ(bad(t).find('\n'), std::string::npos);
+    auto missing = loadInputConfig("/nonexistent/controls.json");
+    ASSERT_FALSE(missing);
+    EXPECT_NE(missing.error().find("/nonexistent/controls.json"), std::string::npos);
+}
+
+TEST(InputConfig, KeyNames) {
+    for (const char* k : {"A", "Z", "0", "F1", "F12", "SPACE", "LEFT_SHIFT", "ESCAPE"}) EXPECT_TRUE(isKnownKeyName(k)) << k;
+    for (const char* k : {"a", "F13", "F0", "F01", "", "SPACEBAR"}) EXPECT_FALSE(isKnownKeyName(k)) << k;
+}
+
+}  // namespace
+}  // namespace hd
