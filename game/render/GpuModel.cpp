@@ -1,5 +1,7 @@
 #include "render/GpuModel.h"
 
+#include <algorithm>
+
 #include <epoxy/gl.h>
 
 namespace hd {
@@ -52,6 +54,7 @@ std::expected<std::unique_ptr<GpuModel>, std::string> GpuModel::upload(const Mod
             Primitive g;
             g.indexCount = static_cast<int>(p.indices.size());
             g.material = p.material;
+            g.castsShadow = std::any_of(p.normals.begin(), p.normals.end(), [](const glm::vec3& nrm) { return nrm.y < 0.98f; });
             glGenVertexArrays(1, &g.vao);
             glBindVertexArray(g.vao);
             glGenBuffers(1, &g.vbo);

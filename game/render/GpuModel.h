@@ -19,6 +19,9 @@ public:
         std::uint32_t vao = 0, vbo = 0, ibo = 0;
         int indexCount = 0;
         int material = -1;
+        /// False for flat, upward-facing surfaces (road, grass): they only receive shadows, and
+        /// leaving them out of the shadow pass saves most of its fill.
+        bool castsShadow = true;
     };
     /// Uploads `data`. Fails with one line if GL runs out of memory or the data is inconsistent.
     static std::expected<std::unique_ptr<GpuModel>, std::string> upload(const ModelData& data);

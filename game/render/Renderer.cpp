@@ -110,7 +110,7 @@ void Renderer::drawItems(Shader& shader, std::span<const DrawItem> items, bool s
                                           ? &m.materials()[static_cast<std::size_t>(p.material)]
                                           : nullptr;
                 const bool blended = mat && mat->blend;
-                if (shadowPass ? blended : blended != blendPass) continue;
+                if (shadowPass ? (blended || !p.castsShadow) : blended != blendPass) continue;
                 if (!matrixSet) {
                     shader.set("uModel", model);
                     if (!shadowPass) shader.set("uNormalMatrix", glm::mat3(glm::inverseTranspose(model)));
@@ -182,18 +182,6 @@ void Renderer::render(const CameraView& camera, std::span<const DrawItem> items,
     const glm::mat4 proj = camera.projection(aspect);
     const glm::mat4 viewProj = proj * view;
 
-    // Sky: no depth writes, drawn first at the far plane.
-    glDisable(GL_DEPTH_TEST);
-    glDepthMask(GL_FALSE);
-    sky_.use();
-    sky_.set("uInvViewProj", glm::inverse(proj * glm::mat4(glm::mat3(view))));
-    sky_.set("uSunDir", sun);
-    sky_.set("uZenith", settings_.zenith);
-    sky_.set("uHorizon", settings_.horizon);
-    sky_.set("uGround", settings_.groundAmbient * 0.8f);
-    glBindVertexArray(emptyVao_);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
@@ -214,6 +202,20 @@ void Renderer::render(const CameraView& camera, std::span<const DrawItem> items,
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, shadowTex_);
     drawItems(scene_, items, false, false);
+    // Sky after the opaque geometry, at the far plane with a LEQUAL test: only pixels nothing else
+    // covered run its shader (a software rasteriser pays for every shaded pixel).
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_FALSE);
+    sky_.use();
+    sky_.set("uInvViewProj", glm::inverse(proj * glm::mat4(glm::mat3(view))));
+    sky_.set("uSunDir", sun);
+    sky_.set("uZenith", settings_.zenith);
+    sky_.set("uHorizon", settings_.horizon);
+    sky_.set("uGround", settings_.groundAmbient * 0.8f);
+    glBindVertexArray(emptyVao_);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDepthFunc(GL_LESS);
+    scene_.use();
     // Transparent parts (glass) after everything opaque, without depth writes.
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);

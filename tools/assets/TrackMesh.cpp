@@ -281,7 +281,9 @@ ModelData buildTrackModel(const Track& t, const TrackSceneryOptions& o) {
 
     Mesh mesh;
     mesh.name = "circuit";
-    for (auto* p : {&ground, &road, &lines, &kerbs, &walls, &start, &gantry, &cones, &trunks, &crowns, &houses, &roofs, &windows})
+        // Near, screen-filling parts first and the big ground plane last, so depth testing rejects the
+    // hidden ground pixels before shading.
+    for (auto* p : {&road, &lines, &kerbs, &start, &walls, &gantry, &cones, &trunks, &crowns, &houses, &roofs, &windows, &ground})
         if (!p->indices.empty()) mesh.primitives.push_back(std::move(*p));
     m.meshes.push_back(std::move(mesh));
     addNode(m, "circuit", -1, glm::vec3(0.0f), 0);

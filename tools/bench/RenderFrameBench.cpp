@@ -2,13 +2,14 @@
 // HUD) through EGL, split into simulation (4 ticks of 1/240 s = one 60 Hz frame), rendering (until
 // glFinish returns) and readback (glReadPixels + flip). Each configuration is compared with an empty
 // frame (clear + resolve + readback) measured in the same run, so numbers from different machines are
-// comparable as ratios.
+// comparable as ratios. Rows are interleaved frame by frame over the same drive.
 //   render_frame_bench [--frames 120] [--width 1280] [--height 720]
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <iterator>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -87,8 +88,9 @@ int main(int argc, char** argv) {
                 (*ctx)->rendererName().c_str());
     std::printf("| configuration | median ms | p95 ms | x baseline | simulation | rendering | readback |\n");
     std::printf("|---|---|---|---|---|---|---|\n");
-    double baseline = 0.0;
-    ImageData img;
+    // All configurations render the same simulated frames, interleaved frame by frame, so load from
+    // other processes on a shared machine hits every row alike.
+    std::vector<std::unique_ptr<GameScene>> scenes;
     for (const Config& cfg : configs) {
         GameSceneSettings s;
         s.dataDir = dataDir;
@@ -101,17 +103,23 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "render_frame_bench: %s\n", scene.error().c_str());
             return 1;
         }
-        Simulation sim(track);
-        const Autopilot pilot(*track, sim.settings().car);
-        (*scene)->snapCamera(sim.car());
-        Stats st;
-        const int warmup = 5;
-        for (int f = 0; f < frames + warmup; ++f) {
-            const auto t0 = Clock::now();
-            for (int k = 0; k < 4; ++k) sim.step(pilot.drive(sim.car(), sim.trackStatus().projection));
-            (*scene)->updateCamera(1.0f / 60.0f, sim.car());
+        scenes.push_back(std::move(*scene));
+    }
+    constexpr std::size_t kConfigs = std::size(configs);
+    std::vector<Stats> stats(kConfigs);
+    Simulation sim(track);
+    const Autopilot pilot(*track, sim.settings().car);
+    for (auto& sc : scenes) sc->snapCamera(sim.car());
+    ImageData img;
+    const int warmup = 5;
+    for (int f = 0; f < frames + warmup; ++f) {
+        const auto t0 = Clock::now();
+        for (int k = 0; k < 4; ++k) sim.step(pilot.drive(sim.car(), sim.trackStatus().projection));
+        const double simMs = ms(Clock::now() - t0);
+        for (std::size_t c = 0; c < kConfigs; ++c) {
             const auto t1 = Clock::now();
-            if (cfg.empty) {
+            scenes[c]->updateCamera(1.0f / 60.0f, sim.car());
+            if (configs[c].empty) {
                 glBindFramebuffer(GL_FRAMEBUFFER, (*ctx)->targetFramebuffer());
                 glClearColor(0.5f, 0.6f, 0.8f, 1.0f);
                 glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -121,25 +129,28 @@ int main(int argc, char** argv) {
                 hud.gear = sim.car().gear;
                 hud.fps = 60.0f;
                 hud.checkpointCount = 3;
-                (*scene)->render(sim.car(), (*ctx)->framebufferSize(), (*ctx)->targetFramebuffer(), cfg.hud ? &hud : nullptr, 1.0f / 60.0f);
+                scenes[c]->render(sim.car(), (*ctx)->framebufferSize(), (*ctx)->targetFramebuffer(), configs[c].hud ? &hud : nullptr,
+                                  1.0f / 60.0f);
             }
             glFinish();
             const auto t2 = Clock::now();
             (*ctx)->readPixels(img);
             const auto t3 = Clock::now();
             if (f < warmup) continue;
-            st.sim.push_back(ms(t1 - t0));
-            st.render.push_back(ms(t2 - t1));
-            st.readback.push_back(ms(t3 - t2));
-            st.total.push_back(ms(t3 - t0));
+            stats[c].sim.push_back(simMs);
+            stats[c].render.push_back(ms(t2 - t1));
+            stats[c].readback.push_back(ms(t3 - t2));
+            stats[c].total.push_back(simMs + ms(t3 - t1));
         }
+    }
+    const double baseline = median(stats[0].total);
+    for (std::size_t c = 0; c < kConfigs; ++c) {
+        const Stats& st = stats[c];
         const double med = median(st.total);
-        if (cfg.empty) baseline = med;
         const double sum = mean(st.total);
-        std::printf("| %s | %.2f | %.2f | %.1f | %.0f %% | %.0f %% | %.0f %% |\n", cfg.name, med, p95(st.total),
+        std::printf("| %s | %.2f | %.2f | %.1f | %.1f %% | %.1f %% | %.1f %% |\n", configs[c].name, med, p95(st.total),
                     baseline > 0.0 ? med / baseline : 1.0, 100.0 * mean(st.sim) / sum, 100.0 * mean(st.render) / sum,
                     100.0 * mean(st.readback) / sum);
-        std::fflush(stdout);
     }
     return 0;
 }
