@@ -46,3 +46,12 @@ if(XVFB_RUN)
     COMMAND ${XVFB_RUN} -a $<TARGET_FILE:handdrive> play --autopilot --max-frames 30 --width 640 --height 360 --no-vsync)
   set_tests_properties(render_play_window_xvfb PROPERTIES PASS_REGULAR_EXPRESSION "play: 30 frames" TIMEOUT 60)
 endif()
+# The issue's example: the frame at t = 5 s of a headless autopilot drive, with telemetry beside it.
+add_test(NAME render_drive_headless_autopilot_screenshot
+  COMMAND handdrive drive --headless --autopilot --duration 6 --width 320 --height 180
+          --screenshot 5:${render_out}/drive_5s.png --telemetry ${render_out}/drive.csv)
+set_tests_properties(render_drive_headless_autopilot_screenshot PROPERTIES PASS_REGULAR_EXPRESSION "t=5.00 s -> .*drive_5s.png")
+add_test(NAME render_drive_window_without_display_is_one_line
+  COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:handdrive> drive --autopilot --duration 1)
+set_tests_properties(render_drive_window_without_display_is_one_line PROPERTIES
+  PASS_REGULAR_EXPRESSION "drive: no display \\\\(DISPLAY is unset\\\\); expected --headless")
