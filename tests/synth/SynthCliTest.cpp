@@ -55,6 +55,18 @@ TEST(SynthCli, WritesVideoAndTruth) {
     std::filesystem::remove_all(dir);
 }
 
+TEST(SynthCli, ContactSheetWithTruthMarks) {
+    const auto dir = tempDir();
+    const auto sheet = dir / "sheet.png";
+    const CliRun r = run("--scenario hands_over_face --size 320x240 --frames 24 --draw-truth --sheet " + sheet.string());
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_GT(std::filesystem::file_size(sheet), 1000u);
+    const CliRun bad = run("--scenario steering --frames 2 --sheet /nonexistent/dir/s.png");
+    EXPECT_NE(bad.status, 0);
+    EXPECT_EQ(lines(bad.output), 1) << bad.output;
+    std::filesystem::remove_all(dir);
+}
+
 TEST(SynthCli, UnknownScenarioIsOneLine) {
     const CliRun r = run("--scenario juggling --truth /tmp/x.csv");
     EXPECT_NE(r.status, 0);

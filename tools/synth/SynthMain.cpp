@@ -19,6 +19,28 @@
 
 namespace {
 
+/// Marks the ground truth on a frame: right hand red, left hand blue, face green (with its roll);
+/// dashed-looking thin circles for occluded parts.
+void drawTruth(cv::Mat& img, const hd::MotionFrame& t) {
+    const cv::Scalar colours[3] = {{0, 0, 255}, {255, 0, 0}, {0, 200, 0}};
+    for (hd::PartId id : hd::kAllParts) {
+        const hd::PartEstimate& p = t[id];
+        const cv::Point c(cvRound(p.x), cvRound(p.y));
+        const auto& col = colours[static_cast<int>(id)];
+        const int thickness = p.state == hd::TrackState::Tracking ? 2 : 1;
+        cv::circle(img, c, std::max(2, cvRound(p.radius)), col, thickness, cv::LINE_AA);
+        cv::drawMarker(img, c, col, cv::MARKER_CROSS, 6, 1);
+        if (id == hd::PartId::Face) {
+            const double a = p.rollDeg * CV_PI / 180.0;
+            const cv::Point up(cvRound(-std::sin(a) * p.radius), cvRound(-std::cos(a) * p.radius));
+            cv::line(img, c, c + up, col, 1, cv::LINE_AA);
+        } else if (p.shape != hd::HandShape::Unknown) {
+            cv::putText(img, p.shape == hd::HandShape::Open ? "open" : "fist", c + cv::Point(cvRound(p.radius), 0),
+                        cv::FONT_HERSHEY_SIMPLEX, 0.35, col);
+        }
+    }
+}
+
 int fail(const std::string& message) {
     std::cerr << "handdrive-synth: " << message << '\n';
     return 2;
@@ -30,7 +52,7 @@ int main(int argc, char** argv) {
     hd::synth::SynthConfig config;
     std::string size = "640x480", out, truthPath, sheetPath, background = "plain", codec = "mjpg";
     double duration = 0.0;
-    bool list = false;
+    bool list = false, markTruth = false;
 
     CLI::App app{"Synthetic driver videos with exact per-frame ground truth (HandDrive)"};
     app.add_option("--scenario", config.scenario, "motion: steering, pedals, shapes, head_roll, depth, cross_hands, "
@@ -52,6 +74,7 @@ int main(int argc, char** argv) {
     app.add_flag("--lighting", config.lightingChanges, "slow lighting changes");
     app.add_option("--codec", codec, "mjpg (fast, lossy) or ffv1 (lossless)");
     app.add_option("--sheet", sheetPath, "also write a contact sheet (PNG) of 12 evenly spaced frames, for a quick look");
+    app.add_flag("--draw-truth", markTruth, "draw the ground truth onto the written frames (for looking, not for tracking)");
     app.add_flag("--list", list, "print the scenario names and exit");
     try {
         app.parse(argc, argv);
@@ -108,6 +131,7 @@ int main(int argc, char** argv) {
     cv::Mat frame;
     hd::MotionFrame gt;
     while (driver.next(frame, gt)) {
+        if (markTruth) drawTruth(frame, gt);
         if (video.isOpened()) video.write(frame);
         if (truth.is_open()) hd::writeMotionCsvRows(truth, gt);
         if (!sheet.empty()) {
