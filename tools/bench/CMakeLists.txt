@@ -1,4 +1,8 @@
 # Benchmarks: each prints a table. Targets for speed live here, never in timed unit tests.
+# sim_bench (sim): simulation speed, one car on the default circuit driven by the autopilot.
+add_executable(sim_bench sim_bench.cpp)
+target_link_libraries(sim_bench PRIVATE handdrive_sim handdrive_warnings)
+target_compile_definitions(sim_bench PRIVATE HANDDRIVE_DATA_DIR="${HANDDRIVE_DATA_DIR}")
 
 # tracker_accuracy (synth): HandDrive's tracker vs the CamShift baseline on the synthetic set.
 # HandDrive's tracker joins in as soon as its implementation is in the tree.
@@ -9,3 +13,7 @@ if(EXISTS "${CMAKE_SOURCE_DIR}/tracker/Tracker.cpp")
 else()
   target_compile_definitions(tracker_accuracy PRIVATE HANDDRIVE_HAS_TRACKER=0)
 endif()
+
+# tracker_latency (tracker): the paper's Table 1, beside one full-frame cvtColor of the same frames.
+add_executable(tracker_latency TrackerLatency.cpp)
+target_link_libraries(tracker_latency PRIVATE handdrive_tracker handdrive_synth CLI11::CLI11 handdrive_warnings)
