@@ -183,7 +183,7 @@ void SyntheticDriver::Impl::build() {
             noisePool.push_back(n);
         }
     }
-    layers.create(config.height, config.width, CV_8UC1);
+    layers = cv::Mat::zeros(config.height, config.width, CV_8UC1);
     firstPose = scenario->at(0.0);
 }
 

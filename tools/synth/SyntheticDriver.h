@@ -57,6 +57,7 @@ class SyntheticDriver {
 public:
     explicit SyntheticDriver(const SynthConfig& config);
     ~SyntheticDriver();
+    /// Movable (a moved-from driver may only be destroyed or assigned to), not copyable.
     SyntheticDriver(SyntheticDriver&&) noexcept;
     SyntheticDriver& operator=(SyntheticDriver&&) noexcept;
 
@@ -77,7 +78,8 @@ public:
     bool next(cv::Mat& frame, MotionFrame& truth);
     /// Renders frame `index` (0-based; any order). False when out of range or not ok().
     bool render(std::int64_t index, cv::Mat& frame, MotionFrame& truth);
-    /// The layer map (CV_8UC1, values from hd::synth::layer) of the last rendered frame, before blur and noise.
+    /// The layer map (CV_8UC1, values from hd::synth::layer) of the last rendered frame, before blur
+    /// and noise (all background before the first frame; with motion blur, the middle sub-frame's).
     const cv::Mat& lastLayers() const;
     /// The pose of the last rendered frame.
     const Pose& lastPose() const;
