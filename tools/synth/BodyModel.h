@@ -22,7 +22,7 @@ struct BodyLayout {
     cv::Point2d faceAxes{0.082, 0.106};  ///< face semi-axes (x, y)
     cv::Point2d neckPivot{0.0, 0.44};    ///< the head rolls about this point
     double shoulderX = 0.19;             ///< |x| of the shoulder joints
-    double shoulderY = 0.51;
+    double shoulderY = 0.51;             ///< y of the shoulder joints
     double upperArm = 0.28;              ///< shoulder to elbow as seen in the image (the upper arm hangs down)
     double forearm = 0.36;               ///< longest elbow-to-wrist distance in the image (forearms point
                                          ///< towards the camera and look shorter most of the time)
@@ -31,6 +31,7 @@ struct BodyLayout {
     double wristHalfWidth = 0.024;       ///< bare forearm at the wrist
     double palmAcross = 0.039;           ///< palm semi-axis across the hand
     double palmAlong = 0.044;            ///< palm semi-axis along the hand (wrist to fingers)
+    /// The hand's ground-truth radius: mean of the palm's semi-axes.
     double palmRadius() const { return 0.5 * (palmAcross + palmAlong); }
     double wristToPalm = 0.037;          ///< wrist joint to palm centre along the hand
     cv::Point2d wheelCentre{0.0, 0.74};  ///< the (invisible) steering wheel, in front of the chest
@@ -39,6 +40,7 @@ struct BodyLayout {
     /// Pedal-hand heights (y) for the four zones: raised, neutral, brake, lowered.
     std::array<double, 4> pedalY{0.56, 0.73, 0.84, 0.93};
     double scalePivotY = 0.62;           ///< depth scaling is about (0, scalePivotY)
+    /// Shoulder joint of arm `side` (kRight on the image's left).
     cv::Point2d shoulder(int side) const { return {side == kRight ? -shoulderX : shoulderX, shoulderY}; }
 };
 

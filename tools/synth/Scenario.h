@@ -32,11 +32,13 @@ public:
     /// All scenario names, in a stable order.
     static const std::vector<std::string>& names();
 
+    /// The scenario's name, as given to make().
     const std::string& name() const { return name_; }
     /// Natural length of the scripted motion, seconds (longer clips loop the script).
     double durationS() const { return durationS_; }
     /// The pose at time t, seconds from the start (t beyond durationS() wraps around).
     Pose at(double t) const;
+    /// The proportions the poses refer to.
     const BodyLayout& body() const { return body_; }
 
 private:
