@@ -1,5 +1,6 @@
 #include "tools/synth/SyntheticDriver.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -91,6 +92,30 @@ TEST(SyntheticDriver, FramesHaveTheConfiguredSizeAndType) {
         EXPECT_NEAR(double(t[PartId::Face].x) / w, 0.5, 1e-3);
         EXPECT_NEAR(double(t[PartId::Face].radius) / h, 0.094, 0.01);
     }
+}
+
+TEST(SyntheticDriver, VariedPersonsDifferAndTheirTruthStillLiesOnSkin) {
+    std::vector<float> faceRadius, faceX;
+    for (std::uint64_t seed : {1, 2, 3, 4}) {
+        SynthConfig c = smallConfig("drive", seed);
+        c.varyPerson = true;
+        c.frames = 30;
+        SyntheticDriver d(c);
+        ASSERT_TRUE(d.ok()) << d.error();
+        cv::Mat f;
+        MotionFrame t;
+        while (d.next(f, t))
+            for (PartId id : kAllParts)
+                if (t[id].state == TrackState::Tracking) {
+                    const std::uint8_t l = d.lastLayers().at<std::uint8_t>(cvRound(t[id].y), cvRound(t[id].x));
+                    EXPECT_TRUE(layer::isSkin(l)) << "seed " << seed << " frame " << t.frameIndex << " " << toString(id);
+                }
+        ASSERT_TRUE(d.render(0, f, t));
+        faceRadius.push_back(t[PartId::Face].radius);
+        faceX.push_back(t[PartId::Face].x);
+    }
+    EXPECT_GT(*std::max_element(faceRadius.begin(), faceRadius.end()) - *std::min_element(faceRadius.begin(), faceRadius.end()), 0.5f);
+    EXPECT_GT(*std::max_element(faceX.begin(), faceX.end()) - *std::min_element(faceX.begin(), faceX.end()), 1.0f);
 }
 
 TEST(SyntheticDriver, RightHandIsOnTheImageLeft) {

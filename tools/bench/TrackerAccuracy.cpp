@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
     double noise = 2.0;
     std::uint64_t seed = 1;
     std::int64_t maxFrames = 0;
-    bool onlyBaseline = false;
+    bool onlyBaseline = false, varyPerson = false;
     CLI::App app{"HandDrive tracker vs CamShift on the synthetic driver set"};
     app.add_option("--scenarios", scenarios, "scenarios to run (default: all)")->delimiter(',');
     app.add_option("--sizes", sizes, "frame sizes WxH")->delimiter(',');
@@ -101,6 +101,7 @@ int main(int argc, char** argv) {
     app.add_option("--frames", maxFrames, "frames per clip (default: the scenario's length)");
     app.add_option("--out-dir", outDir, "also write truth and tracked CSVs here, for handdrive-score");
     app.add_flag("--baseline-only", onlyBaseline, "run only CamShift");
+    app.add_flag("--vary-person", varyPerson, "a build and seat position drawn from the seed");
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -133,6 +134,7 @@ int main(int argc, char** argv) {
             config.background = *bg;
             config.noiseSigma = noise;
             config.frames = maxFrames;
+            config.varyPerson = varyPerson;
             SyntheticDriver driver(config);
             if (!driver.ok()) return fail(driver.error());
 
@@ -186,7 +188,7 @@ int main(int argc, char** argv) {
         }
     }
     std::cerr << '\n';
-    std::cout << "Synthetic set: background " << background << ", noise " << noise << ", seed " << seed << ", skin " << skin
+    std::cout << "Synthetic set: background " << background << ", noise " << noise << ", seed " << seed << ", skin " << skin << (varyPerson ? ", varied person" : "")
               << (HANDDRIVE_HAS_TRACKER ? "" : "  (HandDrive's tracker is not built in this tree: CamShift only)") << "\n\n";
     std::cout << formatAccuracyTable(reports) << '\n';
     std::cout << targetSummary(runs, sizes, trackerNames) << '\n';

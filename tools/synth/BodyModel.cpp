@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <opencv2/core.hpp>
+
 namespace hd::synth {
 
 namespace {
@@ -42,6 +44,25 @@ ArmPose poseArm(const BodyLayout& body, int side, cv::Point2d palm, double handS
     // Hands are held a little more upright than the forearm (gripping a wheel).
     arm.handDir = normalised(dir * 0.65 + cv::Point2d(0.0, -1.0) * 0.35);
     return arm;
+}
+
+BodyLayout variedBody(std::uint64_t seed) {
+    cv::RNG rng(seed * 0x9E3779B97F4A7C15ull + 5u);
+    BodyLayout b;
+    const double face = rng.uniform(0.92, 1.08), hand = rng.uniform(0.92, 1.08), build = rng.uniform(0.92, 1.08);
+    b.faceAxes *= face;
+    b.faceCentre.y = b.neckPivot.y - (BodyLayout{}.neckPivot.y - BodyLayout{}.faceCentre.y) * face;
+    b.palmAcross *= hand;
+    b.palmAlong *= hand;
+    b.wristToPalm *= hand;
+    b.shoulderX *= build;
+    b.upperArm *= build;
+    b.forearm *= build;
+    b.sleeveHalfWidth *= build;
+    b.elbowHalfWidth *= build;
+    b.wristHalfWidth *= build;
+    b.offsetX = rng.uniform(-0.05, 0.05);
+    return b;
 }
 
 cv::Point2d steeringPalm(const BodyLayout& body, double angleDeg) {

@@ -7,6 +7,7 @@
 // image's left (negative x).
 
 #include <array>
+#include <cstdint>
 
 #include <opencv2/core/types.hpp>
 
@@ -40,9 +41,14 @@ struct BodyLayout {
     /// Pedal-hand heights (y) for the four zones: raised, neutral, brake, lowered.
     std::array<double, 4> pedalY{0.56, 0.73, 0.84, 0.93};
     double scalePivotY = 0.62;           ///< depth scaling is about (0, scalePivotY)
+    double offsetX = 0.0;                ///< where the body's midline sits, body units right of the image centre
     /// Shoulder joint of arm `side` (kRight on the image's left).
     cv::Point2d shoulder(int side) const { return {side == kRight ? -shoulderX : shoulderX, shoulderY}; }
 };
+
+/// A person of slightly different build, sitting slightly off-centre, drawn from `seed`: face,
+/// hands, shoulders and arms each scaled by 0.92..1.08, midline shifted by up to +-0.05.
+BodyLayout variedBody(std::uint64_t seed);
 
 /// The posed arm of one side, body units (already including the hand-size factor of the pose).
 struct ArmPose {

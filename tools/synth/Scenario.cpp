@@ -295,9 +295,10 @@ const std::vector<std::string>& Scenario::names() {
     return kNames;
 }
 
-std::expected<Scenario, std::string> Scenario::make(const std::string& name, std::uint64_t seed) {
+std::expected<Scenario, std::string> Scenario::make(const std::string& name, std::uint64_t seed, const BodyLayout& body) {
     Scenario s;
     s.name_ = name;
+    s.body_ = body;
     const BodyLayout& b = s.body_;
     const double fixed = scriptLength(name);
     if (name == "steering") s.script_ = steering(b), s.durationS_ = 8.5;

@@ -27,8 +27,10 @@ struct Pose {
 
 class Scenario {
 public:
-    /// Builds a scenario by name (see scenarioNames()); the error names the scenario and lists the valid ones.
-    static std::expected<Scenario, std::string> make(const std::string& name, std::uint64_t seed = 1);
+    /// Builds a scenario by name (see names()) for a body of the given proportions; the error
+    /// names the scenario and lists the valid ones.
+    static std::expected<Scenario, std::string> make(const std::string& name, std::uint64_t seed = 1,
+                                                     const BodyLayout& body = {});
     /// All scenario names, in a stable order.
     static const std::vector<std::string>& names();
 

@@ -29,6 +29,7 @@ struct SynthConfig {
     bool motionBlur = false;            ///< average sub-frames over the shutter time (3x the render cost)
     int jpegQuality = 0;                ///< 1..100: round-trip each frame through JPEG; 0 = off
     bool lightingChanges = false;       ///< slow changes of brightness and of a side light
+    bool varyPerson = false;            ///< a build and seat position drawn from the seed (see variedBody); off = the standard person
 };
 
 /// Checks ranges and names; the error is one line naming the field and what was expected.

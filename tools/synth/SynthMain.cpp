@@ -72,6 +72,7 @@ int main(int argc, char** argv) {
     app.add_flag("--blur", config.motionBlur, "motion blur");
     app.add_option("--jpeg", config.jpegQuality, "JPEG artefacts at this quality (1..100)");
     app.add_flag("--lighting", config.lightingChanges, "slow lighting changes");
+    app.add_flag("--vary-person", config.varyPerson, "a slightly different build and seat position from the seed");
     app.add_option("--codec", codec, "mjpg (fast, lossy) or ffv1 (lossless)");
     app.add_option("--sheet", sheetPath, "also write a contact sheet (PNG) of 12 evenly spaced frames, for a quick look");
     app.add_flag("--draw-truth", markTruth, "draw the ground truth onto the written frames (for looking, not for tracking)");

@@ -134,7 +134,7 @@ void SyntheticDriver::Impl::build() {
         error = v.error();
         return;
     }
-    scenario = *Scenario::make(config.scenario, config.seed);
+    scenario = *Scenario::make(config.scenario, config.seed, config.varyPerson ? variedBody(config.seed) : BodyLayout{});
     frameCount = config.frames > 0 ? config.frames
                                    : std::max<std::int64_t>(1, std::llround(scenario->durationS() * config.fps));
     cv::RNG rng(config.seed * 2654435761u + 1u);
@@ -279,7 +279,7 @@ void SyntheticDriver::Impl::renderLayers(const Pose& p, std::array<int, 3>* ownP
     const double W = config.width, H = config.height;
     const double bodyPx = H * p.scale;  // pixels per body unit
     auto px = [&](cv::Point2d q) {
-        return cv::Point2d(W * 0.5 + q.x * bodyPx, b.scalePivotY * H + (q.y - b.scalePivotY) * bodyPx);
+        return cv::Point2d(W * 0.5 + (q.x + b.offsetX) * bodyPx, b.scalePivotY * H + (q.y - b.scalePivotY) * bodyPx);
     };
     layers.setTo(cv::Scalar(kBackground));
 
@@ -490,7 +490,7 @@ void SyntheticDriver::Impl::renderFrame(std::int64_t index, cv::Mat& out, Motion
     const double W = config.width, H = config.height;
     const double bodyPx = H * pose.scale;
     auto px = [&](cv::Point2d q) {
-        return cv::Point2d(W * 0.5 + q.x * bodyPx, b.scalePivotY * H + (q.y - b.scalePivotY) * bodyPx);
+        return cv::Point2d(W * 0.5 + (q.x + b.offsetX) * bodyPx, b.scalePivotY * H + (q.y - b.scalePivotY) * bodyPx);
     };
     truth = MotionFrame{};
     truth.frameIndex = index;
