@@ -49,13 +49,15 @@ std::string targetSummary(const std::vector<Run>& runs, const std::vector<std::s
     for (const auto& tracker : trackers)
         for (const auto& size : sizes) {
             double worstMedian = 0, worstRoll = 0, shapeRight = 0, shapeAll = 0;
+            bool medianMissing = false;  // some scenario where the tracker never had a hand
             int swaps = 0;
             bool shapes = false, any = false;
             for (const auto& r : runs) {
                 if (r.tracker != tracker || r.size != size) continue;
                 any = true;
                 const auto& a = r.report;
-                worstMedian = std::max(worstMedian, std::isnan(a.medianErrorPct) ? 1e9 : a.medianErrorPct);
+                if (std::isnan(a.medianErrorPct)) medianMissing = true;
+                else worstMedian = std::max(worstMedian, a.medianErrorPct);
                 if (!std::isnan(a.rollMedianErrorDeg)) worstRoll = std::max(worstRoll, a.rollMedianErrorDeg);
                 if (isFig7(r.scenario)) swaps += a.identitySwaps;
                 if (a.trackerGivesShapes) shapes = true;
@@ -66,7 +68,8 @@ std::string targetSummary(const std::vector<Run>& runs, const std::vector<std::s
             char shape[32] = "n/a MISS";
             if (shapes && shapeAll > 0) std::snprintf(shape, sizeof shape, "%.1f%s", 100.0 * shapeRight / shapeAll, mark(shapeRight / shapeAll >= 0.95));
             char med[32], sw[32], roll[32];
-            std::snprintf(med, sizeof med, "%.2f%s", worstMedian, mark(worstMedian <= 2.0));
+            if (medianMissing) std::snprintf(med, sizeof med, "all lost%s", mark(false));
+            else std::snprintf(med, sizeof med, "%.2f%s", worstMedian, mark(worstMedian <= 2.0));
             std::snprintf(sw, sizeof sw, "%d%s", swaps, mark(swaps == 0));
             std::snprintf(roll, sizeof roll, "%.1f%s", worstRoll, mark(worstRoll <= 5.0));
             std::snprintf(line, sizeof line, "%-10s %-8s %18s %14s %18s %18s\n", tracker.c_str(), size.c_str(), med, sw, shape, roll);
