@@ -50,7 +50,7 @@ std::string targetSummary(const std::vector<Run>& runs, const std::vector<std::s
         for (const auto& size : sizes) {
             double worstMedian = 0, worstRoll = 0, shapeRight = 0, shapeAll = 0;
             bool medianMissing = false;  // some scenario where the tracker never had a hand
-            int swaps = 0;
+            int swaps = 0, fig7Runs = 0, fig7Blind = 0;  // blind: the tracker never had a hand in that clip
             bool shapes = false, any = false;
             for (const auto& r : runs) {
                 if (r.tracker != tracker || r.size != size) continue;
@@ -59,7 +59,11 @@ std::string targetSummary(const std::vector<Run>& runs, const std::vector<std::s
                 if (std::isnan(a.medianErrorPct)) medianMissing = true;
                 else worstMedian = std::max(worstMedian, a.medianErrorPct);
                 if (!std::isnan(a.rollMedianErrorDeg)) worstRoll = std::max(worstRoll, a.rollMedianErrorDeg);
-                if (isFig7(r.scenario)) swaps += a.identitySwaps;
+                if (isFig7(r.scenario)) {
+                    swaps += a.identitySwaps;
+                    ++fig7Runs;
+                    fig7Blind += a.handSamples == 0;
+                }
                 if (a.trackerGivesShapes) shapes = true;
                 if (a.shapeSamples > 0) shapeRight += a.shapeAccuracy * a.shapeSamples, shapeAll += a.shapeSamples;
             }
@@ -70,7 +74,9 @@ std::string targetSummary(const std::vector<Run>& runs, const std::vector<std::s
             char med[32], sw[32], roll[32];
             if (medianMissing) std::snprintf(med, sizeof med, "all lost%s", mark(false));
             else std::snprintf(med, sizeof med, "%.2f%s", worstMedian, mark(worstMedian <= 2.0));
-            std::snprintf(sw, sizeof sw, "%d%s", swaps, mark(swaps == 0));
+            if (fig7Runs == 0) std::snprintf(sw, sizeof sw, "not run");
+            else if (fig7Blind > 0) std::snprintf(sw, sizeof sw, "%d, %d blind%s", swaps, fig7Blind, mark(false));
+            else std::snprintf(sw, sizeof sw, "%d%s", swaps, mark(swaps == 0));
             std::snprintf(roll, sizeof roll, "%.1f%s", worstRoll, mark(worstRoll <= 5.0));
             std::snprintf(line, sizeof line, "%-10s %-8s %18s %14s %18s %18s\n", tracker.c_str(), size.c_str(), med, sw, shape, roll);
             out += line;
