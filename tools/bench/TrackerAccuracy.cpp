@@ -43,7 +43,7 @@ std::string targetSummary(const std::vector<Run>& runs, const std::vector<std::s
                       "Fig. 7 cases; shape accuracy >= 95% outside transitions, all scenarios pooled; face-roll median\n"
                       "error <= 5 deg in every scenario):\n";
     char line[256];
-    std::snprintf(line, sizeof line, "%-10s %-8s %18s %14s %18s %18s\n", "tracker", "size", "worst median %", "Fig.7 swaps",
+    std::snprintf(line, sizeof line, "%-10s %-8s %18s %18s %18s %18s\n", "tracker", "size", "worst median %", "Fig.7 swaps",
                   "shape % (pooled)", "worst roll deg");
     out += line;
     for (const auto& tracker : trackers)
@@ -78,7 +78,7 @@ std::string targetSummary(const std::vector<Run>& runs, const std::vector<std::s
             else if (fig7Blind > 0) std::snprintf(sw, sizeof sw, "%d, %d blind%s", swaps, fig7Blind, mark(false));
             else std::snprintf(sw, sizeof sw, "%d%s", swaps, mark(swaps == 0));
             std::snprintf(roll, sizeof roll, "%.1f%s", worstRoll, mark(worstRoll <= 5.0));
-            std::snprintf(line, sizeof line, "%-10s %-8s %18s %14s %18s %18s\n", tracker.c_str(), size.c_str(), med, sw, shape, roll);
+            std::snprintf(line, sizeof line, "%-10s %-8s %18s %18s %18s %18s\n", tracker.c_str(), size.c_str(), med, sw, shape, roll);
             out += line;
         }
     return out;
