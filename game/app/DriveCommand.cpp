@@ -21,6 +21,10 @@ int runDrive(const DriveOptions& options, bool headless) {
         std::fputs("drive: only --headless is available in this build (expected --headless)\n", stderr);
         return 2;
     }
+    if (options.script.has_value() == options.autopilot) {
+        std::fputs("drive: expected exactly one of --script FILE or --autopilot\n", stderr);
+        return 2;
+    }
     auto session = DriveSession::create(options);
     if (!session) {
         std::fprintf(stderr, "%s\n", session.error().c_str());
@@ -49,6 +53,8 @@ void addDriveCommand(CLI::App& app) {
     auto* autoOpt = cmd->add_flag("--autopilot", options->autopilot, "Let the built-in autopilot drive");
     scriptOpt->excludes(autoOpt);
     cmd->add_option("--track", options->track, "Track name: assets/tracks/<NAME>.json")->capture_default_str();
+    auto carStr = std::make_shared<std::string>();
+    cmd->add_option("--car", *carStr, "Car settings JSON (e.g. assets/cars/compact.json); default: built-in compact");
     auto* durationOpt = cmd->add_option("--duration", *duration, "Simulated seconds (default: script end + 5 s; autopilot: 3 laps)");
     auto* lapsOpt = cmd->add_option("--laps", *laps, "Stop after this many completed laps")->check(CLI::PositiveNumber);
     cmd->add_option("--telemetry", *telemetryStr, "Write telemetry CSV here");
@@ -62,6 +68,7 @@ void addDriveCommand(CLI::App& app) {
         DriveOptions o = *options;
         if (!scriptStr->empty()) o.script = *scriptStr;
         if (!telemetryStr->empty()) o.telemetry = *telemetryStr;
+        if (!carStr->empty()) o.car = *carStr;
         o.dataDir = *dataDirStr;
         if (durationOpt->count() > 0) o.durationS = *duration;
         if (lapsOpt->count() > 0) o.laps = *laps;

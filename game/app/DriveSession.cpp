@@ -4,12 +4,14 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sim/CarSettingsFile.h"
+
 namespace hd {
 
 std::expected<std::unique_ptr<DriveSession>, std::string> DriveSession::create(const DriveOptions& o) {
     std::unique_ptr<DriveSession> s(new DriveSession());
     s->options_ = o;
-    if (o.script.has_value() == o.autopilot) return std::unexpected(std::string("drive: expected exactly one of --script FILE or --autopilot"));
+    if (o.script && o.autopilot) return std::unexpected(std::string("drive: expected --script FILE or --autopilot, not both"));
     if (!(o.tickRateHz >= 60.0 && o.tickRateHz <= 1000.0))
         return std::unexpected("drive: --hz: expected 60..1000, got " + std::to_string(o.tickRateHz));
     if (o.durationS && !(std::isfinite(*o.durationS) && *o.durationS > 0.0))
@@ -21,6 +23,11 @@ std::expected<std::unique_ptr<DriveSession>, std::string> DriveSession::create(c
 
     SimulationSettings settings;
     settings.tickRateHz = o.tickRateHz;
+    if (o.car) {
+        auto car = loadCarSettings(*o.car);
+        if (!car) return std::unexpected(car.error());
+        settings.car = std::move(*car);
+    }
     s->sim_ = std::make_unique<Simulation>(s->track_, settings);
 
     if (o.script) {
@@ -28,12 +35,15 @@ std::expected<std::unique_ptr<DriveSession>, std::string> DriveSession::create(c
         if (!script) return std::unexpected(script.error());
         s->script_ = std::move(*script);
         s->durationS_ = o.durationS.value_or(s->script_->lastEntryTime() + 5.0);
-    } else {
+    } else if (o.autopilot) {
         s->autopilot_.emplace(*s->track_, s->sim_->settings().car);
         // Three laps of a 1.4 km circuit take under four minutes; ten minutes is a safe cap.
         s->durationS_ = o.durationS.value_or(o.laps ? 1e9 : 600.0);
+        if (!o.durationS && !o.laps) s->options_.laps = 3;
+    } else {
+        // Nobody scripted: the caller supplies the controls (the windowed game's live input).
+        s->durationS_ = o.durationS.value_or(1e9);
     }
-    if (!o.durationS && !o.laps && o.autopilot) s->options_.laps = 3;
 
     if (o.telemetry) {
         s->telemetryFile_.open(*o.telemetry, std::ios::binary | std::ios::trunc);
@@ -47,7 +57,8 @@ std::expected<std::unique_ptr<DriveSession>, std::string> DriveSession::create(c
 
 Controls DriveSession::plannedControls() const {
     if (script_) return script_->at(sim_->time());
-    return autopilot_->drive(sim_->car(), sim_->trackStatus().projection);
+    if (autopilot_) return autopilot_->drive(sim_->car(), sim_->trackStatus().projection);
+    return Controls{};
 }
 
 void DriveSession::step(const Controls& controls) {

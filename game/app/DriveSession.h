@@ -22,10 +22,11 @@ namespace hd {
 
 struct DriveOptions {
     std::string track = "default";                   ///< name of assets/tracks/<name>.json
+    std::optional<std::filesystem::path> car;        ///< car settings JSON (CarSettingsFile.h); default: CarSettings{}
     std::filesystem::path dataDir;                   ///< folder holding assets/ (default: the source tree)
     std::optional<std::filesystem::path> script;     ///< JSON timeline (DRIVE_SCRIPT.md)
     bool autopilot = false;                          ///< built-in driver instead of a script
-    std::optional<double> durationS;                 ///< simulated seconds; default: script end + 5 s, or 3 laps
+    std::optional<double> durationS;                 ///< simulated seconds; default: script end + 5 s, autopilot 3 laps, else unlimited
     std::optional<int> laps;                         ///< stop after this many completed laps
     std::optional<std::filesystem::path> telemetry;  ///< CSV output
     double telemetryIntervalS = 0.0;                 ///< seconds between rows, 0 = every tick
@@ -38,7 +39,7 @@ public:
     /// file and what was expected.
     static std::expected<std::unique_ptr<DriveSession>, std::string> create(const DriveOptions& options);
 
-    /// Controls the script or autopilot wants for the next tick.
+    /// Controls the script or autopilot wants for the next tick (default Controls if neither drives).
     Controls plannedControls() const;
     /// Runs one tick with these controls and records telemetry.
     void step(const Controls& controls);

@@ -1,6 +1,7 @@
 # handdrive_sim: the vehicle simulation. Bullet and GLM only: no GL, no OpenCV, no clock, no devices.
 add_library(handdrive_sim
   Controls.cpp
+  CarSettingsFile.cpp
   Track.cpp
   LapTimer.cpp
   SpeedHold.cpp

@@ -4,8 +4,7 @@
 // car does 0-100 km/h in ~9.1 s and ~205 km/h).
 // Runtime state lives in Car; this struct never changes while driving.
 
-#include <array>
-#include <utility>
+#include <numbers>
 #include <vector>
 
 namespace hd {
@@ -39,7 +38,7 @@ struct CarSettings {
     float maxSuspensionForceN = 40000.0f; ///< per wheel, N (Bullet clamps above this)
 
     // --- Steering ------------------------------------------------------------------------------
-    float steerLockRad = 0.6109f;     ///< 35 deg: single-track equivalent angle at full lock (inner wheel ~41 deg, outer ~30 deg)
+    float steerLockRad = 35.0f * std::numbers::pi_v<float> / 180.0f; ///< 35 deg: single-track equivalent angle at full lock (inner wheel ~41 deg, outer ~30 deg)
     float steerRatePerS = 3.0f;       ///< fastest change of the steer input, full range units/s (lock to centre in 1/3 s)
 
     // --- Engine and gearbox ---------------------------------------------------------------------
