@@ -280,6 +280,8 @@ CarState Car::readState(std::uint64_t tick, double timeS) const {
     st.brake = lastPedals_.brake;
     st.gear = lastDrive_.gear;
     st.engineRpm = lastDrive_.engineRpm;
+    // updateWheelTransform only refreshes Bullet's cached wheel transforms (it is also the first thing the
+    // next step does), so reading state stays logically const.
     btRaycastVehicle& v = *bt_->vehicle;
     st.steerRad = 0.5f * (v.getSteeringValue(0) + v.getSteeringValue(1));
     for (int i = 0; i < 4; ++i) {

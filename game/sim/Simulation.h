@@ -48,7 +48,9 @@ public:
     /// clamped), so nothing invalid reaches Bullet; controls.tick is ignored.
     void step(const Controls& controls);
 
-    /// State after the latest tick, and the one before it (for render interpolation).
+    /// State after the latest tick, and the one before it (for render interpolation). CarState::velocity is
+    /// Bullet's body velocity, read after the vehicle's suspension impulse of the tick: a car at rest
+    /// reads +g*dt (~4 cm/s at 240 Hz) vertically although it does not move; speedMps is unaffected.
     const CarState& car() const;
     const CarState& previousCar() const;
     /// The sanitized controls the latest tick applied (default Controls before the first tick).

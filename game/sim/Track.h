@@ -9,7 +9,11 @@
 // centre line.
 //
 // The physics, the renderer and the autopilot all read the same samples, so the mesh you see is the
-// ground the car drives on. The file format is documented in assets/tracks/README.md.
+// ground the car drives on: build road, kerb, grass and barrier strips from samples() with
+// surfacePoint(s, lateral) at lateral = +-halfWidth, +-(halfWidth + kerbWidth), +-barrierOffset
+// (exactly what Simulation does for the collision mesh), and draw the start/finish line at s = 0 and
+// the checkpoints at checkpoints() from surfacePoint(s, -halfWidth) to surfacePoint(s, +halfWidth).
+// The file format is documented in assets/tracks/README.md.
 
 #include <cstddef>
 #include <expected>
