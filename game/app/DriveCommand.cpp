@@ -52,7 +52,7 @@ void addDriveCommand(CLI::App& app) {
     auto* scriptOpt = cmd->add_option("--script", *scriptStr, "JSON drive script (see game/sim/DRIVE_SCRIPT.md)");
     auto* autoOpt = cmd->add_flag("--autopilot", options->autopilot, "Let the built-in autopilot drive");
     scriptOpt->excludes(autoOpt);
-    cmd->add_option("--track", options->track, "Track name: assets/tracks/<NAME>.json")->capture_default_str();
+    cmd->add_option("--track", options->track, "Track name: assets/tracks/<NAME>.json, or 'flat' for endless flat asphalt")->capture_default_str();
     auto carStr = std::make_shared<std::string>();
     cmd->add_option("--car", *carStr, "Car settings JSON (e.g. assets/cars/compact.json); default: built-in compact");
     auto* durationOpt = cmd->add_option("--duration", *duration, "Simulated seconds (default: script end + 5 s; autopilot: 3 laps)");

@@ -17,9 +17,14 @@ std::expected<std::unique_ptr<DriveSession>, std::string> DriveSession::create(c
     if (o.durationS && !(std::isfinite(*o.durationS) && *o.durationS > 0.0))
         return std::unexpected(std::string("drive: --duration: expected a positive number of seconds"));
 
-    auto track = Track::load(trackPath(o.dataDir, o.track));
-    if (!track) return std::unexpected(track.error());
-    s->track_ = std::make_shared<const Track>(std::move(*track));
+    // "flat" (unless a track file of that name exists) is the physics tests' endless flat asphalt.
+    const bool flat = o.track == kFlatGround && !std::filesystem::exists(trackPath(o.dataDir, o.track));
+    if (!flat) {
+        auto track = Track::load(trackPath(o.dataDir, o.track));
+        if (!track) return std::unexpected(track.error());
+        s->track_ = std::make_shared<const Track>(std::move(*track));
+    }
+    if (flat && o.autopilot) return std::unexpected(std::string("drive: --autopilot needs a circuit, not --track flat"));
 
     SimulationSettings settings;
     settings.tickRateHz = o.tickRateHz;
@@ -86,7 +91,7 @@ std::string driveSummary(const DriveSession& session, double wallS) {
     char buf[256];
     std::string out;
     std::snprintf(buf, sizeof buf, "drive: %s, %.2f s simulated in %.3f s wall (%.0fx real time), %llu ticks at %.0f Hz\n",
-                  sim.track()->name().c_str(), sim.time(), wallS, wallS > 0 ? sim.time() / wallS : 0.0,
+                  sim.track() ? sim.track()->name().c_str() : "flat ground", sim.time(), wallS, wallS > 0 ? sim.time() / wallS : 0.0,
                   static_cast<unsigned long long>(sim.tick()), 1.0 / sim.dt());
     out += buf;
     const auto& laps = sim.laps().lapTimes();

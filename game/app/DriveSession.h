@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "sim/Autopilot.h"
 #include "sim/DriveScript.h"
@@ -20,8 +21,11 @@
 
 namespace hd {
 
+/// Track name that selects the endless flat asphalt of the physics tests (no laps).
+inline constexpr std::string_view kFlatGround = "flat";
+
 struct DriveOptions {
-    std::string track = "default";                   ///< name of assets/tracks/<name>.json
+    std::string track = "default";                   ///< name of assets/tracks/<name>.json, or "flat"
     std::optional<std::filesystem::path> car;        ///< car settings JSON (CarSettingsFile.h); default: CarSettings{}
     std::filesystem::path dataDir;                   ///< folder holding assets/ (default: the source tree)
     std::optional<std::filesystem::path> script;     ///< JSON timeline (DRIVE_SCRIPT.md)

@@ -239,6 +239,28 @@ double Simulation::time() const { return static_cast<double>(impl_->tick) * impl
 double Simulation::dt() const { return impl_->dt; }
 const SimulationSettings& Simulation::settings() const { return impl_->settings; }
 
+void Simulation::drawDebug(DebugDraw& draw) const {
+    const Impl& m = *impl_;
+    const auto contacts = m.car->contactPoints();
+    for (std::size_t i = 0; i < 4; ++i) {
+        const WheelState& w = m.state.wheels[i];
+        glm::vec3 rgb(0.7f);
+        if (w.onGround) {
+            switch (m.status.wheelSurface[i]) {
+                case Surface::Asphalt: rgb = glm::vec3(0.3f); break;
+                case Surface::Kerb: rgb = glm::vec3(0.9f, 0.1f, 0.1f); break;
+                case Surface::Grass: rgb = glm::vec3(0.1f, 0.8f, 0.1f); break;
+            }
+        }
+        draw.line(w.position, contacts[i], rgb);
+    }
+    draw.line(m.state.position, m.state.position + m.state.velocity * 0.5f, glm::vec3(0.2f, 0.4f, 1.0f));
+    if (m.track) {
+        const glm::vec3 centre = m.track->surfacePoint(m.status.projection.s, 0.0);
+        draw.line(m.state.position, centre, glm::vec3(1.0f));
+    }
+}
+
 void Simulation::resetToTrack() {
     Impl& m = *impl_;
     const GroundPose pose = m.track ? m.poseAt(m.status.projection.s) : m.startPose();

@@ -12,6 +12,7 @@
 #include "sim/CarSettings.h"
 #include "sim/CarState.h"
 #include "sim/Controls.h"
+#include "sim/DebugDraw.h"
 #include "sim/LapTimer.h"
 #include "sim/Surface.h"
 #include "sim/Track.h"
@@ -65,6 +66,11 @@ public:
     /// Puts the car back on the nearest centre-line point, facing the direction of travel, at rest,
     /// wheels on the ground. In flat-ground mode: back to the start pose. Lap timing continues.
     void resetToTrack();
+
+    /// Describes the latest tick as lines: each wheel's suspension ray from hub to contact (grey in the
+    /// air, dark grey on asphalt, red on a kerb, green on grass), the velocity over the next 0.5 s (blue),
+    /// and the chassis to its nearest centre-line point (white).
+    void drawDebug(DebugDraw& draw) const;
 
     std::uint64_t tick() const;
     /// Simulated time, s (tick * dt).

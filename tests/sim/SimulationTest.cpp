@@ -121,6 +121,29 @@ TEST(Simulation, GrassHasMoreDragThanAsphalt) {
     EXPECT_GT(grassLoss, asphaltLoss + 1.0f);  // Crr 0.07 vs 0.012: ~0.57 m/s^2 more over 3 s
 }
 
+TEST(Simulation, DebugDrawDescribesWheelsVelocityAndTrackLink) {
+    struct Recorder final : DebugDraw {
+        int lines = 0;
+        bool allFinite = true;
+        void line(const glm::vec3& a, const glm::vec3& b, const glm::vec3&) override {
+            ++lines;
+            allFinite = allFinite && finite(a) && finite(b);
+        }
+    };
+    auto track = test::defaultTrack();
+    ASSERT_TRUE(track);
+    Simulation sim(track);
+    test::simulate(sim, 2.0, test::zone(PedalZone::Forward));
+    Recorder r;
+    sim.drawDebug(r);
+    EXPECT_EQ(r.lines, 6);  // four wheel rays, velocity, centre-line link
+    EXPECT_TRUE(r.allFinite);
+    Simulation flat(nullptr);
+    Recorder f;
+    flat.drawDebug(f);
+    EXPECT_EQ(f.lines, 5);
+}
+
 TEST(Telemetry, HeaderIsExactAndRowsFollowTheInterval) {
     EXPECT_EQ(kTelemetryHeader, "t,x,y,z,yaw_deg,speed_kmh,steer,throttle,brake,zone,gear,lap,lap_time_s,on_track");
     auto track = test::defaultTrack();
