@@ -31,3 +31,15 @@ set_tests_properties(drive_cli_bad_script_message PROPERTIES
 add_test(NAME drive_cli_missing_track
   COMMAND handdrive drive --headless --autopilot --track no_such_track)
 set_tests_properties(drive_cli_missing_track PROPERTIES PASS_REGULAR_EXPRESSION "no_such_track.json: cannot open the track file")
+
+# Run after run: two separate processes drive the same script and write byte-identical telemetry.
+foreach(run a b)
+  add_test(NAME drive_cli_flat_${run}
+    COMMAND handdrive drive --headless --track flat --script ${CMAKE_SOURCE_DIR}/assets/scripts/flat_figures.json
+            --telemetry ${CMAKE_CURRENT_BINARY_DIR}/flat_figures_${run}.csv)
+  set_tests_properties(drive_cli_flat_${run} PROPERTIES FIXTURES_SETUP flat_runs PASS_REGULAR_EXPRESSION "80.00 s simulated")
+endforeach()
+add_test(NAME drive_cli_flat_identical
+  COMMAND ${CMAKE_COMMAND} -E compare_files ${CMAKE_CURRENT_BINARY_DIR}/flat_figures_a.csv
+          ${CMAKE_CURRENT_BINARY_DIR}/flat_figures_b.csv)
+set_tests_properties(drive_cli_flat_identical PROPERTIES FIXTURES_REQUIRED flat_runs)
