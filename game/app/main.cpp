@@ -6,11 +6,15 @@
 #include <cstdio>
 
 #include "app/DriveCommand.h"
+#include "app/PlayCommand.h"
+#include "app/ViewCommand.h"
 
 int main(int argc, char** argv) {
     CLI::App app{"HandDrive: drive a car with bare hands in front of one webcam"};
     app.require_subcommand(0, 1);
     hd::addDriveCommand(app);
+    hd::addViewCommand(app);
+    hd::addPlayCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
