@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include "SimTestUtil.h"
@@ -135,6 +136,17 @@ TEST(Track, JsonErrorsNameTheFileAndField) {
     auto e5 = Track::load("/no/such/track.json");
     ASSERT_FALSE(e5);
     EXPECT_NE(e5.error().find("/no/such/track.json: cannot open"), std::string::npos);
+}
+
+TEST(Track, EveryShippedTrackFileLoads) {
+    int count = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(test::dataDir() / "assets/tracks")) {
+        if (entry.path().extension() != ".json") continue;
+        auto t = Track::load(entry.path());
+        EXPECT_TRUE(t) << t.error();
+        ++count;
+    }
+    EXPECT_GE(count, 1);
 }
 
 TEST(Track, DefaultCircuitHasTheRequiredFeatures) {
