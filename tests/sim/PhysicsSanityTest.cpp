@@ -34,6 +34,16 @@ TEST(PhysicsSanity, ZeroToHundredIn8To13Seconds) {
     EXPECT_LE(t, 13.0);
 }
 
+TEST(PhysicsSanity, TopSpeedIsThatOfA96kWCompact) {
+    Simulation sim(nullptr);
+    simulate(sim, 120.0, test::throttle(1.0f));
+    std::printf("[measured] top speed after 120 s at full throttle: %.1f km/h (gear %d, %.0f rpm)\n", speedKmh(sim),
+                sim.car().gear, sim.car().engineRpm);
+    // A real 96 kW Golf-class car: ~205 km/h, limited by drag (Cd A = 0.66 m^2).
+    EXPECT_GT(speedKmh(sim), 190.0f);
+    EXPECT_LT(speedKmh(sim), 215.0f);
+}
+
 TEST(PhysicsSanity, HundredToZeroWithin33To45Metres) {
     Simulation sim(nullptr);
     accelerateTo(sim, 100.0f);
