@@ -51,6 +51,10 @@ int runDrive(const DriveOptions& options, bool headless, const RenderArgs& r) {
         std::fputs("drive: no display (DISPLAY is unset); expected --headless\n", stderr);
         return 2;
     }
+    if (options.script.has_value() == options.autopilot) {
+        std::fputs("drive: expected exactly one of --script FILE or --autopilot\n", stderr);
+        return 2;
+    }
     auto session = DriveSession::create(options);
     if (!session) {
         std::fprintf(stderr, "%s\n", session.error().c_str());
@@ -92,7 +96,9 @@ void addDriveCommand(CLI::App& app) {
     auto* scriptOpt = cmd->add_option("--script", *scriptStr, "JSON drive script (see game/sim/DRIVE_SCRIPT.md)");
     auto* autoOpt = cmd->add_flag("--autopilot", options->autopilot, "Let the built-in autopilot drive");
     scriptOpt->excludes(autoOpt);
-    cmd->add_option("--track", options->track, "Track name: assets/tracks/<NAME>.json")->capture_default_str();
+    cmd->add_option("--track", options->track, "Track name: assets/tracks/<NAME>.json, or 'flat' for endless flat asphalt")->capture_default_str();
+    auto carStr = std::make_shared<std::string>();
+    cmd->add_option("--car", *carStr, "Car settings JSON (e.g. assets/cars/compact.json); default: built-in compact");
     auto* durationOpt = cmd->add_option("--duration", *duration, "Simulated seconds (default: script end + 5 s; autopilot: 3 laps)");
     auto* lapsOpt = cmd->add_option("--laps", *laps, "Stop after this many completed laps")->check(CLI::PositiveNumber);
     cmd->add_option("--telemetry", *telemetryStr, "Write telemetry CSV here");
@@ -113,6 +119,7 @@ void addDriveCommand(CLI::App& app) {
         DriveOptions o = *options;
         if (!scriptStr->empty()) o.script = *scriptStr;
         if (!telemetryStr->empty()) o.telemetry = *telemetryStr;
+        if (!carStr->empty()) o.car = *carStr;
         o.dataDir = *dataDirStr;
         if (durationOpt->count() > 0) o.durationS = *duration;
         if (lapsOpt->count() > 0) o.laps = *laps;

@@ -43,21 +43,27 @@ std::string targetSummary(const std::vector<Run>& runs, const std::vector<std::s
                       "Fig. 7 cases; shape accuracy >= 95% outside transitions, all scenarios pooled; face-roll median\n"
                       "error <= 5 deg in every scenario):\n";
     char line[256];
-    std::snprintf(line, sizeof line, "%-10s %-8s %18s %14s %18s %18s\n", "tracker", "size", "worst median %", "Fig.7 swaps",
+    std::snprintf(line, sizeof line, "%-10s %-8s %18s %18s %18s %18s\n", "tracker", "size", "worst median %", "Fig.7 swaps",
                   "shape % (pooled)", "worst roll deg");
     out += line;
     for (const auto& tracker : trackers)
         for (const auto& size : sizes) {
             double worstMedian = 0, worstRoll = 0, shapeRight = 0, shapeAll = 0;
-            int swaps = 0;
+            bool medianMissing = false;  // some scenario where the tracker never had a hand
+            int swaps = 0, fig7Runs = 0, fig7Blind = 0;  // blind: the tracker never had a hand in that clip
             bool shapes = false, any = false;
             for (const auto& r : runs) {
                 if (r.tracker != tracker || r.size != size) continue;
                 any = true;
                 const auto& a = r.report;
-                worstMedian = std::max(worstMedian, std::isnan(a.medianErrorPct) ? 1e9 : a.medianErrorPct);
+                if (std::isnan(a.medianErrorPct)) medianMissing = true;
+                else worstMedian = std::max(worstMedian, a.medianErrorPct);
                 if (!std::isnan(a.rollMedianErrorDeg)) worstRoll = std::max(worstRoll, a.rollMedianErrorDeg);
-                if (isFig7(r.scenario)) swaps += a.identitySwaps;
+                if (isFig7(r.scenario)) {
+                    swaps += a.identitySwaps;
+                    ++fig7Runs;
+                    fig7Blind += a.handSamples == 0;
+                }
                 if (a.trackerGivesShapes) shapes = true;
                 if (a.shapeSamples > 0) shapeRight += a.shapeAccuracy * a.shapeSamples, shapeAll += a.shapeSamples;
             }
@@ -66,10 +72,13 @@ std::string targetSummary(const std::vector<Run>& runs, const std::vector<std::s
             char shape[32] = "n/a MISS";
             if (shapes && shapeAll > 0) std::snprintf(shape, sizeof shape, "%.1f%s", 100.0 * shapeRight / shapeAll, mark(shapeRight / shapeAll >= 0.95));
             char med[32], sw[32], roll[32];
-            std::snprintf(med, sizeof med, "%.2f%s", worstMedian, mark(worstMedian <= 2.0));
-            std::snprintf(sw, sizeof sw, "%d%s", swaps, mark(swaps == 0));
+            if (medianMissing) std::snprintf(med, sizeof med, "all lost%s", mark(false));
+            else std::snprintf(med, sizeof med, "%.2f%s", worstMedian, mark(worstMedian <= 2.0));
+            if (fig7Runs == 0) std::snprintf(sw, sizeof sw, "not run");
+            else if (fig7Blind > 0) std::snprintf(sw, sizeof sw, "%d, %d blind%s", swaps, fig7Blind, mark(false));
+            else std::snprintf(sw, sizeof sw, "%d%s", swaps, mark(swaps == 0));
             std::snprintf(roll, sizeof roll, "%.1f%s", worstRoll, mark(worstRoll <= 5.0));
-            std::snprintf(line, sizeof line, "%-10s %-8s %18s %14s %18s %18s\n", tracker.c_str(), size.c_str(), med, sw, shape, roll);
+            std::snprintf(line, sizeof line, "%-10s %-8s %18s %18s %18s %18s\n", tracker.c_str(), size.c_str(), med, sw, shape, roll);
             out += line;
         }
     return out;
@@ -90,7 +99,7 @@ int main(int argc, char** argv) {
     double noise = 2.0;
     std::uint64_t seed = 1;
     std::int64_t maxFrames = 0;
-    bool onlyBaseline = false;
+    bool onlyBaseline = false, varyPerson = false;
     CLI::App app{"HandDrive tracker vs CamShift on the synthetic driver set"};
     app.add_option("--scenarios", scenarios, "scenarios to run (default: all)")->delimiter(',');
     app.add_option("--sizes", sizes, "frame sizes WxH")->delimiter(',');
@@ -101,6 +110,7 @@ int main(int argc, char** argv) {
     app.add_option("--frames", maxFrames, "frames per clip (default: the scenario's length)");
     app.add_option("--out-dir", outDir, "also write truth and tracked CSVs here, for handdrive-score");
     app.add_flag("--baseline-only", onlyBaseline, "run only CamShift");
+    app.add_flag("--vary-person", varyPerson, "a build and seat position drawn from the seed");
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -133,6 +143,7 @@ int main(int argc, char** argv) {
             config.background = *bg;
             config.noiseSigma = noise;
             config.frames = maxFrames;
+            config.varyPerson = varyPerson;
             SyntheticDriver driver(config);
             if (!driver.ok()) return fail(driver.error());
 
@@ -186,7 +197,7 @@ int main(int argc, char** argv) {
         }
     }
     std::cerr << '\n';
-    std::cout << "Synthetic set: background " << background << ", noise " << noise << ", seed " << seed << ", skin " << skin
+    std::cout << "Synthetic set: background " << background << ", noise " << noise << ", seed " << seed << ", skin " << skin << (varyPerson ? ", varied person" : "")
               << (HANDDRIVE_HAS_TRACKER ? "" : "  (HandDrive's tracker is not built in this tree: CamShift only)") << "\n\n";
     std::cout << formatAccuracyTable(reports) << '\n';
     std::cout << targetSummary(runs, sizes, trackerNames) << '\n';

@@ -27,16 +27,20 @@ struct Pose {
 
 class Scenario {
 public:
-    /// Builds a scenario by name (see scenarioNames()); the error names the scenario and lists the valid ones.
-    static std::expected<Scenario, std::string> make(const std::string& name, std::uint64_t seed = 1);
+    /// Builds a scenario by name (see names()) for a body of the given proportions; the error
+    /// names the scenario and lists the valid ones.
+    static std::expected<Scenario, std::string> make(const std::string& name, std::uint64_t seed = 1,
+                                                     const BodyLayout& body = {});
     /// All scenario names, in a stable order.
     static const std::vector<std::string>& names();
 
+    /// The scenario's name, as given to make().
     const std::string& name() const { return name_; }
     /// Natural length of the scripted motion, seconds (longer clips loop the script).
     double durationS() const { return durationS_; }
     /// The pose at time t, seconds from the start (t beyond durationS() wraps around).
     Pose at(double t) const;
+    /// The proportions the poses refer to.
     const BodyLayout& body() const { return body_; }
 
 private:
