@@ -28,6 +28,7 @@ struct RenderArgs {
     int width = 1280;
     int height = 720;
     std::string camera = "chase";
+    bool debugDraw = false;
 };
 
 int runDrive(const DriveOptions& options, bool headless, const RenderArgs& r) {
@@ -38,6 +39,7 @@ int runDrive(const DriveOptions& options, bool headless, const RenderArgs& r) {
     g.height = r.height;
     g.videoFps = r.fps;
     g.camera = r.camera == "cockpit" ? CameraMode::Cockpit : r.camera == "orbit" ? CameraMode::Orbit : CameraMode::Chase;
+    g.debugDraw = r.debugDraw;
     for (const auto& spec : r.screenshots) {
         auto shot = parseScreenshotSpec(spec);
         if (!shot) {
@@ -114,6 +116,7 @@ void addDriveCommand(CLI::App& app) {
     cmd->add_option("--width", render->width, "Rendered frame width, pixels")->check(CLI::Range(64, 8192))->capture_default_str();
     cmd->add_option("--height", render->height, "Rendered frame height, pixels")->check(CLI::Range(64, 8192))->capture_default_str();
     cmd->add_option("--camera", render->camera, "chase, cockpit or orbit")->check(CLI::IsMember({"chase", "cockpit", "orbit"}));
+    cmd->add_flag("--debug-draw", render->debugDraw, "Overlay the simulation's debug lines on rendered frames");
 
     cmd->callback([=] {
         DriveOptions o = *options;

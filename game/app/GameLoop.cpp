@@ -135,6 +135,7 @@ int runRenderedDrive(const GameOptions& o, Simulation& sim, const ControlPlanner
     auto renderAt = [&](double t) {
         const CarState car = interpolate(sim.previousCar(), sim.car(), alphaBetween(sim, t));
         const HudData hud = hudFor(sim, car, sim.appliedControls(), static_cast<float>(o.videoFps), false, (*scene)->camera());
+        if (o.debugDraw) sim.drawDebug((*scene)->debugLines());
         (*scene)->render(car, ctx->get()->framebufferSize(), ctx->get()->targetFramebuffer(), o.hud ? &hud : nullptr,
                          static_cast<float>(std::max(t - lastHudT, 1e-3)));
         lastHudT = t;
@@ -195,6 +196,7 @@ int runWindowedGame(const GameOptions& o, Simulation& sim, const ControlPlanner&
     window.setKeyBindings(o.input.keys);
     KeyboardDriver keyboard(o.input.keyboard);
     bool paused = false;
+    bool debugDraw = o.debugDraw;
     // At most this many ticks per frame: a slow frame slows the game down rather than making the
     // physics take a bigger step (or spiral into ever more catch-up).
     FixedTimestep clock(sim.dt(), std::max(1, static_cast<int>(std::ceil(0.1 / sim.dt()))));
@@ -216,6 +218,7 @@ int runWindowedGame(const GameOptions& o, Simulation& sim, const ControlPlanner&
                 case GameKey::Reset: reset(); break;
                 case GameKey::Camera: (*scene)->cycleCamera(); break;
                 case GameKey::Fullscreen: window.toggleFullscreen(); break;
+                case GameKey::DebugDraw: debugDraw = !debugDraw; break;
             }
         }
         const double now = window.timeS();
@@ -245,6 +248,7 @@ int runWindowedGame(const GameOptions& o, Simulation& sim, const ControlPlanner&
         const CarState car = interpolate(sim.previousCar(), sim.car(), alpha);
         (*scene)->updateCamera(paused ? 0.0f : static_cast<float>(frameDt), car);
         const HudData hud = hudFor(sim, car, sim.appliedControls(), fps, paused, (*scene)->camera());
+        if (debugDraw) sim.drawDebug((*scene)->debugLines());
         const HudAction action = (*scene)->render(car, window.framebufferSize(), 0, &hud, static_cast<float>(frameDt));
         switch (action) {
             case HudAction::Resume: paused = false; break;

@@ -35,6 +35,7 @@ struct GameOptions {
     std::optional<std::filesystem::path> video;                          ///< .mp4 / .avi
     double videoFps = 30.0;          ///< frames per simulated second
     double durationS = 0.0;          ///< headless: stop after this many simulated seconds (0 = when `finished` says)
+    bool debugDraw = false;          ///< overlay the simulation's DebugDraw lines (F3 toggles in the window)
     InputConfig input;               ///< keys, keyboard steering feel, gamepad dead zones
     int maxFrames = 0;               ///< window: close after this many frames (0 = never; for automated runs)
 };

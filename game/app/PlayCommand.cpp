@@ -97,6 +97,7 @@ void addPlayCommand(CLI::App& app) {
     cmd->add_flag("--no-vsync", a->noVsync, "do not wait for the display refresh");
     cmd->add_flag("--fullscreen", a->game.fullscreen, "start fullscreen (F11 toggles)");
     cmd->add_flag("--no-hud", a->noHud, "hide the HUD");
+    cmd->add_flag("--debug-draw", a->game.debugDraw, "overlay the simulation's debug lines (wheel rays, velocity; F3 toggles)");
     cmd->add_option("--controls", a->controls, "JSON file with key bindings and steering sensitivity (default assets/config/controls.json)");
     cmd->add_option("--max-frames", a->game.maxFrames, "window: quit after this many frames (automated runs)");
     cmd->add_option("--data-dir", a->dataDir, "folder holding shaders/ and assets/");

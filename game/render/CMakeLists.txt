@@ -4,6 +4,7 @@
 add_library(handdrive_render
   Camera.cpp
   CarPose.cpp
+  DebugLines.cpp
   EglContext.cpp
   GlfwWindow.cpp
   GltfLoader.cpp

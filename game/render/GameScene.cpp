@@ -94,7 +94,12 @@ CameraView GameScene::currentView(const CarState& car) const {
 HudAction GameScene::render(const CarState& car, glm::ivec2 size, std::uint32_t target, const HudData* hud, float dtS) {
     poser_->pose(car, locals_);
     const DrawItem items[2] = {{car_.get(), poser_->root(car), &locals_, true}, {world_.get(), glm::mat4(1.0f), nullptr, true}};
-    renderer_->render(currentView(car), items, size, target, car.position);
+    const CameraView view = currentView(car);
+    renderer_->render(view, items, size, target, car.position);
+    if (!debug_.empty()) {
+        renderer_->renderLines(view, debug_, size, target);
+        debug_.clear();
+    }
     if (hud && hud_) return hud_->draw(*hud, size, dtS);
     return HudAction::None;
 }

@@ -45,6 +45,8 @@ public:
     HudAction render(const CarState& car, glm::ivec2 size, std::uint32_t target, const HudData* hud, float dtS);
 
     CameraView currentView(const CarState& car) const;
+    /// Lines to draw over the next frame (fill with Simulation::drawDebug); cleared after each render.
+    DebugLines& debugLines() { return debug_; }
     Renderer& renderer() { return *renderer_; }
     /// Warnings from loading the models (unsupported optional features), one line each.
     const std::vector<std::string>& warnings() const { return warnings_; }
@@ -60,6 +62,7 @@ private:
     CameraMode mode_ = CameraMode::Chase;
     std::vector<glm::mat4> locals_;
     std::vector<std::string> warnings_;
+    DebugLines debug_;
 };
 
 /// Flat ground: a large grass disc with a grey asphalt pad, for scenes without a track model.

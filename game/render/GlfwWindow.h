@@ -28,7 +28,7 @@ struct WindowSettings {
 };
 
 /// One-shot key presses the game reacts to (edge-triggered, collected between polls).
-enum class GameKey { Quit, Pause, Reset, Camera, Fullscreen };
+enum class GameKey { Quit, Pause, Reset, Camera, Fullscreen, DebugDraw };
 
 class GlfwWindow final : public GlContext {
 public:

@@ -25,6 +25,9 @@ std::expected<std::unique_ptr<Renderer>, std::string> Renderer::create(const std
     r->scene_ = std::move(*scene);
     r->shadow_ = std::move(*shadow);
     r->sky_ = std::move(*sky);
+    auto lines = Shader::load(dir, "lines");
+    if (!lines) return std::unexpected(lines.error());
+    r->lines_ = std::move(*lines);
     glGenVertexArrays(1, &r->emptyVao_);
 
     if (settings.shadowMapSize > 0) {
@@ -75,6 +78,38 @@ Renderer::~Renderer() {
     if (shadowTex_) glDeleteTextures(1, &shadowTex_);
     if (whiteTex_) glDeleteTextures(1, &whiteTex_);
     if (emptyVao_) glDeleteVertexArrays(1, &emptyVao_);
+    if (lineVao_) glDeleteVertexArrays(1, &lineVao_);
+    if (lineVbo_) glDeleteBuffers(1, &lineVbo_);
+}
+
+void Renderer::renderLines(const CameraView& camera, const DebugLines& lines, glm::ivec2 size, std::uint32_t target) {
+    if (lines.empty() || size.x < 1 || size.y < 1) return;
+    if (!lineVao_) {
+        glGenVertexArrays(1, &lineVao_);
+        glGenBuffers(1, &lineVbo_);
+        glBindVertexArray(lineVao_);
+        glBindBuffer(GL_ARRAY_BUFFER, lineVbo_);
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+        glEnableVertexAttribArray(1);
+        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<const void*>(3 * sizeof(float)));
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, target);
+    glViewport(0, 0, size.x, size.y);
+    glBindVertexArray(lineVao_);
+    glBindBuffer(GL_ARRAY_BUFFER, lineVbo_);
+    const auto& v = lines.vertices();
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(float)), v.data(), GL_STREAM_DRAW);
+    // The resolved target has the scene's depth only without MSAA; with MSAA draw on top.
+    if (samples_ >= 2) glDisable(GL_DEPTH_TEST);
+    else glEnable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    lines_.use();
+    lines_.set("uViewProj", camera.projection(static_cast<float>(size.x) / static_cast<float>(size.y)) * camera.view());
+    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(v.size() / 6));
+    glDepthMask(GL_TRUE);
+    glEnable(GL_DEPTH_TEST);
+    glBindVertexArray(0);
 }
 
 void Renderer::ensureTargets(glm::ivec2 size) {

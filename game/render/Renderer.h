@@ -15,6 +15,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "render/DebugLines.h"
 #include "render/GpuModel.h"
 #include "render/Shader.h"
 
@@ -67,6 +68,10 @@ public:
     void render(const CameraView& camera, std::span<const DrawItem> items, glm::ivec2 size, std::uint32_t target,
                 glm::vec3 focus);
 
+    /// Draws `lines` over the frame just rendered into `target` (same camera), depth-tested against
+    /// the scene when MSAA is off, on top otherwise.
+    void renderLines(const CameraView& camera, const DebugLines& lines, glm::ivec2 size, std::uint32_t target);
+
     const RenderSettings& settings() const { return settings_; }
     RenderSettings& settings() { return settings_; }
     /// MSAA samples actually in use.
@@ -78,7 +83,8 @@ private:
     void drawItems(Shader& shader, std::span<const DrawItem> items, bool shadowPass, bool blendPass);
 
     RenderSettings settings_;
-    Shader scene_, shadow_, sky_;
+    Shader scene_, shadow_, sky_, lines_;
+    std::uint32_t lineVao_ = 0, lineVbo_ = 0;
     std::uint32_t emptyVao_ = 0;
     std::uint32_t shadowFbo_ = 0, shadowTex_ = 0;
     std::uint32_t msaaFbo_ = 0, msaaColor_ = 0, msaaDepth_ = 0;

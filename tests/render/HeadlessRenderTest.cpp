@@ -146,6 +146,19 @@ TEST_F(HeadlessRender, CockpitShowsTheSteeringWheelTurning) {
     EXPECT_GT(sky.b, sky.r) << "the windscreen looks out at the sky";
 }
 
+TEST_F(HeadlessRender, DebugLinesAreDrawnOnceThenCleared) {
+    const CarState car = carAt({0.0f, 0.55f, 0.0f}, 0.0f);
+    const ImageData bare = frame(car);
+    // A magenta cross above the car, where the chase camera looks.
+    scene_->debugLines().line({-2.0f, 1.6f, 2.0f}, {2.0f, 1.6f, 2.0f}, {1.0f, 0.0f, 1.0f});
+    scene_->debugLines().line({0.0f, 0.6f, 2.0f}, {0.0f, 2.6f, 2.0f}, {1.0f, 0.0f, 1.0f});
+    scene_->debugLines().line({0.0f, NAN, 0.0f}, {1.0f, 1.0f, 1.0f}, {1.0f, 1.0f, 1.0f});  // dropped, no crash
+    const ImageData lined = frame(car);
+    EXPECT_GT(meanAbsDifference(bare, lined), 0.0005f);
+    EXPECT_TRUE(scene_->debugLines().empty());
+    EXPECT_LT(meanAbsDifference(bare, frame(car)), 1e-4f);
+}
+
 TEST_F(HeadlessRender, BrokenShaderNamesFileAndLine) {
     auto s = Shader::fromSource("ok.vert", "#version 330 core\nvoid main() { gl_Position = vec4(0.0); }\n", "broken.frag",
                                 "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(undeclared); }\n");
