@@ -33,6 +33,7 @@ struct ViewOptions {
     float pitchDeg = 14.0f;
     float distance = 0.0f;  // 0 = fit the model
     bool headless = false;
+    int maxFrames = 0;  // window: close after this many frames (automated runs)
 };
 
 // A plain ground disc under the model, so the sun's shadow shows where the model stands.
@@ -129,6 +130,7 @@ int runView(const ViewOptions& o) {
     double last = window->timeS();
     double lastX = 0.0, lastY = 0.0;
     bool dragging = false;
+    int frames = 0;
     while (!window->shouldClose()) {
         for (GameKey k : window->pollEvents()) {
             if (k == GameKey::Quit) window->requestClose();
@@ -156,7 +158,9 @@ int runView(const ViewOptions& o) {
         if (keys.back) orbit.distanceM *= std::exp(dt);
         (*renderer)->render(orbit.view(), items, context->framebufferSize(), 0, centre);
         context->present();
+        if (o.maxFrames > 0 && ++frames >= o.maxFrames) window->requestClose();
     }
+    std::printf("view: closed after %d frames\n", frames);
     return 0;
 }
 
@@ -174,6 +178,7 @@ void addViewCommand(CLI::App& app) {
     cmd->add_option("--distance", opts->distance, "orbit distance, metres (default: fit the model)");
     cmd->add_flag("--headless", opts->headless, "render offscreen through EGL (default when DISPLAY is unset)");
     cmd->add_option("--data-dir", opts->dataDir, "folder holding shaders/ and assets/");
+    cmd->add_option("--max-frames", opts->maxFrames, "window: quit after this many frames (automated runs)");
     cmd->callback([opts] {
         const int rc = runView(*opts);
         if (rc != 0) throw CLI::RuntimeError(rc);
