@@ -78,9 +78,12 @@ void steeringIcon(ImDrawList* dl, ImVec2 c, float r, float steer) {
 HudAction Hud::draw(const HudData& d, glm::ivec2 size, float dtS) {
     ImGui::SetCurrentContext(static_cast<ImGuiContext*>(context_));
     // Auto-sized ImGui windows measure themselves during their first frame and are hidden in it; a
-    // headless screenshot may be the very first frame, so lay it out once without drawing.
-    if (!warmedUp_) {
+    // headless screenshot may be that frame, so whenever a window appears (first frame, pause menu,
+    // a message), lay the frame out once without drawing.
+    const int shape = (d.paused ? 1 : 0) | (d.message.empty() ? 0 : 2) | (d.checkpointCount > 0 ? 4 : 0);
+    if (!warmedUp_ || shape != lastShape_) {
         warmedUp_ = true;
+        lastShape_ = shape;
         (void)layout(d, size, dtS);
         ImGui::EndFrame();
     }

@@ -58,6 +58,7 @@ private:
     HudAction layout(const HudData& data, glm::ivec2 size, float dtS);
     GLFWwindow* window_ = nullptr;
     bool warmedUp_ = false;
+    int lastShape_ = 0;
     void* context_ = nullptr;
 };
 

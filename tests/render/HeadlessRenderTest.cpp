@@ -128,6 +128,11 @@ TEST_F(HeadlessRender, HudIsDrawnInTheCorners) {
     EXPECT_GT(glm::length(region(0, 0.0f, 0.6f, 0.3f, 1.0f) - region(1, 0.0f, 0.6f, 0.3f, 1.0f)), 0.05f);
     EXPECT_GT(glm::length(region(0, 0.7f, 0.6f, 1.0f, 1.0f) - region(1, 0.7f, 0.6f, 1.0f, 1.0f)), 0.05f);
     EXPECT_GT(glm::length(region(0, 0.0f, 0.0f, 0.3f, 0.25f) - region(1, 0.0f, 0.0f, 0.3f, 0.25f)), 0.05f);
+    // The pause menu appears in the middle of the frame.
+    HudData paused = hud;
+    paused.paused = true;
+    const ImageData menu = frame(car, &paused);
+    EXPECT_GT(glm::length(meanColor(menu, 0.35f, 0.35f, 0.65f, 0.65f) - meanColor(withHud, 0.35f, 0.35f, 0.65f, 0.65f)), 0.05f);
     // The lit zone changes the picture.
     hud.zone = PedalZone::Forward;
     EXPECT_GT(meanAbsDifference(withHud, frame(car, &hud)), 0.0005f);
