@@ -56,6 +56,9 @@ std::expected<std::unique_ptr<GameScene>, std::string> makeScene(const GameOptio
     s.window = window;
     s.hud = o.hud;
     s.render.msaaSamples = o.msaaSamples;
+    // Recorded frames keep full resolution; a window on a software renderer trades sharpness for a
+    // usable frame rate.
+    s.render.renderScale = o.renderScale > 0.0f ? o.renderScale : (window ? -1.0f : 1.0f);
     ModelData built;
     if (const Track* t = sim.track()) {
         const auto glb = o.dataDir / "assets/models" / ("track_" + o.trackName + ".glb");

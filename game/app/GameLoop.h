@@ -30,6 +30,7 @@ struct GameOptions {
     bool fullscreen = false;
     bool hud = true;
     int msaaSamples = -1;            ///< -1 = auto (4x on GPUs, off on llvmpipe)
+    float renderScale = 0.0f;        ///< scene resolution share; 0 = auto (window: 0.6 on llvmpipe, headless: 1)
     CameraMode camera = CameraMode::Chase;
     std::vector<std::pair<double, std::filesystem::path>> screenshots;  ///< (simulated time s, PNG path)
     std::optional<std::filesystem::path> video;                          ///< .mp4 / .avi

@@ -94,6 +94,8 @@ void addPlayCommand(CLI::App& app) {
     cmd->add_option("--height", a->game.height, "pixels")->check(CLI::Range(64, 8192));
     cmd->add_option("--camera", a->camera, "chase, cockpit or orbit")->check(CLI::IsMember({"chase", "cockpit", "orbit"}));
     cmd->add_option("--msaa", a->game.msaaSamples, "multisample anti-aliasing samples (0 = off, -1 = auto: 4 on GPUs, off on llvmpipe)")->check(CLI::Range(-1, 16));
+    cmd->add_option("--render-scale", a->game.renderScale, "3D resolution share 0.25..1 (default: 0.6 in a window on llvmpipe, else 1)")
+        ->check(CLI::Range(0.25, 1.0));
     cmd->add_flag("--no-vsync", a->noVsync, "do not wait for the display refresh");
     cmd->add_flag("--fullscreen", a->game.fullscreen, "start fullscreen (F11 toggles)");
     cmd->add_flag("--no-hud", a->noHud, "hide the HUD");

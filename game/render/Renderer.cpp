@@ -1,6 +1,7 @@
 #include "render/Renderer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include <epoxy/gl.h>
@@ -55,17 +56,17 @@ std::expected<std::unique_ptr<Renderer>, std::string> Renderer::create(const std
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, white);
     GLint maxSamples = 0;
     glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+    // Software rasterisers (llvmpipe, softpipe) pay for every sample and pixel on the CPU.
+    const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const std::string rendererName = name ? name : "";
+    const bool software = rendererName.find("llvmpipe") != std::string::npos || rendererName.find("softpipe") != std::string::npos ||
+                          rendererName.find("Software") != std::string::npos;
     int wanted = settings.msaaSamples;
-    if (wanted < 0) {
-        // Auto: 4x where the GPU does it for free; software rasterisers (llvmpipe, softpipe) pay for
-        // every sample on the CPU, so there it is off.
-        const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-        const std::string renderer = name ? name : "";
-        const bool software = renderer.find("llvmpipe") != std::string::npos || renderer.find("softpipe") != std::string::npos ||
-                              renderer.find("Software") != std::string::npos;
-        wanted = software ? 0 : 4;
-    }
+    if (wanted < 0) wanted = software ? 0 : 4;  // auto: 4x where the GPU does it for free
     r->samples_ = wanted > 1 ? std::min(wanted, static_cast<int>(maxSamples)) : 0;
+    float scale = settings.renderScale;
+    if (scale < 0.0f) scale = software ? 0.6f : 1.0f;
+    r->scale_ = r->samples_ >= 2 ? 1.0f : std::clamp(std::isfinite(scale) ? scale : 1.0f, 0.25f, 1.0f);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return r;
 }
@@ -100,8 +101,8 @@ void Renderer::renderLines(const CameraView& camera, const DebugLines& lines, gl
     glBindBuffer(GL_ARRAY_BUFFER, lineVbo_);
     const auto& v = lines.vertices();
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(float)), v.data(), GL_STREAM_DRAW);
-    // The resolved target has the scene's depth only without MSAA; with MSAA draw on top.
-    if (samples_ >= 2) glDisable(GL_DEPTH_TEST);
+    // The target has the scene's depth only when the scene went straight into it; otherwise on top.
+    if (samples_ >= 2 || scale_ < 1.0f) glDisable(GL_DEPTH_TEST);
     else glEnable(GL_DEPTH_TEST);
     glDepthMask(GL_FALSE);
     lines_.use();
@@ -113,20 +114,24 @@ void Renderer::renderLines(const CameraView& camera, const DebugLines& lines, gl
 }
 
 void Renderer::ensureTargets(glm::ivec2 size) {
-    if (samples_ < 2 || size == msaaSize_) return;
+    if ((samples_ < 2 && scale_ >= 1.0f) || size == msaaSize_) return;
     if (!msaaFbo_) {
         glGenFramebuffers(1, &msaaFbo_);
         glGenRenderbuffers(1, &msaaColor_);
         glGenRenderbuffers(1, &msaaDepth_);
     }
+    // samples_ == 0 here means a plain (scaled-down) offscreen buffer.
     glBindRenderbuffer(GL_RENDERBUFFER, msaaColor_);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, size.x, size.y);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_ >= 2 ? samples_ : 0, GL_RGBA8, size.x, size.y);
     glBindRenderbuffer(GL_RENDERBUFFER, msaaDepth_);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH24_STENCIL8, size.x, size.y);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_ >= 2 ? samples_ : 0, GL_DEPTH24_STENCIL8, size.x, size.y);
     glBindFramebuffer(GL_FRAMEBUFFER, msaaFbo_);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaaColor_);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, msaaDepth_);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) samples_ = 0;  // degrade: no MSAA
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        samples_ = 0;  // degrade: straight into the target, full size
+        scale_ = 1.0f;
+    }
     msaaSize_ = size;
 }
 
@@ -203,9 +208,13 @@ void Renderer::render(const CameraView& camera, std::span<const DrawItem> items,
         glDisable(GL_POLYGON_OFFSET_FILL);
     }
 
-    // --- Main pass into the MSAA buffer (or straight into the target without MSAA).
+    // --- Main pass into the MSAA or scaled-down buffer (or straight into the target).
+    const glm::ivec2 outSize = size;
+    if (samples_ < 2 && scale_ < 1.0f)
+        size = glm::max(glm::ivec2(1), glm::ivec2(glm::vec2(size) * scale_ + 0.5f));
     ensureTargets(size);
-    const std::uint32_t fbo = samples_ >= 2 ? msaaFbo_ : target;
+    const bool offscreen = (samples_ >= 2 || scale_ < 1.0f) && msaaFbo_ != 0;
+    const std::uint32_t fbo = offscreen ? msaaFbo_ : target;
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     glViewport(0, 0, size.x, size.y);
     glDepthMask(GL_TRUE);
@@ -263,7 +272,8 @@ void Renderer::render(const CameraView& camera, std::span<const DrawItem> items,
     if (fbo != target) {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFbo_);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
-        glBlitFramebuffer(0, 0, size.x, size.y, 0, 0, size.x, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        glBlitFramebuffer(0, 0, size.x, size.y, 0, 0, outSize.x, outSize.y, GL_COLOR_BUFFER_BIT,
+                          size == outSize ? GL_NEAREST : GL_LINEAR);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, target);
 }

@@ -44,6 +44,9 @@ struct DrawItem {
 struct RenderSettings {
     int msaaSamples = -1;         ///< -1 = auto (4 on GPUs, off on software renderers); 0/1 = off; clamped to GL_MAX_SAMPLES
     int shadowMapSize = 2048;     ///< texels per side; 0 = no shadows
+    /// 3D scene resolution as a share of the output (0.25..1), upscaled with linear filtering; only
+    /// without MSAA. -1 = auto: 1 on GPUs, 0.6 on software renderers (keeps a window responsive).
+    float renderScale = 1.0f;
     float shadowRadiusM = 40.0f;  ///< half size of the shadow box around the focus point
     glm::vec3 sunDirection{0.45f, 0.8f, 0.35f};  ///< towards the sun (normalised on use)
     glm::vec3 sunColor{1.75f, 1.65f, 1.5f};        ///< linear
@@ -76,6 +79,8 @@ public:
     RenderSettings& settings() { return settings_; }
     /// MSAA samples actually in use.
     int samples() const { return samples_; }
+    /// Scene resolution scale actually in use.
+    float renderScale() const { return scale_; }
 
 private:
     Renderer() = default;
@@ -90,6 +95,7 @@ private:
     std::uint32_t msaaFbo_ = 0, msaaColor_ = 0, msaaDepth_ = 0;
     glm::ivec2 msaaSize_{0};
     int samples_ = 0;
+    float scale_ = 1.0f;
     std::uint32_t whiteTex_ = 0;
     std::vector<glm::mat4> scratch_;
 };

@@ -164,6 +164,28 @@ TEST_F(HeadlessRender, DebugLinesAreDrawnOnceThenCleared) {
     EXPECT_LT(meanAbsDifference(bare, frame(car)), 1e-4f);
 }
 
+TEST(HeadlessScaled, SceneAtReducedResolutionStillFillsTheFrame) {
+    auto c = EglContext::create(kW, kH);
+    ASSERT_TRUE(c) << c.error();
+    GameSceneSettings s;
+    s.dataDir = kSource;
+    s.render.msaaSamples = 0;
+    s.render.renderScale = 0.5f;
+    s.hud = false;
+    auto scene = GameScene::create(s);
+    ASSERT_TRUE(scene) << scene.error();
+    EXPECT_FLOAT_EQ((*scene)->renderer().renderScale(), 0.5f);
+    CarState car;
+    car.position = {0.0f, 0.55f, 0.0f};
+    (*scene)->snapCamera(car);
+    (*scene)->render(car, (*c)->framebufferSize(), (*c)->targetFramebuffer(), nullptr, 0.0f);
+    const ImageData img = (*c)->readPixels();
+    const glm::vec3 sky = meanColor(img, 0.0f, 0.0f, 1.0f, 0.15f);
+    EXPECT_GT(sky.b, sky.r + 0.1f);
+    EXPECT_GT(redShare(img, 0.35f, 0.45f, 0.65f, 0.9f), 0.08f);  // upscaled to the full frame, car in place
+    EXPECT_LT(redShare(img, 0.0f, 0.0f, 0.3f, 0.4f), 0.01f);
+}
+
 TEST_F(HeadlessRender, BrokenShaderNamesFileAndLine) {
     auto s = Shader::fromSource("ok.vert", "#version 330 core\nvoid main() { gl_Position = vec4(0.0); }\n", "broken.frag",
                                 "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(undeclared); }\n");

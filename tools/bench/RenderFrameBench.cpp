@@ -76,6 +76,7 @@ int main(int argc, char** argv) {
         int shadow;
         bool hud;
         bool empty;
+        float scale = 1.0f;
     };
     const Config configs[] = {
         {"empty frame (baseline)", 4, 0, false, true},
@@ -83,6 +84,7 @@ int main(int argc, char** argv) {
         {"MSAA 4x forced", 4, 2048, true, false},
         {"no MSAA, no shadows", 0, 0, true, false},
         {"no MSAA, no HUD", 0, 2048, false, false},
+        {"window default on llvmpipe: scene at 0.6 scale", 0, 2048, true, false, 0.6f},
     };
     std::printf("render_frame_bench: %dx%d, %d frames per row, GL renderer: %s\n\n", width, height, frames,
                 (*ctx)->rendererName().c_str());
@@ -98,6 +100,7 @@ int main(int argc, char** argv) {
         s.render.msaaSamples = cfg.msaa;
         s.render.shadowMapSize = cfg.shadow;
         s.hud = cfg.hud;
+        s.render.renderScale = cfg.scale;
         auto scene = GameScene::create(s);
         if (!scene) {
             std::fprintf(stderr, "render_frame_bench: %s\n", scene.error().c_str());
