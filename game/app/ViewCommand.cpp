@@ -93,6 +93,7 @@ int runView(const ViewOptions& o) {
     }
     RenderSettings rs;
     rs.shadowRadiusM = std::max(radius * 1.6f, 2.0f);
+    rs.renderScale = headless ? 1.0f : -1.0f;  // a window on llvmpipe renders the scene at 0.6 scale
     auto renderer = Renderer::create(std::filesystem::path(o.dataDir) / "shaders", rs);
     if (!renderer) {
         std::fprintf(stderr, "view: %s\n", renderer.error().c_str());
