@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -48,7 +49,13 @@ std::expected<std::unique_ptr<FrameSource>, std::string> FrameSource::open(const
             if (!parseInt(std::string_view(spec).substr(7), index) || index < 0)
                 return std::unexpected("input '" + spec + "': expected camera:N with N a camera index >= 0");
             src->camera_ = true;
-            if (!src->impl_->cap.open(index, cv::CAP_ANY) || !src->impl_->cap.isOpened())
+            // OpenCV's backends print their own multi-line warnings for a missing device; the one
+            // line below says it all.
+            const auto level = cv::utils::logging::getLogLevel();
+            cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
+            const bool opened = src->impl_->cap.open(index, cv::CAP_ANY) && src->impl_->cap.isOpened();
+            cv::utils::logging::setLogLevel(level);
+            if (!opened)
                 return std::unexpected("input '" + spec + "': no camera with index " + std::to_string(index) +
                                        " could be opened");
         } else {

@@ -5,9 +5,12 @@
 
 #include <cstdio>
 
+#include "game/app/TrackCommand.h"
+
 int main(int argc, char** argv) {
     CLI::App app{"HandDrive: drive a car with bare hands in front of one webcam"};
     app.require_subcommand(0, 1);
+    addTrackCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
