@@ -646,12 +646,19 @@ struct Tracker::Impl {
             cv::circle(mask, toCell(t.pos), static_cast<int>(1.6f * t.r / sx) + 1, 0, cv::FILLED);
             for (const SupportRing& ring : t.rings)
                 cv::circle(mask, toCell({ring.x, ring.y}), static_cast<int>(1.3f * ring.radius / sx) + 1, 0, cv::FILLED);
+            if (!t.rings.empty()) {
+                // The forearm goes on past the last ring to the elbow: not a new hand either.
+                const SupportRing& last = t.rings.back();
+                const cv::Point2f dir = unit(cv::Point2f{last.x, last.y} - t.pos);
+                const cv::Point2f end = cv::Point2f{last.x, last.y} + dir * (4.0f * last.radius);
+                cv::line(mask, toCell({last.x, last.y}), toCell(end), 0, std::max(1, static_cast<int>(3.0f * last.radius / sx)));
+            }
         }
         cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::Mat());
         cv::Mat labels, stats, cents;
         const int n = cv::connectedComponentsWithStats(mask, labels, stats, cents, 8, CV_32S);
         const float rGuess = hands[0].rCal > 0 ? hands[0].rCal : (hands[1].rCal > 0 ? hands[1].rCal : 0.45f * face.r);
-        const float minArea = 0.6f * static_cast<float>(CV_PI) * rGuess * rGuess / (sx * sy);
+        const float minArea = 0.8f * static_cast<float>(CV_PI) * rGuess * rGuess / (sx * sy);
         struct Cand {
             cv::Point2f palm, towards;
             float area;

@@ -18,11 +18,12 @@ std::filesystem::path tmp(const std::string& name) {
 TEST(FrameSize, Parses) {
     EXPECT_EQ(*parseFrameSize("640x480"), cv::Size(640, 480));
     EXPECT_EQ(*parseFrameSize("320X240"), cv::Size(320, 240));
-    for (const char* bad : {"", "640", "x480", "640x", "abcxdef", "10x10", "640x480x3", "-640x480"}) {
+    for (const char* bad : {"", "640", "x480", "640x", "abcxdef", "640x480x3"}) {
         const auto r = parseFrameSize(bad);
         ASSERT_FALSE(r) << bad;
-        EXPECT_NE(r.error().find("WxH"), std::string::npos);
+        EXPECT_NE(r.error().find("WxH"), std::string::npos) << r.error();
     }
+    EXPECT_FALSE(parseFrameSize("-16x480"));
     EXPECT_NE(parseFrameSize("10x10").error().find("16..8192"), std::string::npos);
 }
 

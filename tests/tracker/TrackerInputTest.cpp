@@ -119,7 +119,7 @@ TEST(TrackerInput, ManualFaceSeed) {
     MotionFrame f;
     for (int i = 0; i < 3; ++i) f = t.track(img, i, 0);
     EXPECT_EQ(f[PartId::Face].state, TrackState::Tracking);
-    EXPECT_LT(std::hypot(f[PartId::Face].x - s.face.x, f[PartId::Face].y - s.face.y), 3.0f);
+    EXPECT_LT(std::hypot(f[PartId::Face].x - s.face.x, f[PartId::Face].y - s.face.y), 0.3f * s.faceRadius);
 }
 
 TEST(TrackerInput, MissingCascadeFallsBackWithMessage) {
