@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <optional>
 
@@ -31,7 +32,8 @@ struct Window {
     cv::Mat ycc;             ///< YCrCb cells
     cv::Mat skin;            ///< 8UC1, 255 = skin cell
     cv::Mat edge;            ///< 8UC1, 255 = edge cell (skin contour or luminance edge near skin)
-    cv::Mat bgrCells, skinBuf, edgeBuf;  ///< reused buffers
+    cv::Mat core;            ///< 8UC1: the skin cells the centroids use (the palm for hands: fingers opened away)
+    cv::Mat bgrCells, skinBuf, edgeBuf, coreBuf;  ///< reused buffers
     bool valid() const { return !skin.empty(); }
     float fx(int i) const { return static_cast<float>(roi.x) + (static_cast<float>(i) + 0.5f) * cellX - 0.5f; }
     float fy(int j) const { return static_cast<float>(roi.y) + (static_cast<float>(j) + 0.5f) * cellY - 0.5f; }
@@ -43,11 +45,19 @@ enum class Edges : std::uint8_t {
     ContourAndLuma,  ///< plus strong luminance edges next to skin (a hand lying on other skin)
 };
 
+// Structuring element that removes fingers (about a quarter of the palm radius wide on the hand
+// grid) but keeps the palm and the forearm: the palm centre is what a hand's position means.
+const cv::Mat& fingerKernel() {
+    static const cv::Mat k = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5));
+    return k;
+}
+
 // Fills `w` (its buffers are reused from call to call: no allocation in steady state).
 void sampleWindow(Window& w, const cv::Mat& bgr, const SkinModel& skin, cv::Point2f centre, float half, int grid,
-                  int skinThreshold, Edges edges) {
+                  int skinThreshold, Edges edges, bool palmCore = false) {
     w.skin.release();
     w.edge.release();
+    w.core.release();
     half = std::max(half, 2.0f);
     const cv::Rect want(static_cast<int>(std::floor(centre.x - half)), static_cast<int>(std::floor(centre.y - half)),
                         static_cast<int>(std::ceil(2 * half)) + 1, static_cast<int>(std::ceil(2 * half)) + 1);
@@ -74,9 +84,15 @@ void sampleWindow(Window& w, const cv::Mat& bgr, const SkinModel& skin, cv::Poin
     }
     // One opening removes isolated skin-coloured cells (noise, background specks).
     cv::morphologyEx(w.skin, w.skin, cv::MORPH_OPEN, cv::Mat());
+    if (palmCore) {
+        cv::morphologyEx(w.skin, w.coreBuf, cv::MORPH_OPEN, fingerKernel());
+        w.core = w.coreBuf;
+    } else {
+        w.core = w.skin;
+    }
     if (edges != Edges::None) {
-        // Eq. 2's edge pixels: the contour of the skin region (morphological gradient).
-        cv::morphologyEx(w.skin, w.edgeBuf, cv::MORPH_GRADIENT, cv::Mat());
+        // Eq. 2's edge pixels: the contour of the (palm) skin region (morphological gradient).
+        cv::morphologyEx(w.core, w.edgeBuf, cv::MORPH_GRADIENT, cv::Mat());
         w.edge = w.edgeBuf;
         if (edges == Edges::ContourAndLuma) {
             cv::Mat y, gx, gy, mag, dil;
@@ -120,6 +136,7 @@ struct Measurement {
     float fill = 0;         ///< fraction of the disk of radius R that is skin (any owner)
     float ownFill = 0;      ///< fraction of the disk of radius R that is own skin
     cv::Mat ownMask;        ///< own skin cells within maxD (for the shape descriptor)
+    cv::Mat coreMask;       ///< own palm cells (fingers opened away)
     double mu20 = 0, mu02 = 0, mu11 = 0;  ///< second central moments of own skin, frame px^2
 };
 
@@ -128,7 +145,7 @@ struct Measurement {
 // computed once (for skin and edge cells near the start only), and competitors that cannot win
 // any cell of the window are dropped first.
 Measurement measurePart(const Window& w, cv::Point2f start, float r, float maxD, const std::vector<Competitor>& others,
-                        float wc, float we, int iterations, bool wantMask) {
+                        float wc, float we, int iterations, bool wantMask, float palmWeight = 0.0f) {
     Measurement m;
     if (!w.valid() || !(r > 0.5f)) return m;
     const float reach = (maxD + 0.5f) * r;  // the centre moves less than r/2 over the iterations
@@ -171,11 +188,15 @@ Measurement measurePart(const Window& w, cv::Point2f start, float r, float maxD,
     for (int it = 0; it < iterations; ++it) {
         CentroidAccumulator col, edg;
         double sxx = 0, syy = 0, sxy = 0;
-        int diskCells = 0, diskSkin = 0, diskOwn = 0;
+        int diskCells = 0, diskSkin = 0, diskOwn = 0, skinCount = 0;
         const bool last = it + 1 == iterations;
-        if (last && wantMask) m.ownMask = cv::Mat::zeros(w.skin.size(), CV_8UC1);
+        if (last && wantMask) {
+            m.ownMask = cv::Mat::zeros(w.skin.size(), CV_8UC1);
+            m.coreMask = cv::Mat::zeros(w.skin.size(), CV_8UC1);
+        }
         for (int j = 0; j < rows; ++j) {
             const std::uint8_t* sk = w.skin.ptr<std::uint8_t>(j);
+            const std::uint8_t* co = w.core.ptr<std::uint8_t>(j);
             const std::uint8_t* e = w.edge.empty() ? nullptr : w.edge.ptr<std::uint8_t>(j);
             const float py = w.fy(j);
             const float dy = py - x.y;
@@ -192,8 +213,12 @@ Measurement measurePart(const Window& w, cv::Point2f start, float r, float maxD,
                 if (lim[i] < 0.0f) continue;  // neither skin nor edge, or out of reach
                 const float d2 = dd / r2;
                 if (d2 > max2 || lim[i] < d2) continue;
-                if (sk[i]) {
+                if (co[i]) {
                     col.add(px, py);
+                    if (last && wantMask) m.coreMask.at<std::uint8_t>(j, i) = 255;
+                }
+                if (sk[i]) {
+                    ++skinCount;
                     sxx += dx * dx;
                     syy += dy * dy;
                     sxy += dx * dy;
@@ -211,14 +236,14 @@ Measurement measurePart(const Window& w, cv::Point2f start, float r, float maxD,
         // colour centroid only repeats the disk's centre: trust the edges instead.
         const float wcEff = m.fill > 0.92f ? wc * 0.2f : wc;
         const auto blended = blendCentroids(c, ec, wcEff, we);
-        if (!blended || c.mass < 3) {
+        if (!blended || c.mass < 3 || skinCount < 3) {
             m.valid = false;
             return m;
         }
         m.valid = true;
-        m.area = static_cast<float>(c.mass) * cellArea;
+        m.area = static_cast<float>(skinCount) * cellArea;
         // Moments about the running centre, shifted to the colour centroid.
-        const double n = c.mass;
+        const double n = skinCount;
         const double mx = c.p.x - x.x, my = c.p.y - x.y;
         m.mu20 = sxx / n - mx * mx;
         m.mu02 = syy / n - my * my;
@@ -231,6 +256,25 @@ Measurement measurePart(const Window& w, cv::Point2f start, float r, float maxD,
         if (sl < 0.05f * w.cellX) break;
     }
     m.p = x;
+    if (wantMask && m.valid && palmWeight > 0.0f) {
+        // Palm prior (beyond the paper): the centre of the largest disk inside the hand's own palm
+        // cells, i.e. the peak of their distance transform. Fingers held together make the hand a
+        // paddle whose centroid sits between palm and finger tips; the palm is its widest part.
+        cv::Mat dt;
+        cv::distanceTransform(m.coreMask, dt, cv::DIST_L2, 3);
+        double maxV = 0;
+        cv::minMaxLoc(dt, nullptr, &maxV);
+        if (maxV >= 1.5) {
+            CentroidAccumulator peak;
+            for (int j = 0; j < dt.rows; ++j) {
+                const float* d = dt.ptr<float>(j);
+                for (int i = 0; i < dt.cols; ++i)
+                    if (d[i] >= 0.85f * static_cast<float>(maxV)) peak.add(w.fx(i), w.fy(j), d[i]);
+            }
+            const Centroid pc = peak.result();
+            if (pc.valid()) m.p = (x * (wc + we) + pc.p * palmWeight) / (wc + we + palmWeight);
+        }
+    }
     return m;
 }
 
@@ -334,7 +378,7 @@ struct Tracker::Impl {
     int mergedFrames = 0;   ///< frames the two hands have overlapped (identity ambiguity)
     int sinceSeparated = 1000;
     cv::Mat bgr;            ///< the converted frame when the input is not 8UC3
-    mutable std::array<Window, 4> scratch_;  ///< window buffers: face, hand, forearm, forearm direction
+    mutable std::array<Window, 3> scratch_;  ///< window buffers: face, hand, forearm
     cv::Size frameSize;
 
     explicit Impl(const TrackerSettings& st) : s(sanitise(st)), detector(s.faceCascadePath, s.detectorWidth) {
@@ -352,12 +396,14 @@ struct Tracker::Impl {
         st.faceWindowScale = std::clamp(finiteOr(st.faceWindowScale, 1.6f), 1.2f, 4.0f);
         st.colorWeight = std::max(0.0f, finiteOr(st.colorWeight, 0.6f));
         st.edgeWeight = std::max(0.0f, finiteOr(st.edgeWeight, 0.4f));
+        st.palmWeight = std::clamp(finiteOr(st.palmWeight, 1.0f), 0.0f, 100.0f);
         st.ringRadiusScale = std::clamp(finiteOr(st.ringRadiusScale, 0.62f), 0.2f, 1.5f);
         st.skinThreshold = std::clamp(finiteOr(st.skinThreshold, 0.12f), 0.01f, 0.99f);
         st.skinAdaptRate = std::clamp(finiteOr(st.skinAdaptRate, 0.02f), 0.0f, 1.0f);
         return st;
     }
 
+    static constexpr int kPureOverlapFrames = 12;
     int skinThr() const { return static_cast<int>(std::lround(s.skinThreshold * 255.0f)); }
     // Image side of a hand: the person's right hand is on the image's left unless mirrored.
     float sideSign(int hand) const {
@@ -738,14 +784,15 @@ struct Tracker::Impl {
         const bool nearOther = o.active && dist(pred, o.pos) < 1.0f * (t.r + o.r);
         const bool nearFace = face.active && dist(pred, face.pos) < face.r + 0.8f * t.r;
         Window& w = scratch_[1]; sampleWindow(w, img, skin, pred, s.handWindowScale * t.r, s.gridSize, skinThr(),
-                                      nearFace || nearOther ? Edges::ContourAndLuma : Edges::Contour);
+                                      nearFace || nearOther ? Edges::ContourAndLuma : Edges::Contour, true);
         // Two hands on top of each other (Fig. 7, 1-a): the cells cannot be split between them, and
         // letting them compete deadlocks each estimate on the other's path. Both then read the
         // merged blob and lean on their motion prediction; identities are checked when they part.
         t.overlapFrames = nearOther ? t.overlapFrames + 1 : 0;
-        std::vector<Competitor> others = handCompetitors(h, !nearOther);
+        std::vector<Competitor> others = handCompetitors(h, true);
         appendFace(others);
-        Measurement m = measurePart(w, pred, t.r, 1.3f, others, s.colorWeight, s.edgeWeight, acquiring ? 8 : 3, true);
+        Measurement m = measurePart(w, pred, t.r, 1.3f, others, s.colorWeight, s.edgeWeight, acquiring ? 8 : 3, true,
+                                    s.palmWeight);
         const float diskArea = static_cast<float>(CV_PI) * t.r * t.r;
         if (!m.valid || m.area < 0.2f * diskArea) {
             // No own skin: predicted (occluded) for a while, then lost and searched for again.
@@ -777,9 +824,11 @@ struct Tracker::Impl {
             // Two skin parts overlap: the split of the cells between them is uncertain, so the
             // motion prediction weighs as much as the measurement and the velocity is kept.
             if (nearOther) {
-                // Constant velocity carries a hand through the crossing; the merged blob only
-                // corrects it a little, and after ~0.7 s of overlap the motion is allowed to die out.
-                t.pos = pred + 0.25f * (m.p - pred);
+                // Crossing hands pass through each other within a few frames: pure prediction then.
+                // A hand that stays on the other one (resting on its arm) is measured again,
+                // gently, so that the estimate does not drift away on a dying velocity.
+                const float kOverlapPull = t.overlapFrames < kPureOverlapFrames ? 0.0f : 0.3f;
+                t.pos = pred + kOverlapPull * (m.p - pred);
                 if (t.overlapFrames >= 20) t.vel *= 0.9f;
                 t.state = TrackState::Occluded;
                 t.conf = 0.3f;
@@ -890,32 +939,9 @@ struct Tracker::Impl {
     }
 
     // ---------------------------------------------------------------------------------------
-    // Identities when the hands meet and part (Fig. 7 cases 1-a, 1-b)
+    // Overlap bookkeeping and elbow anchors (Fig. 7 cases 1-a, 1-b)
     // ---------------------------------------------------------------------------------------
-    // Direction from a hand to the skin that continues it (its forearm): the skin centroid of the
-    // annulus just outside the hand, away from the other hand and the face.
-    std::optional<cv::Point2f> forearmDirection(const cv::Mat& img, int h) const {
-        const HandTrack& t = hands[static_cast<std::size_t>(h)];
-        const HandTrack& o = hands[static_cast<std::size_t>(1 - h)];
-        Window& w = scratch_[3]; sampleWindow(w, img, skin, t.pos, 3.0f * t.r, 24, skinThr(), Edges::None);
-        if (!w.valid()) return std::nullopt;
-        CentroidAccumulator acc;
-        for (int j = 0; j < w.skin.rows; ++j)
-            for (int i = 0; i < w.skin.cols; ++i) {
-                if (!w.skin.at<std::uint8_t>(j, i)) continue;
-                const cv::Point2f p(w.fx(i), w.fy(j));
-                const float d = dist(p, t.pos) / t.r;
-                if (d < 1.4f || d > 3.0f) continue;
-                if (o.active && dist(p, o.pos) < 1.4f * o.r) continue;
-                if (face.active && dist(p, face.pos) < 1.3f * face.r) continue;
-                acc.add(p.x, p.y);
-            }
-        const Centroid c = acc.result();
-        if (!c.valid() || c.mass < 4) return std::nullopt;
-        return unit(c.p - t.pos);
-    }
-
-    void resolveIdentities(const cv::Mat& img) {
+    void resolveIdentities() {
         HandTrack& a = hands[0];
         HandTrack& b = hands[1];
         if (!a.active || !b.active) {
@@ -935,25 +961,10 @@ struct Tracker::Impl {
                     t->elbow = 0.9f * t->elbow + 0.1f * cv::Point2f{t->rings.back().x, t->rings.back().y};
             return;
         }
-        // Just separated after overlapping: check that each hand still continues into the forearm
-        // that leads to its own elbow; if the swapped pairing fits clearly better, swap.
-        const auto ua = forearmDirection(img, 0);
-        const auto ub = forearmDirection(img, 1);
+        // Just separated after overlapping. (A check that swapped the hands when each continued
+        // into the other's forearm was tried and removed: with a hand lying on the other arm, the
+        // skin next to it is that arm, and the check swapped correct identities.)
         ++sinceSeparated;
-        if (ua && ub) {
-            auto fit = [](cv::Point2f u, cv::Point2f hand, cv::Point2f elbow) { return u.dot(unit(elbow - hand)); };
-            const float keep = fit(*ua, a.pos, a.elbow) + fit(*ub, b.pos, b.elbow);
-            const float swap = fit(*ua, a.pos, b.elbow) + fit(*ub, b.pos, a.elbow);
-            if (swap > keep + 0.5f) {
-                std::swap(a.pos, b.pos);
-                std::swap(a.vel, b.vel);
-                std::swap(a.r, b.r);
-                a.rings = straightChain(a.pos, a.r, a.elbow, s.ringsPerArm, s.ringRadiusScale * a.rCal);
-                b.rings = straightChain(b.pos, b.r, b.elbow, s.ringsPerArm, s.ringRadiusScale * b.rCal);
-                a.shape.resetState();
-                b.shape.resetState();
-            }
-        }
         if (sinceSeparated >= 3) mergedFrames = 0;
     }
 
@@ -987,7 +998,7 @@ struct Tracker::Impl {
             else trackFace(img, false);
             for (int h = 0; h < 2; ++h) trackHand(img, h, false);
             for (int h = 0; h < 2; ++h) trackRings(img, h);
-            resolveIdentities(img);
+            resolveIdentities();
             acquireHands(img);
             if (!face.active) {
                 for (HandTrack& t : hands) t.active = false;

@@ -31,6 +31,9 @@ struct TrackerSettings {
     /// Eq. 3 weights: colour centroid wc and edge centroid we.
     float colorWeight = 0.6f;
     float edgeWeight = 0.4f;
+    /// Beyond the paper: weight of the palm prior (centre of the largest disk inside the hand's
+    /// palm cells) against wc + we; 0 = the paper's Eq. 3 alone.
+    float palmWeight = 1.0f;
     /// Number of support rings up each forearm (Eq. 4 chain), 0..8.
     int ringsPerArm = 5;
     /// Ring radius R2 relative to the hand radius at calibration (a constant once calibrated).
