@@ -34,6 +34,11 @@ FaceDetector::FaceDetector(const std::string& cascadePath, int detectorWidth) : 
                    " using the skin-colour prior to find the face";
         return;
     }
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) {
+        message_ = "face detector: no Haar cascade at " + path + "; using the skin-colour prior to find the face";
+        return;
+    }
     bool ok = false;
     try {
         ok = impl_->cascade.load(path);

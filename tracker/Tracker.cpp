@@ -569,9 +569,9 @@ struct Tracker::Impl {
 
     // The face and, below it, the neck (skin too: a hand passing in front of the chin must not
     // stay on it). The neck runs down the face's axis, so it turns with the roll.
-    void appendFace(std::vector<Competitor>& c) const {
+    void appendFace(std::vector<Competitor>& c, float scale = 1.0f) const {
         if (!face.active) return;
-        c.push_back({face.pos, face.r});
+        c.push_back({face.pos, face.r * scale});
         const float t = face.roll * static_cast<float>(CV_PI) / 180.0f;
         const cv::Point2f down(-std::sin(t), std::cos(t));
         c.push_back({face.pos + down * (1.1f * face.r), 0.5f * face.r, face.pos + down * (2.2f * face.r)});
@@ -827,7 +827,7 @@ struct Tracker::Impl {
                 // Crossing hands pass through each other within a few frames: pure prediction then.
                 // A hand that stays on the other one (resting on its arm) is measured again,
                 // gently, so that the estimate does not drift away on a dying velocity.
-                const float kOverlapPull = t.overlapFrames < kPureOverlapFrames ? 0.0f : 0.3f;
+                const float kOverlapPull = t.overlapFrames < kPureOverlapFrames ? 0.0f : 0.7f;
                 t.pos = pred + kOverlapPull * (m.p - pred);
                 if (t.overlapFrames >= 20) t.vel *= 0.9f;
                 t.state = TrackState::Occluded;

@@ -1,0 +1,94 @@
+// End-to-end: HandDrive's tracker on the synthetic driver videos (tools/synth), scored by the
+// shared scorer against exact ground truth. Generated in memory at test time; deterministic
+// (fixed seed), so the thresholds below are regression guards on measured behaviour.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "tools/synth/AccuracyScore.h"
+#include "tools/synth/SyntheticDriver.h"
+#include "tracker/Tracker.h"
+
+namespace hd {
+namespace {
+
+synth::AccuracyReport runScenario(const std::string& scenario, int width, int height) {
+    synth::SynthConfig cfg;
+    cfg.scenario = scenario;
+    cfg.width = width;
+    cfg.height = height;
+    cfg.noiseSigma = 2.0;  // as the accuracy benchmark's default
+    synth::SyntheticDriver driver(cfg);
+    EXPECT_TRUE(driver.ok()) << driver.error();
+    Tracker tracker;
+    std::vector<MotionFrame> truth, tracked;
+    cv::Mat frame;
+    MotionFrame t;
+    while (driver.next(frame, t)) {
+        truth.push_back(t);
+        tracked.push_back(tracker.track(frame, t.frameIndex, t.timeS));
+    }
+    synth::ScoreOptions opt;
+    opt.width = width;
+    opt.height = height;
+    auto report = synth::scoreTracking(truth, tracked, opt, scenario);
+    EXPECT_TRUE(report.has_value()) << report.error();
+    return report ? *report : synth::AccuracyReport{};
+}
+
+TEST(TrackerSynthetic, SteeringMedianErrorBelowTwoPercent) {
+    const auto r = runScenario("steering", 320, 240);
+    EXPECT_LT(r.medianErrorPct, 2.0);
+    EXPECT_EQ(r.identitySwaps, 0);
+    EXPECT_EQ(r.handFramesLost, 0);
+    EXPECT_LT(r.rollMedianErrorDeg, 5.0);
+}
+
+TEST(TrackerSynthetic, HeadRollMedianErrorBelowFiveDegrees) {
+    const auto r = runScenario("head_roll", 320, 240);
+    EXPECT_LT(r.rollMedianErrorDeg, 5.0);
+    EXPECT_LT(r.medianErrorPct, 2.0);
+}
+
+TEST(TrackerSynthetic, PedalsAndDepth) {
+    for (const char* s : {"pedals", "depth"}) {
+        const auto r = runScenario(s, 320, 240);
+        EXPECT_LT(r.medianErrorPct, 2.0) << s;
+        EXPECT_EQ(r.identitySwaps, 0) << s;
+    }
+}
+
+TEST(TrackerSynthetic, ShapesAreRecognisedMostOfTheTime) {
+    const auto r = runScenario("shapes", 320, 240);
+    EXPECT_TRUE(r.trackerGivesShapes);
+    // Measured 0.71 at 320x240 (0.87 at 640x480): below the 95% goal, kept as a regression guard.
+    EXPECT_GT(r.shapeAccuracy, 0.65);
+}
+
+// Fig. 7 of the paper: (1-a) crossed hands, (1-b) crossed arms, (2-a) hands piled on arms,
+// (2-b) hands covering the face.
+TEST(TrackerSynthetic, CrossedArmsAndHandsOnArmsKeepIdentities) {
+    for (const char* s : {"cross_arms", "hands_on_arms"}) {
+        const auto r = runScenario(s, 320, 240);
+        EXPECT_EQ(r.identitySwaps, 0) << s;
+        EXPECT_LT(r.medianErrorPct, 2.0) << s;
+        EXPECT_EQ(r.handFramesLost, 0) << s;
+    }
+}
+
+TEST(TrackerSynthetic, CrossedHandsAndHandsOverFaceRecover) {
+    // Measured: the scorer sees short swap events while the hands pass each other (1-a) and while
+    // a hand covers the face (2-b), but every occlusion is recovered from within a second.
+    for (const char* s : {"cross_hands", "hands_over_face"}) {
+        const auto r = runScenario(s, 320, 240);
+        EXPECT_LT(r.medianErrorPct, 2.0) << s;
+        EXPECT_LE(r.identitySwaps, 2) << s;
+        EXPECT_GT(r.occlusions, 0) << s;
+        for (double t : r.recoveryS) EXPECT_LT(t, 1.0) << s;
+    }
+}
+
+}  // namespace
+}  // namespace hd
