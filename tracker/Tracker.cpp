@@ -748,7 +748,13 @@ struct Tracker::Impl {
             const cv::Point2f inward = unit(cen - far);
             const float blobLen = dist(far, cen);
             const cv::Point2f palm = far + inward * std::min(rGuess, blobLen);
-            cands.push_back({palm, cen + inward * rGuess, area, cen.x - face.pos.x});
+            // The forearm direction: along the blob when a forearm is seen beyond the palm;
+            // otherwise (a sleeve over it) the anatomical default, down and out to the side.
+            const int side = cen.x < face.pos.x ? (s.mirrored ? 1 : 0) : (s.mirrored ? 0 : 1);
+            const cv::Point2f towards = blobLen > 1.5f * rGuess
+                                            ? cen + inward * rGuess
+                                            : palm + unit(cv::Point2f(0.5f * sideSign(side), 1.0f)) * (4.0f * rGuess);
+            cands.push_back({palm, towards, area, cen.x - face.pos.x});
         }
         std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) { return a.area > b.area; });
         std::array<bool, 2> used{false, false};
