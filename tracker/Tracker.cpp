@@ -140,6 +140,9 @@ struct Measurement {
     double mu20 = 0, mu02 = 0, mu11 = 0;  ///< second central moments of own skin, frame px^2
 };
 
+// How far out (in R1) a hand's shape mask reaches: finger tips are about two palm radii out.
+constexpr float kShapeReach = 2.1f;
+
 // Mean-shift-like iterations of Eq. 1-3 restricted to the part's disk and its power-diagram cell.
 // The competitors do not move during the iterations, so each cell's best competitor distance is
 // computed once (for skin and edge cells near the start only), and competitors that cannot win
@@ -148,7 +151,9 @@ Measurement measurePart(const Window& w, cv::Point2f start, float r, float maxD,
                         float wc, float we, int iterations, bool wantMask, float palmWeight = 0.0f) {
     Measurement m;
     if (!w.valid() || !(r > 0.5f)) return m;
-    const float reach = (maxD + 0.5f) * r;  // the centre moves less than r/2 over the iterations
+    // The centre moves less than r/2 over the iterations; the shape mask looks further out, to the
+    // finger tips.
+    const float reach = std::max(maxD + 0.5f, wantMask ? kShapeReach + 0.5f : 0.0f) * r;
     const cv::Rect2f box(start.x - reach, start.y - reach, 2 * reach, 2 * reach);
     std::vector<Competitor> near;
     for (const Competitor& c : others) {
@@ -200,7 +205,7 @@ Measurement measurePart(const Window& w, cv::Point2f start, float r, float maxD,
             const std::uint8_t* e = w.edge.empty() ? nullptr : w.edge.ptr<std::uint8_t>(j);
             const float py = w.fy(j);
             const float dy = py - x.y;
-            if (dy * dy > max2 * r2) continue;
+            if (dy * dy > std::max(max2, wantMask ? kShapeReach * kShapeReach : 0.0f) * r2) continue;
             const float* lim = &limit2[static_cast<std::size_t>(j * cols)];
             for (int i = 0; i < cols; ++i) {
                 const float px = w.fx(i);
@@ -212,7 +217,11 @@ Measurement measurePart(const Window& w, cv::Point2f start, float r, float maxD,
                 }
                 if (lim[i] < 0.0f) continue;  // neither skin nor edge, or out of reach
                 const float d2 = dd / r2;
-                if (d2 > max2 || lim[i] < d2) continue;
+                if (lim[i] < d2) continue;
+                if (d2 > max2) {
+                    if (last && wantMask && sk[i] && d2 <= kShapeReach * kShapeReach) m.ownMask.at<std::uint8_t>(j, i) = 255;
+                    continue;
+                }
                 if (co[i]) {
                     col.add(px, py);
                     if (last && wantMask) m.coreMask.at<std::uint8_t>(j, i) = 255;
