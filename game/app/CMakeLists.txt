@@ -1,6 +1,7 @@
 # handdrive: the application. The only target that links everything.
 add_executable(handdrive
   main.cpp
+  TrackCommand.cpp
   DriveCommand.cpp DriveSession.cpp
   ViewCommand.cpp
   PlayCommand.cpp

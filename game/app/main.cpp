@@ -8,6 +8,7 @@
 #include "app/DriveCommand.h"
 #include "app/PlayCommand.h"
 #include "app/ViewCommand.h"
+#include "game/app/TrackCommand.h"
 
 int main(int argc, char** argv) {
     CLI::App app{"HandDrive: drive a car with bare hands in front of one webcam"};
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
     hd::addDriveCommand(app);
     hd::addViewCommand(app);
     hd::addPlayCommand(app);
+    addTrackCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
