@@ -115,11 +115,12 @@ int runDefaultGame(const std::filesystem::path& dataDir) {
         a.dataDir = dataDir.string();
         return runPlay(a);
     }
-    // No display: one autopilot lap, rendered to a video, with the simulation's telemetry beside it.
+    // No display: a short autopilot drive rendered offscreen, with the simulation's telemetry beside
+    // it. 30 simulated seconds at 960x540 keep the demo to about a minute on llvmpipe.
     DriveOptions d;
     d.dataDir = dataDir;
     d.autopilot = true;
-    d.laps = 1;
+    d.durationS = 30.0;
     d.telemetry = "out/drive_telemetry.csv";
     std::error_code ec;
     std::filesystem::create_directories("out", ec);
@@ -128,9 +129,12 @@ int runDefaultGame(const std::filesystem::path& dataDir) {
         std::fprintf(stderr, "handdrive: %s\n", session.error().c_str());
         return 1;
     }
-    std::printf("handdrive: no display; recording one autopilot lap to out/drive.mp4 (telemetry: out/drive_telemetry.csv)\n");
+    std::printf("handdrive: no display; recording a 30 s autopilot drive to out/drive.mp4 (telemetry: out/drive_telemetry.csv)\n");
+    std::fflush(stdout);
     GameOptions o;
     o.dataDir = dataDir;
+    o.width = 960;
+    o.height = 540;
     o.video = "out/drive.mp4";
     DriveSession& s = **session;
     const auto start = std::chrono::steady_clock::now();

@@ -4,7 +4,9 @@
 // exit status: 2 for bad arguments or an input that cannot be opened, 1 when reading stopped
 // early (a corrupt video, a camera that went away) after the frames read so far were written.
 
-#include "game/app/TrackCommand.h"
+#include "app/TrackCommand.h"
+
+#include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <cstdio>
@@ -20,6 +22,8 @@
 #include "tracker/MotionCsv.h"
 #include "tracker/Tracker.h"
 #include "tracker/TrackerOverlay.h"
+
+namespace hd {
 
 namespace {
 
@@ -121,3 +125,5 @@ void addTrackCommand(CLI::App& app) {
         if (rc != 0) throw CLI::RuntimeError(rc);
     });
 }
+
+}  // namespace hd

@@ -3,27 +3,29 @@
 
 #include <CLI/CLI.hpp>
 
-#include <cstdio>
+#include <string>
 
 #include "app/DriveCommand.h"
 #include "app/PlayCommand.h"
 #include "app/ViewCommand.h"
-#include "game/app/TrackCommand.h"
+#include "app/TrackCommand.h"
 
 int main(int argc, char** argv) {
     CLI::App app{"HandDrive: drive a car with bare hands in front of one webcam"};
     app.require_subcommand(0, 1);
+    std::string dataDir = HANDDRIVE_DATA_DIR;
+    app.add_option("--data-dir", dataDir, "folder that holds shaders/ and assets/ (for the default job)");
     hd::addDriveCommand(app);
     hd::addViewCommand(app);
     hd::addPlayCommand(app);
-    addTrackCommand(app);
+    hd::addTrackCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         return app.exit(e);
     }
-    if (app.get_subcommands().empty()) {
-        std::puts(app.help().c_str());
-    }
+    // No subcommand: the main job picks a sensible default by itself (see README, "What the main job
+    // does"). Until the gesture pipeline exists that is the keyboard game, or a headless demo drive.
+    if (app.get_subcommands().empty()) return hd::runDefaultGame(dataDir);
     return 0;
 }
