@@ -10,28 +10,14 @@
 
 #include <gtest/gtest.h>
 
+#include "common/CliRun.h"
+
 namespace {
 
-struct CliRun {
-    int status = -1;
-    std::string output;
-};
+using hd::test::CliRun;
+using hd::test::countLines;
 
-CliRun run(const std::string& exe, const std::string& args) {
-    CliRun r;
-    FILE* p = popen((exe + " " + args + " 2>&1").c_str(), "r");
-    if (!p) return r;
-    std::array<char, 512> buf{};
-    while (std::fgets(buf.data(), buf.size(), p)) r.output += buf.data();
-    r.status = pclose(p);
-    return r;
-}
-
-int lines(const std::string& s) {
-    int n = 0;
-    for (char c : s) n += c == '\n';
-    return n;
-}
+CliRun run(const std::string& exe, const std::string& args) { return hd::test::runCli(exe, args); }
 
 class ScoreCli : public ::testing::Test {
 protected:
@@ -50,7 +36,7 @@ protected:
 TEST_F(ScoreCli, TruthAgainstItselfIsPerfect) {
     const CliRun r = run(HANDDRIVE_SCORE_EXE, "--truth " + truth_ + " --csv " + truth_ + " --name self --size 320x240");
     ASSERT_EQ(r.status, 0) << r.output;
-    EXPECT_EQ(lines(r.output), 2) << r.output;
+    EXPECT_EQ(countLines(r.output), 2) << r.output;
     EXPECT_NE(r.output.find("self"), std::string::npos);
     EXPECT_NE(r.output.find("0.00"), std::string::npos) << r.output;
 }
@@ -63,7 +49,7 @@ TEST_F(ScoreCli, BadInputIsOneLine) {
                                     "--truth " + truth_ + " --csv " + truth_ + " --name a --name b"}) {
         const CliRun r = run(HANDDRIVE_SCORE_EXE, args);
         EXPECT_NE(r.status, 0) << args;
-        EXPECT_EQ(lines(r.output), 1) << args << ": " << r.output;
+        EXPECT_EQ(countLines(r.output), 1) << args << ": " << r.output;
     }
     const CliRun r = run(HANDDRIVE_SCORE_EXE, "--truth " + truth_ + " --csv " + garbage);
     EXPECT_NE(r.output.find("garbage.csv:2"), std::string::npos) << r.output;

@@ -10,31 +10,16 @@
 
 #include <gtest/gtest.h>
 
+#include "common/CliRun.h"
+
 #include "tracker/MotionCsv.h"
 
 namespace {
 
-struct CliRun {
-    int status = -1;
-    std::string output;
-};
+using hd::test::CliRun;
+using hd::test::countLines;
 
-CliRun run(const std::string& args) {
-    CliRun r;
-    const std::string cmd = std::string(HANDDRIVE_SYNTH_EXE) + " " + args + " 2>&1";
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return r;
-    std::array<char, 512> buf{};
-    while (std::fgets(buf.data(), buf.size(), p)) r.output += buf.data();
-    r.status = pclose(p);
-    return r;
-}
-
-int lines(const std::string& s) {
-    int n = 0;
-    for (char c : s) n += c == '\n';
-    return n;
-}
+CliRun run(const std::string& args) { return hd::test::runCli(HANDDRIVE_SYNTH_EXE, args); }
 
 std::filesystem::path tempDir() {
     auto d = std::filesystem::temp_directory_path() / ("handdrive_synth_cli_" + std::to_string(::getpid()));
@@ -63,14 +48,14 @@ TEST(SynthCli, ContactSheetWithTruthMarks) {
     EXPECT_GT(std::filesystem::file_size(sheet), 1000u);
     const CliRun bad = run("--scenario steering --frames 2 --sheet /nonexistent/dir/s.png");
     EXPECT_NE(bad.status, 0);
-    EXPECT_EQ(lines(bad.output), 1) << bad.output;
+    EXPECT_EQ(countLines(bad.output), 1) << bad.output;
     std::filesystem::remove_all(dir);
 }
 
 TEST(SynthCli, UnknownScenarioIsOneLine) {
     const CliRun r = run("--scenario juggling --truth /tmp/x.csv");
     EXPECT_NE(r.status, 0);
-    EXPECT_EQ(lines(r.output), 1) << r.output;
+    EXPECT_EQ(countLines(r.output), 1) << r.output;
     EXPECT_NE(r.output.find("unknown scenario 'juggling'"), std::string::npos) << r.output;
 }
 
@@ -78,7 +63,7 @@ TEST(SynthCli, BadSizeIsOneLine) {
     for (const char* size : {"640", "640x", "axb", "100x100", "2000x1000"}) {
         const CliRun r = run(std::string("--scenario steering --size ") + size + " --truth /tmp/x.csv");
         EXPECT_NE(r.status, 0) << size;
-        EXPECT_EQ(lines(r.output), 1) << r.output;
+        EXPECT_EQ(countLines(r.output), 1) << r.output;
         EXPECT_NE(r.output.find("size"), std::string::npos) << r.output;
     }
 }
@@ -86,11 +71,11 @@ TEST(SynthCli, BadSizeIsOneLine) {
 TEST(SynthCli, UnwritableOutputsAreOneLine) {
     CliRun r = run("--scenario steering --frames 2 --truth /nonexistent/dir/t.csv");
     EXPECT_NE(r.status, 0);
-    EXPECT_EQ(lines(r.output), 1) << r.output;
+    EXPECT_EQ(countLines(r.output), 1) << r.output;
     EXPECT_NE(r.output.find("/nonexistent/dir/t.csv"), std::string::npos) << r.output;
     r = run("--scenario steering --frames 2 --out /nonexistent/dir/v.avi");
     EXPECT_NE(r.status, 0);
-    EXPECT_EQ(lines(r.output), 1) << r.output;
+    EXPECT_EQ(countLines(r.output), 1) << r.output;
     EXPECT_NE(r.output.find("/nonexistent/dir/v.avi"), std::string::npos) << r.output;
 }
 
@@ -99,7 +84,7 @@ TEST(SynthCli, BadOptionValuesAreOneLine) {
                              "--skin green --truth /tmp/x.csv", "--frames 3", "--bogus"}) {
         const CliRun r = run(args);
         EXPECT_NE(r.status, 0) << args;
-        EXPECT_EQ(lines(r.output), 1) << args << ": " << r.output;
+        EXPECT_EQ(countLines(r.output), 1) << args << ": " << r.output;
     }
 }
 
