@@ -46,6 +46,28 @@ void SkinModel::resetToPrior() {
             hist_[static_cast<std::size_t>(i * kBins + j)] = in ? 1.0f : (near ? 0.3f : 0.0f);
         }
     learned_ = false;
+    bg_.fill(0.0f);
+    hasBg_ = false;
+    rebuildLut();
+}
+
+bool SkinModel::setBackground(const cv::Mat& ycrcb, const cv::Mat& mask) {
+    if (ycrcb.empty() || ycrcb.type() != CV_8UC3) return false;
+    if (!mask.empty() && (mask.size() != ycrcb.size() || mask.type() != CV_8UC1)) return false;
+    Histogram h = histogramOf(ycrcb, mask);
+    float total = 0;
+    for (float v : h) total += v;
+    if (total < 16.0f) return false;
+    for (float& v : h) v /= total;
+    bg_ = h;
+    hasBg_ = true;
+    rebuildLut();
+    return true;
+}
+
+void SkinModel::clearBackground() {
+    bg_.fill(0.0f);
+    hasBg_ = false;
     rebuildLut();
 }
 
@@ -112,26 +134,48 @@ bool SkinModel::adaptFromYCrCb(const cv::Mat& ycrcb, const cv::Mat& mask, float 
 
 void SkinModel::rebuildLut() {
     // Smooth the histogram by one bin so that hands, lit differently from the face, still match.
-    std::array<float, kBins * kBins> s{};
-    for (int i = 0; i < kBins; ++i)
-        for (int j = 0; j < kBins; ++j) {
-            float acc = 0;
-            for (int di = -1; di <= 1; ++di)
-                for (int dj = -1; dj <= 1; ++dj) {
-                    const int a = i + di, b = j + dj;
-                    if (a < 0 || b < 0 || a >= kBins || b >= kBins) continue;
-                    const float w = (di == 0 && dj == 0) ? 1.0f : 0.35f;
-                    acc += w * hist_[static_cast<std::size_t>(a * kBins + b)];
-                }
-            s[static_cast<std::size_t>(i * kBins + j)] = acc;
-        }
+    auto smooth = [](const Histogram& in) {
+        Histogram s{};
+        for (int i = 0; i < kBins; ++i)
+            for (int j = 0; j < kBins; ++j) {
+                float acc = 0;
+                for (int di = -1; di <= 1; ++di)
+                    for (int dj = -1; dj <= 1; ++dj) {
+                        const int a = i + di, b = j + dj;
+                        if (a < 0 || b < 0 || a >= kBins || b >= kBins) continue;
+                        const float w = (di == 0 && dj == 0) ? 1.0f : 0.35f;
+                        acc += w * in[static_cast<std::size_t>(a * kBins + b)];
+                    }
+                s[static_cast<std::size_t>(i * kBins + j)] = acc;
+            }
+        return s;
+    };
+    const Histogram s = smooth(hist_);
     const float peak = *std::max_element(s.begin(), s.end());
+    // Background ratio: skin share / (skin share + background share) per bin, both normalised.
+    Histogram ratio;
+    ratio.fill(1.0f);
+    if (hasBg_) {
+        const Histogram b = smooth(bg_);
+        float fsum = 0, bsum = 0;
+        for (float v : s) fsum += v;
+        for (float v : b) bsum += v;
+        if (fsum > 0 && bsum > 0)
+            for (std::size_t k = 0; k < ratio.size(); ++k) {
+                const float f = s[k] / fsum, g = b[k] / bsum;
+                ratio[k] = f + g > 0 ? f / (f + g) : 1.0f;
+            }
+    }
     // One value per bin, then copied to its 8x8 block of the table.
     for (int i = 0; i < kBins; ++i)
         for (int j = 0; j < kBins; ++j) {
-            const float v = peak > 0 ? s[static_cast<std::size_t>(i * kBins + j)] / peak : 0.0f;
+            const std::size_t k = static_cast<std::size_t>(i * kBins + j);
+            const float v = peak > 0 ? s[k] / peak : 0.0f;
             // Square root: the histogram's tail (less common skin shades) still counts as skin.
-            const auto value = static_cast<std::uint8_t>(std::lround(255.0f * std::sqrt(std::clamp(v, 0.0f, 1.0f))));
+            // The background ratio (1 without a background) is applied squared: a bin as common
+            // behind the person as on the face keeps a quarter of its weight.
+            const float value01 = std::sqrt(std::clamp(v, 0.0f, 1.0f)) * ratio[k] * ratio[k];
+            const auto value = static_cast<std::uint8_t>(std::lround(255.0f * value01));
             for (int cr = i * 8; cr < i * 8 + 8; ++cr)
                 for (int cb = j * 8; cb < j * 8 + 8; ++cb)
                     lut_[static_cast<std::size_t>(cr)][static_cast<std::size_t>(cb)] = nearNeutral(cr, cb) ? 0 : value;

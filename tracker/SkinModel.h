@@ -28,6 +28,15 @@ public:
     /// its face window so that adaptation reads no extra pixels.
     bool adaptFromYCrCb(const cv::Mat& ycrcb, const cv::Mat& mask, float rate);
 
+    /// Background chroma (a YCrCb 8UC3 patch, optional 8UC1 mask): every table entry is weighed
+    /// by the ratio skin / (skin + background) of the two normalised histograms, so that chroma
+    /// that is also common behind the person (a pale green or beige wall, a wooden shelf) is not
+    /// taken for skin. Replaces the previous background; returns false (unchanged) for too few
+    /// samples. The background survives learn() and adapt(); resetToPrior() clears it.
+    bool setBackground(const cv::Mat& ycrcb, const cv::Mat& mask);
+    void clearBackground();
+    bool hasBackground() const { return hasBg_; }
+
     /// Skin probability of one YCrCb pixel, 0..255 (0 for dark pixels and neutral chroma).
     std::uint8_t probability(std::uint8_t y, std::uint8_t cr, std::uint8_t cb) const { return y < 30 ? 0 : lut_[cr][cb]; }
     /// Probability map (8UC1) of a YCrCb 8UC3 patch.
@@ -43,6 +52,8 @@ private:
     void rebuildLut();
 
     Histogram hist_{};
+    Histogram bg_{};  ///< background histogram, normalised to sum 1 (all zero when none)
+    bool hasBg_ = false;
     std::array<std::array<std::uint8_t, 256>, 256> lut_{};
     bool learned_ = false;
 };

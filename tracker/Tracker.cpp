@@ -362,6 +362,7 @@ struct FaceTrack {
     TrackState state = TrackState::Lost;
     cv::Point2f pos, vel;
     float r = 0, rCal = 0;
+    float rStart = 0;  ///< radius from the detection that started the track (bounds r)
     int calFrames = 0;
     float roll = 0;
     float conf = 0;
@@ -491,17 +492,49 @@ struct Tracker::Impl {
         face.state = TrackState::Tracking;
         face.pos = c;
         face.r = r;
+        face.rStart = r;
         face.rCal = 0;
         face.conf = 0.5f;
+    }
+
+    // The background behind the person, sampled on a reduced frame: the band along the top and
+    // the two side bands of the upper 60 % (a driver sits in the middle, hands low), minus the
+    // face and the tracked hands when known. Its chroma is weighed out of the skin model.
+    void learnBackground(const cv::Mat& ycc, float sx, float sy, const cv::Rect* faceRect) {
+        const int gw = ycc.cols, gh = ycc.rows;
+        cv::Mat bg = cv::Mat::zeros(ycc.size(), CV_8UC1);
+        const int band = std::max(2, gw / 7);
+        bg(cv::Rect(0, 0, gw, std::max(2, gh / 8))).setTo(255);
+        const int sideH = std::max(2, gh * 6 / 10);
+        bg(cv::Rect(0, 0, band, sideH)).setTo(255);
+        bg(cv::Rect(gw - band, 0, band, sideH)).setTo(255);
+        if (faceRect) {
+            const float fx = static_cast<float>(faceRect->x), fy = static_cast<float>(faceRect->y);
+            const float fw = static_cast<float>(faceRect->width), fh = static_cast<float>(faceRect->height);
+            const cv::Point c(static_cast<int>((fx + 0.5f * fw) / sx), static_cast<int>((fy + 0.5f * fh) / sy));
+            cv::ellipse(bg, c, cv::Size(static_cast<int>(0.9f * fw / sx) + 1, static_cast<int>(0.9f * fh / sy) + 1),
+                        0, 0, 360, 0, cv::FILLED);
+        }
+        for (const HandTrack& t : hands)
+            if (t.active) cv::circle(bg, cv::Point(static_cast<int>(t.pos.x / sx), static_cast<int>(t.pos.y / sy)), static_cast<int>(2.5f * t.r / sx) + 1, 0, cv::FILLED);
+        skin.setBackground(ycc, bg);
+    }
+
+    static cv::Mat reducedYCrCb(const cv::Mat& img, int gw) {
+        const int gh = std::max(8, static_cast<int>(std::lround(gw * static_cast<double>(img.rows) / img.cols)));
+        cv::Mat cells, ycc;
+        cv::resize(img, cells, cv::Size(gw, gh), 0, 0, cv::INTER_NEAREST);
+        cv::cvtColor(cells, ycc, cv::COLOR_BGR2YCrCb);
+        return ycc;
     }
 
     // Fallback face finder: the topmost large skin blob (a driver's face is above the hands).
     std::optional<cv::Rect> faceFromSkin(const cv::Mat& img) {
         const int gw = 96;
-        const int gh = std::max(8, static_cast<int>(std::lround(gw * static_cast<double>(img.rows) / img.cols)));
-        cv::Mat cells, ycc, prob, mask;
-        cv::resize(img, cells, cv::Size(gw, gh), 0, 0, cv::INTER_NEAREST);
-        cv::cvtColor(cells, ycc, cv::COLOR_BGR2YCrCb);
+        cv::Mat ycc = reducedYCrCb(img, gw), prob, mask;
+        const int gh = ycc.rows;
+        if (!skin.learned())
+            learnBackground(ycc, static_cast<float>(img.cols) / static_cast<float>(gw), static_cast<float>(img.rows) / static_cast<float>(gh), nullptr);
         skin.backProject(ycc, prob);
         cv::threshold(prob, mask, skinThr() * 2, 255, cv::THRESH_BINARY);
         cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::Mat());
@@ -512,6 +545,9 @@ struct Tracker::Impl {
             const int area = stats.at<int>(k, cv::CC_STAT_AREA);
             const int w = stats.at<int>(k, cv::CC_STAT_WIDTH);
             if (area < gw * gh / 200 || w < 4) continue;
+            // A face is a small part of a driver's frame: a blob as wide as half the frame or
+            // covering a sixth of it is the wall or the furniture, not a face.
+            if (w > gw / 2 || area > gw * gh / 6 || stats.at<int>(k, cv::CC_STAT_HEIGHT) > gh * 2 / 3) continue;
             if (best < 0 || stats.at<int>(k, cv::CC_STAT_TOP) < stats.at<int>(best, cv::CC_STAT_TOP)) best = k;
         }
         if (best < 0) return std::nullopt;
@@ -551,6 +587,11 @@ struct Tracker::Impl {
         const cv::Rect inner(rect->x + rect->width / 4, rect->y + rect->height / 4 + (fromHaar ? 0 : rect->height / 10),
                              rect->width / 2, rect->height / 2);
         if (!skin.learn(img, inner)) return false;
+        {
+            const int gw = 96;
+            const cv::Mat ycc = reducedYCrCb(img, gw);
+            learnBackground(ycc, static_cast<float>(img.cols) / static_cast<float>(gw), static_cast<float>(img.rows) / static_cast<float>(ycc.rows), &*rect);
+        }
         const float r = 0.5f * static_cast<float>(std::sqrt(rect->width * (fromHaar ? rect->width * 1.25 : rect->height * 0.8)));
         startFace({static_cast<float>(rect->x) + 0.5f * static_cast<float>(rect->width),
                    static_cast<float>(rect->y) + 0.5f * static_cast<float>(rect->height) * (fromHaar ? 1.0f : 0.85f)},
@@ -636,6 +677,10 @@ struct Tracker::Impl {
         const double det = std::max(0.0, m.mu20 * m.mu02 - m.mu11 * m.mu11);
         const float rMeas = static_cast<float>(2.0 * std::pow(det, 0.25));
         if (rMeas > 2.0f && std::isfinite(rMeas)) face.r = acquiring ? rMeas : 0.85f * face.r + 0.15f * rMeas;
+        // Bounded by the detection (a lean changes the size by about 1.3 at most) and by the
+        // frame: skin chroma leaking into the background must not grow the face without end.
+        face.r = std::clamp(face.r, 0.6f * face.rStart,
+                            std::min(1.6f * face.rStart, 0.25f * static_cast<float>(std::min(img.cols, img.rows))));
         // Roll: the eye line when both eyes are seen, else the blob's major axis.
         std::optional<float> roll = eyeLineRoll(w, face.pos, face.r, face.roll);
         if (roll && std::abs(angleDiffDeg(*roll, face.roll)) > 40.0f && !acquiring) roll.reset();

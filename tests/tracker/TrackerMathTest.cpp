@@ -8,6 +8,7 @@
 #include "tracker/Centroid.h"
 #include "tracker/ChainModel.h"
 #include "tracker/HandShapeClassifier.h"
+#include "tracker/SkinModel.h"
 
 namespace hd {
 namespace {
@@ -190,6 +191,40 @@ TEST(Hysteresis, FlipsOnlyAfterEnoughVotes) {
     EXPECT_EQ(h.update(HandShape::Open), HandShape::Fist);
     EXPECT_EQ(h.update(HandShape::Open), HandShape::Fist);
     EXPECT_EQ(h.update(HandShape::Open), HandShape::Open);
+}
+
+}  // namespace
+}  // namespace hd
+
+namespace hd {
+namespace {
+
+// Chroma common behind the person loses its weight; skin chroma absent from the background keeps it.
+TEST(SkinModelBackground, RatioSuppressesBackgroundChroma) {
+    cv::Mat face(32, 32, CV_8UC3, cv::Scalar(120, 150, 205));      // skin (BGR)
+    face(cv::Rect(0, 0, 32, 12)).setTo(cv::Scalar(150, 200, 170));  // a third: pale green wall
+    SkinModel skin;
+    ASSERT_TRUE(skin.learn(face, cv::Rect(0, 0, 32, 32)));
+    auto probOf = [&](cv::Scalar bgr) {
+        cv::Mat px(1, 1, CV_8UC3, bgr), ycc;
+        cv::cvtColor(px, ycc, cv::COLOR_BGR2YCrCb);
+        const cv::Vec3b v = ycc.at<cv::Vec3b>(0, 0);
+        return static_cast<int>(skin.probability(v[0], v[1], v[2]));
+    };
+    const int wallBefore = probOf(cv::Scalar(150, 200, 170));
+    const int skinBefore = probOf(cv::Scalar(120, 150, 205));
+    EXPECT_GT(wallBefore, 100);
+    cv::Mat wall(32, 32, CV_8UC3, cv::Scalar(150, 200, 170)), wallYcc;
+    cv::cvtColor(wall, wallYcc, cv::COLOR_BGR2YCrCb);
+    ASSERT_TRUE(skin.setBackground(wallYcc, {}));
+    EXPECT_TRUE(skin.hasBackground());
+    EXPECT_LT(probOf(cv::Scalar(150, 200, 170)), wallBefore / 4);
+    EXPECT_GE(probOf(cv::Scalar(120, 150, 205)), skinBefore * 9 / 10);
+    // Too few samples: refused, model unchanged.
+    EXPECT_FALSE(skin.setBackground(cv::Mat(2, 2, CV_8UC3, cv::Scalar(0, 0, 0)), {}));
+    skin.clearBackground();
+    EXPECT_FALSE(skin.hasBackground());
+    EXPECT_EQ(probOf(cv::Scalar(150, 200, 170)), wallBefore);
 }
 
 }  // namespace

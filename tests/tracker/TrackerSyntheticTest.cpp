@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -14,8 +15,11 @@
 namespace hd {
 namespace {
 
-synth::AccuracyReport runScenario(const std::string& scenario, int width, int height) {
+synth::AccuracyReport runScenario(const std::string& scenario, int width, int height, std::uint64_t seed = 1,
+                                  synth::Background background = synth::Background::Plain) {
     synth::SynthConfig cfg;
+    cfg.seed = seed;
+    cfg.background = background;
     cfg.scenario = scenario;
     cfg.width = width;
     cfg.height = height;
@@ -44,6 +48,16 @@ TEST(TrackerSynthetic, SteeringMedianErrorBelowTwoPercent) {
     EXPECT_EQ(r.identitySwaps, 0);
     EXPECT_EQ(r.handFramesLost, 0);
     EXPECT_LT(r.rollMedianErrorDeg, 5.0);
+}
+
+// Seed 2 puts the driver in front of a pale green wall whose chroma the generic skin prior
+// accepts: before the background ratio and the face-size bounds the "face" swallowed the wall
+// (radius 309 px at 640x480) and both hands were lost in every frame. Measured now: 0.52 %.
+TEST(TrackerSynthetic, PaleWallIsNotSkin) {
+    const auto r = runScenario("steering", 640, 480, 2);
+    EXPECT_LT(r.medianErrorPct, 2.0);
+    EXPECT_EQ(r.handFramesLost, 0);
+    EXPECT_LT(r.faceMedianErrorPx, 10.0);
 }
 
 TEST(TrackerSynthetic, HeadRollMedianErrorBelowFiveDegrees) {
