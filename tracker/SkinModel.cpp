@@ -172,9 +172,11 @@ void SkinModel::rebuildLut() {
             const std::size_t k = static_cast<std::size_t>(i * kBins + j);
             const float v = peak > 0 ? s[k] / peak : 0.0f;
             // Square root: the histogram's tail (less common skin shades) still counts as skin.
-            // The background ratio (1 without a background) is applied squared: a bin as common
-            // behind the person as on the face keeps a quarter of its weight.
-            const float value01 = std::sqrt(std::clamp(v, 0.0f, 1.0f)) * ratio[k] * ratio[k];
+            // The background ratio (1 without a background) only removes what the background
+            // clearly dominates: full weight from a ratio of 0.6 up (skin chroma that the hands and
+            // forearms also put in the background sample), none below 0.25, linear between.
+            const float bgWeight = std::clamp((ratio[k] - 0.25f) / 0.35f, 0.0f, 1.0f);
+            const float value01 = std::sqrt(std::clamp(v, 0.0f, 1.0f)) * bgWeight;
             const auto value = static_cast<std::uint8_t>(std::lround(255.0f * value01));
             for (int cr = i * 8; cr < i * 8 + 8; ++cr)
                 for (int cb = j * 8; cb < j * 8 + 8; ++cb)

@@ -497,23 +497,33 @@ struct Tracker::Impl {
         face.conf = 0.5f;
     }
 
-    // The background behind the person, sampled on a reduced frame: the band along the top and
-    // the two side bands of the upper 60 % (a driver sits in the middle, hands low), minus the
-    // face and the tracked hands when known. Its chroma is weighed out of the skin model.
+    // The background behind the person, sampled on a reduced frame, and weighed out of the skin
+    // model (a background/foreground ratio). Without a face: the band along the top and the two
+    // side bands of the upper 60 % (a driver sits in the middle, hands low). With a face: the
+    // whole frame but the face, the neck and the tracked hands; the hands and forearms not yet
+    // tracked are a few per cent of it, too little to outweigh the face's own share of their
+    // chroma, while a wall or a piece of furniture in a skin-like colour is far more common
+    // there than on the face.
     void learnBackground(const cv::Mat& ycc, float sx, float sy, const cv::Rect* faceRect) {
         const int gw = ycc.cols, gh = ycc.rows;
-        cv::Mat bg = cv::Mat::zeros(ycc.size(), CV_8UC1);
-        const int band = std::max(2, gw / 7);
-        bg(cv::Rect(0, 0, gw, std::max(2, gh / 8))).setTo(255);
-        const int sideH = std::max(2, gh * 6 / 10);
-        bg(cv::Rect(0, 0, band, sideH)).setTo(255);
-        bg(cv::Rect(gw - band, 0, band, sideH)).setTo(255);
-        if (faceRect) {
+        cv::Mat bg;
+        if (!faceRect) {
+            bg = cv::Mat::zeros(ycc.size(), CV_8UC1);
+            const int band = std::max(2, gw / 7);
+            bg(cv::Rect(0, 0, gw, std::max(2, gh / 8))).setTo(255);
+            const int sideH = std::max(2, gh * 6 / 10);
+            bg(cv::Rect(0, 0, band, sideH)).setTo(255);
+            bg(cv::Rect(gw - band, 0, band, sideH)).setTo(255);
+        } else {
+            bg = cv::Mat(ycc.size(), CV_8UC1, cv::Scalar(255));
             const float fx = static_cast<float>(faceRect->x), fy = static_cast<float>(faceRect->y);
             const float fw = static_cast<float>(faceRect->width), fh = static_cast<float>(faceRect->height);
             const cv::Point c(static_cast<int>((fx + 0.5f * fw) / sx), static_cast<int>((fy + 0.5f * fh) / sy));
             cv::ellipse(bg, c, cv::Size(static_cast<int>(0.9f * fw / sx) + 1, static_cast<int>(0.9f * fh / sy) + 1),
                         0, 0, 360, 0, cv::FILLED);
+            // The neck, below the face.
+            cv::rectangle(bg, cv::Point(static_cast<int>((fx + 0.1f * fw) / sx), c.y),
+                          cv::Point(static_cast<int>((fx + 0.9f * fw) / sx), static_cast<int>((fy + 2.2f * fh) / sy)), 0, cv::FILLED);
         }
         for (const HandTrack& t : hands)
             if (t.active) cv::circle(bg, cv::Point(static_cast<int>(t.pos.x / sx), static_cast<int>(t.pos.y / sy)), static_cast<int>(2.5f * t.r / sx) + 1, 0, cv::FILLED);

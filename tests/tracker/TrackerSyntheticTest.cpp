@@ -52,7 +52,7 @@ TEST(TrackerSynthetic, SteeringMedianErrorBelowTwoPercent) {
 
 // Seed 2 puts the driver in front of a pale green wall whose chroma the generic skin prior
 // accepts: before the background ratio and the face-size bounds the "face" swallowed the wall
-// (radius 309 px at 640x480) and both hands were lost in every frame. Measured now: 0.52 %.
+// (radius 309 px at 640x480) and both hands were lost in every frame. Measured now: 0.49 %.
 TEST(TrackerSynthetic, PaleWallIsNotSkin) {
     const auto r = runScenario("steering", 640, 480, 2);
     EXPECT_LT(r.medianErrorPct, 2.0);
@@ -81,15 +81,26 @@ TEST(TrackerSynthetic, ShapesAreRecognisedMostOfTheTime) {
     EXPECT_GT(r.shapeAccuracy, 0.7);
 }
 
+// A cluttered room (shapes in skin-like colours behind the person): before the background
+// ratio the right hand was acquired on a beige rectangle (worst median 18 % of the diagonal).
+// Measured now at 320x240: 0.69 % (steering), 1.55 % (cross_hands, worst of all scenarios).
+TEST(TrackerSynthetic, ClutteredBackgroundIsNotSkin) {
+    for (const char* s : {"steering", "cross_hands"}) {
+        const auto r = runScenario(s, 320, 240, 1, synth::Background::Cluttered);
+        EXPECT_LT(r.medianErrorPct, 2.0) << s;
+        EXPECT_EQ(r.handFramesLost, 0) << s;
+    }
+}
+
 // Fig. 7 of the paper: (1-a) crossed hands, (1-b) crossed arms, (2-a) hands piled on arms,
 // (2-b) hands covering the face. The goal is no identity swap at all; measured at 320x240 the
-// scorer still counts up to 2 short swap events in 1-a and 1-b and 1 in 2-a (see TRACKER.md), so
-// these guards hold the median accuracy, the absence of lost frames and the measured swap counts.
+// scorer still counts 2 swap events in 1-b and none in the others (see TRACKER.md), so these
+// guards hold the median accuracy, the absence of lost frames and the measured swap counts.
 TEST(TrackerSynthetic, Fig7CrossedHandsAndArms) {
     for (const char* s : {"cross_hands", "cross_arms"}) {
         const auto r = runScenario(s, 320, 240);
         EXPECT_LT(r.medianErrorPct, 2.0) << s;
-        EXPECT_LE(r.identitySwaps, 2) << s;
+        EXPECT_LE(r.identitySwaps, std::string(s) == "cross_hands" ? 0 : 2) << s;
         EXPECT_EQ(r.handFramesLost, 0) << s;
     }
 }
@@ -97,7 +108,7 @@ TEST(TrackerSynthetic, Fig7CrossedHandsAndArms) {
 TEST(TrackerSynthetic, Fig7HandsOnArmsAndOverFace) {
     const auto a = runScenario("hands_on_arms", 320, 240);
     EXPECT_LT(a.medianErrorPct, 2.0);
-    EXPECT_LE(a.identitySwaps, 1);
+    EXPECT_EQ(a.identitySwaps, 0);
     const auto f = runScenario("hands_over_face", 320, 240);
     EXPECT_LT(f.medianErrorPct, 2.0);
     EXPECT_EQ(f.identitySwaps, 0);
