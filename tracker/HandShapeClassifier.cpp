@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
@@ -125,6 +127,36 @@ HandShape HandShapeClassifier::vote(const ShapeHistogram& h) const {
     const float dFist = histogramDistance(h, fist_);
     if (std::abs(dOpen - dFist) < margin_) return HandShape::Unknown;
     return dOpen < dFist ? HandShape::Open : HandShape::Fist;
+}
+
+HandShape HandShapeClassifier::vote(const ShapeHistogram& h, float reach) const {
+    if (reach > 0.0f && std::isfinite(reach)) {
+        if (reach >= kOpenReach) return HandShape::Open;
+        if (reach <= kFistReach) return HandShape::Fist;
+    }
+    return vote(h);
+}
+
+float fingerReach(const cv::Mat& mask, cv::Point2f palmCentre, float palmRadius, cv::Point2f awayFromForearm) {
+    if (mask.empty() || mask.type() != CV_8UC1 || !(palmRadius >= 1.0f) || !std::isfinite(palmCentre.x) ||
+        !std::isfinite(palmCentre.y))
+        return 0.0f;
+    const float n = std::hypot(awayFromForearm.x, awayFromForearm.y);
+    const cv::Point2f u = n > 0.0f ? awayFromForearm / n : cv::Point2f(0, 0);
+    std::vector<float> d;
+    for (int j = 0; j < mask.rows; ++j) {
+        const std::uint8_t* row = mask.ptr<std::uint8_t>(j);
+        for (int i = 0; i < mask.cols; ++i) {
+            if (!row[i]) continue;
+            const cv::Point2f q(static_cast<float>(i) - palmCentre.x, static_cast<float>(j) - palmCentre.y);
+            if (q.dot(u) < 0.0f) continue;  // the forearm side
+            d.push_back(std::hypot(q.x, q.y));
+        }
+    }
+    if (d.size() < 4) return 0.0f;
+    const auto k = static_cast<std::ptrdiff_t>(0.99 * static_cast<double>(d.size() - 1));
+    std::nth_element(d.begin(), d.begin() + k, d.end());
+    return d[static_cast<std::size_t>(k)] / palmRadius;
 }
 
 void HandShapeClassifier::setTemplate(HandShape shape, const ShapeHistogram& h) {

@@ -38,6 +38,19 @@ ShapeHistogram maskShapeHistogram(const cv::Mat& mask);
 /// when either histogram is all zeros.
 float histogramDistance(const ShapeHistogram& a, const ShapeHistogram& b);
 
+/// Finger reach (beyond the paper): how far the hand's own cells reach from the palm centre, away
+/// from the forearm, in palm radii (the radius of the largest disk inside the palm cells). All
+/// in grid cells: cell (i, j) of `mask` (8UC1) sits at (i, j); `awayFromForearm` need not be unit.
+/// The 99th percentile of the distances of the mask cells on the far side of the palm centre (the
+/// forearm side is left out, so a bare forearm does not look like fingers). A fist reaches about
+/// 1.1-1.25 palm radii, an open hand (fingers spread or held together) 1.25-1.6 on the synthetic
+/// set at the tracker's 40-cell grid (measured). 0 when undefined.
+float fingerReach(const cv::Mat& mask, cv::Point2f palmCentre, float palmRadius, cv::Point2f awayFromForearm);
+/// Reach at or above which a hand votes open, at or below which it votes fist; between the two
+/// the radial histograms decide.
+inline constexpr float kOpenReach = 1.27f;
+inline constexpr float kFistReach = 1.24f;
+
 /// Built-in templates drawn procedurally (a palm with five spread fingers; a closed fist), through
 /// the same descriptor code, at the given mask size.
 ShapeHistogram defaultOpenTemplate();
@@ -78,6 +91,10 @@ public:
     /// The vote for one histogram: the nearer template, or Unknown when the two distances differ by
     /// less than the margin or the histogram is empty.
     HandShape vote(const ShapeHistogram& h) const;
+    /// With the finger reach (fingerReach(); 0 = not measured): open from kOpenReach up, fist
+    /// from kFistReach down, the histogram vote between.
+    HandShape vote(const ShapeHistogram& h, float reach) const;
+    HandShape update(const ShapeHistogram& h, float reach) { return hysteresis_.update(vote(h, reach)); }
     /// Votes and runs the hysteresis; returns the reported shape.
     HandShape update(const ShapeHistogram& h) { return hysteresis_.update(vote(h)); }
     /// Feeds an Unknown vote (hand not measured this frame).

@@ -137,6 +137,8 @@ struct Measurement {
     float ownFill = 0;      ///< fraction of the disk of radius R that is own skin
     cv::Mat ownMask;        ///< own skin cells within maxD (for the shape descriptor)
     cv::Mat coreMask;       ///< own palm cells (fingers opened away)
+    float palmRadiusCells = 0;  ///< radius of the largest disk inside the palm cells (grid cells)
+    cv::Point2f palmCentre;     ///< its centre, frame px (valid when palmRadiusCells > 0)
     double mu20 = 0, mu02 = 0, mu11 = 0;  ///< second central moments of own skin, frame px^2
 };
 
@@ -281,6 +283,10 @@ Measurement measurePart(const Window& w, cv::Point2f start, float r, float maxD,
                     if (d[i] >= 0.85f * static_cast<float>(maxV)) peak.add(w.fx(i), w.fy(j), d[i]);
             }
             const Centroid pc = peak.result();
+            if (pc.valid()) {
+                m.palmRadiusCells = static_cast<float>(maxV);
+                m.palmCentre = pc.p;
+            }
             if (pc.valid()) m.p = (x * (wc + we) + pc.p * palmWeight) / (wc + we + palmWeight);
         }
     }
@@ -925,9 +931,16 @@ struct Tracker::Impl {
         // Hand shape from the distribution of the hand's own contour cells.
         if (!ambiguous && !m.ownMask.empty()) {
             t.lastHist = maskShapeHistogram(m.ownMask);
-            t.histValid = true;
+            // Finger reach, measured from the palm's inscribed disk away from the forearm.
+            float reach = 0.0f;
+            if (m.palmRadiusCells > 0.0f) {
+                const cv::Point2f toArm = t.rings.empty() ? cv::Point2f(0, 1) : cv::Point2f{t.rings[0].x, t.rings[0].y} - t.pos;
+                const cv::Point2f pc((m.palmCentre.x + 0.5f - static_cast<float>(w.roi.x)) / w.cellX - 0.5f,
+                                     (m.palmCentre.y + 0.5f - static_cast<float>(w.roi.y)) / w.cellY - 0.5f);
+                reach = fingerReach(m.ownMask, pc, m.palmRadiusCells, cv::Point2f(-toArm.x / w.cellX, -toArm.y / w.cellY));
+            }
             const HandShape before = t.shape.hysteresis().shape();
-            const HandShape now = t.shape.update(t.lastHist);
+            const HandShape now = t.shape.update(t.lastHist, reach);
             if (t.shape.hysteresis().changed() && before != HandShape::Unknown)
                 events.push_back({h == 0 ? PartId::RightHand : PartId::LeftHand,
                                   now == HandShape::Fist ? ShapeEvent::Kind::Press : ShapeEvent::Kind::Release,

@@ -229,3 +229,37 @@ TEST(SkinModelBackground, RatioSuppressesBackgroundChroma) {
 
 }  // namespace
 }  // namespace hd
+
+namespace hd {
+namespace {
+
+// Finger reach: a drawn fist reaches about one palm radius, a drawn open hand well beyond;
+// cells on the forearm side (a bare forearm) are left out.
+TEST(FingerReach, FistShortOpenLongForearmIgnored) {
+    cv::Mat fist = cv::Mat::zeros(40, 40, CV_8UC1);
+    cv::circle(fist, cv::Point(20, 20), 6, 255, cv::FILLED);
+    // A forearm leaving the fist downwards.
+    cv::Mat fistArm = fist.clone();
+    cv::rectangle(fistArm, cv::Point(16, 20), cv::Point(24, 39), 255, cv::FILLED);
+    cv::Mat open = fist.clone();
+    for (int dx : {-6, -2, 2, 6}) cv::line(open, cv::Point(20 + dx / 2, 20), cv::Point(20 + dx, 7), 255, 2);
+    const cv::Point2f c(20, 20), away(0, -1);
+    const float rf = fingerReach(fist, c, 6.0f, away);
+    EXPECT_GT(rf, 0.8f);
+    EXPECT_LE(rf, kFistReach);
+    EXPECT_NEAR(fingerReach(fistArm, c, 6.0f, away), rf, 1e-4f);
+    EXPECT_GE(fingerReach(open, c, 6.0f, away), kOpenReach);
+    // Undefined: empty mask, tiny palm, wrong type.
+    EXPECT_EQ(fingerReach(cv::Mat(), c, 6.0f, away), 0.0f);
+    EXPECT_EQ(fingerReach(fist, c, 0.5f, away), 0.0f);
+    EXPECT_EQ(fingerReach(cv::Mat::ones(8, 8, CV_32FC1), c, 6.0f, away), 0.0f);
+    // The vote: reach decides outside the dead zone, the histograms inside it.
+    HandShapeClassifier cls;
+    const ShapeHistogram openH = defaultOpenTemplate();
+    EXPECT_EQ(cls.vote(openH, kFistReach - 0.05f), HandShape::Fist);
+    EXPECT_EQ(cls.vote(defaultFistTemplate(), kOpenReach + 0.05f), HandShape::Open);
+    EXPECT_EQ(cls.vote(openH, 0.0f), cls.vote(openH));
+}
+
+}  // namespace
+}  // namespace hd

@@ -46,6 +46,8 @@ TEST(TrackerSynthetic, SteeringMedianErrorBelowTwoPercent) {
     const auto r = runScenario("steering", 320, 240);
     EXPECT_LT(r.medianErrorPct, 2.0);
     EXPECT_EQ(r.identitySwaps, 0);
+    // Fist through the turn: measured 0.88 with the finger reach (0.80 before it).
+    EXPECT_GT(r.shapeAccuracy, 0.85);
     EXPECT_EQ(r.handFramesLost, 0);
     EXPECT_LT(r.rollMedianErrorDeg, 5.0);
 }
@@ -77,8 +79,9 @@ TEST(TrackerSynthetic, PedalsAndDepth) {
 TEST(TrackerSynthetic, ShapesAreRecognisedMostOfTheTime) {
     const auto r = runScenario("shapes", 320, 240);
     EXPECT_TRUE(r.trackerGivesShapes);
-    // Measured 0.80 at 320x240: below the 95% goal, kept as a regression guard.
-    EXPECT_GT(r.shapeAccuracy, 0.7);
+    // Measured 0.85 at 320x240 with the finger reach (0.80 before): below the 95% goal, kept as
+    // a regression guard.
+    EXPECT_GT(r.shapeAccuracy, 0.8);
 }
 
 // A cluttered room (shapes in skin-like colours behind the person): before the background
