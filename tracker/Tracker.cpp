@@ -137,6 +137,8 @@ struct Measurement {
     float ownFill = 0;      ///< fraction of the disk of radius R that is own skin
     cv::Mat ownMask;        ///< own skin cells within maxD (for the shape descriptor)
     cv::Mat coreMask;       ///< own palm cells (fingers opened away)
+    float palmRadiusCells = 0;  ///< radius of the largest disk inside the palm cells (grid cells)
+    cv::Point2f palmCentre;     ///< its centre, frame px (valid when palmRadiusCells > 0)
     double mu20 = 0, mu02 = 0, mu11 = 0;  ///< second central moments of own skin, frame px^2
 };
 
@@ -281,6 +283,10 @@ Measurement measurePart(const Window& w, cv::Point2f start, float r, float maxD,
                     if (d[i] >= 0.85f * static_cast<float>(maxV)) peak.add(w.fx(i), w.fy(j), d[i]);
             }
             const Centroid pc = peak.result();
+            if (pc.valid()) {
+                m.palmRadiusCells = static_cast<float>(maxV);
+                m.palmCentre = pc.p;
+            }
             if (pc.valid()) m.p = (x * (wc + we) + pc.p * palmWeight) / (wc + we + palmWeight);
         }
     }
@@ -362,6 +368,7 @@ struct FaceTrack {
     TrackState state = TrackState::Lost;
     cv::Point2f pos, vel;
     float r = 0, rCal = 0;
+    float rStart = 0;  ///< radius from the detection that started the track (bounds r)
     int calFrames = 0;
     float roll = 0;
     float conf = 0;
@@ -491,17 +498,59 @@ struct Tracker::Impl {
         face.state = TrackState::Tracking;
         face.pos = c;
         face.r = r;
+        face.rStart = r;
         face.rCal = 0;
         face.conf = 0.5f;
+    }
+
+    // The background behind the person, sampled on a reduced frame, and weighed out of the skin
+    // model (a background/foreground ratio). Without a face: the band along the top and the two
+    // side bands of the upper 60 % (a driver sits in the middle, hands low). With a face: the
+    // whole frame but the face, the neck and the tracked hands; the hands and forearms not yet
+    // tracked are a few per cent of it, too little to outweigh the face's own share of their
+    // chroma, while a wall or a piece of furniture in a skin-like colour is far more common
+    // there than on the face.
+    void learnBackground(const cv::Mat& ycc, float sx, float sy, const cv::Rect* faceRect) {
+        const int gw = ycc.cols, gh = ycc.rows;
+        cv::Mat bg;
+        if (!faceRect) {
+            bg = cv::Mat::zeros(ycc.size(), CV_8UC1);
+            const int band = std::max(2, gw / 7);
+            bg(cv::Rect(0, 0, gw, std::max(2, gh / 8))).setTo(255);
+            const int sideH = std::max(2, gh * 6 / 10);
+            bg(cv::Rect(0, 0, band, sideH)).setTo(255);
+            bg(cv::Rect(gw - band, 0, band, sideH)).setTo(255);
+        } else {
+            bg = cv::Mat(ycc.size(), CV_8UC1, cv::Scalar(255));
+            const float fx = static_cast<float>(faceRect->x), fy = static_cast<float>(faceRect->y);
+            const float fw = static_cast<float>(faceRect->width), fh = static_cast<float>(faceRect->height);
+            const cv::Point c(static_cast<int>((fx + 0.5f * fw) / sx), static_cast<int>((fy + 0.5f * fh) / sy));
+            cv::ellipse(bg, c, cv::Size(static_cast<int>(0.9f * fw / sx) + 1, static_cast<int>(0.9f * fh / sy) + 1),
+                        0, 0, 360, 0, cv::FILLED);
+            // The neck, below the face.
+            cv::rectangle(bg, cv::Point(static_cast<int>((fx + 0.1f * fw) / sx), c.y),
+                          cv::Point(static_cast<int>((fx + 0.9f * fw) / sx), static_cast<int>((fy + 2.2f * fh) / sy)), 0, cv::FILLED);
+        }
+        for (const HandTrack& t : hands)
+            if (t.active) cv::circle(bg, cv::Point(static_cast<int>(t.pos.x / sx), static_cast<int>(t.pos.y / sy)), static_cast<int>(2.5f * t.r / sx) + 1, 0, cv::FILLED);
+        skin.setBackground(ycc, bg);
+    }
+
+    static cv::Mat reducedYCrCb(const cv::Mat& img, int gw) {
+        const int gh = std::max(8, static_cast<int>(std::lround(gw * static_cast<double>(img.rows) / img.cols)));
+        cv::Mat cells, ycc;
+        cv::resize(img, cells, cv::Size(gw, gh), 0, 0, cv::INTER_NEAREST);
+        cv::cvtColor(cells, ycc, cv::COLOR_BGR2YCrCb);
+        return ycc;
     }
 
     // Fallback face finder: the topmost large skin blob (a driver's face is above the hands).
     std::optional<cv::Rect> faceFromSkin(const cv::Mat& img) {
         const int gw = 96;
-        const int gh = std::max(8, static_cast<int>(std::lround(gw * static_cast<double>(img.rows) / img.cols)));
-        cv::Mat cells, ycc, prob, mask;
-        cv::resize(img, cells, cv::Size(gw, gh), 0, 0, cv::INTER_NEAREST);
-        cv::cvtColor(cells, ycc, cv::COLOR_BGR2YCrCb);
+        cv::Mat ycc = reducedYCrCb(img, gw), prob, mask;
+        const int gh = ycc.rows;
+        if (!skin.learned())
+            learnBackground(ycc, static_cast<float>(img.cols) / static_cast<float>(gw), static_cast<float>(img.rows) / static_cast<float>(gh), nullptr);
         skin.backProject(ycc, prob);
         cv::threshold(prob, mask, skinThr() * 2, 255, cv::THRESH_BINARY);
         cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::Mat());
@@ -512,6 +561,9 @@ struct Tracker::Impl {
             const int area = stats.at<int>(k, cv::CC_STAT_AREA);
             const int w = stats.at<int>(k, cv::CC_STAT_WIDTH);
             if (area < gw * gh / 200 || w < 4) continue;
+            // A face is a small part of a driver's frame: a blob as wide as half the frame or
+            // covering a sixth of it is the wall or the furniture, not a face.
+            if (w > gw / 2 || area > gw * gh / 6 || stats.at<int>(k, cv::CC_STAT_HEIGHT) > gh * 2 / 3) continue;
             if (best < 0 || stats.at<int>(k, cv::CC_STAT_TOP) < stats.at<int>(best, cv::CC_STAT_TOP)) best = k;
         }
         if (best < 0) return std::nullopt;
@@ -551,6 +603,11 @@ struct Tracker::Impl {
         const cv::Rect inner(rect->x + rect->width / 4, rect->y + rect->height / 4 + (fromHaar ? 0 : rect->height / 10),
                              rect->width / 2, rect->height / 2);
         if (!skin.learn(img, inner)) return false;
+        {
+            const int gw = 96;
+            const cv::Mat ycc = reducedYCrCb(img, gw);
+            learnBackground(ycc, static_cast<float>(img.cols) / static_cast<float>(gw), static_cast<float>(img.rows) / static_cast<float>(ycc.rows), &*rect);
+        }
         const float r = 0.5f * static_cast<float>(std::sqrt(rect->width * (fromHaar ? rect->width * 1.25 : rect->height * 0.8)));
         startFace({static_cast<float>(rect->x) + 0.5f * static_cast<float>(rect->width),
                    static_cast<float>(rect->y) + 0.5f * static_cast<float>(rect->height) * (fromHaar ? 1.0f : 0.85f)},
@@ -636,6 +693,10 @@ struct Tracker::Impl {
         const double det = std::max(0.0, m.mu20 * m.mu02 - m.mu11 * m.mu11);
         const float rMeas = static_cast<float>(2.0 * std::pow(det, 0.25));
         if (rMeas > 2.0f && std::isfinite(rMeas)) face.r = acquiring ? rMeas : 0.85f * face.r + 0.15f * rMeas;
+        // Bounded by the detection (a lean changes the size by about 1.3 at most) and by the
+        // frame: skin chroma leaking into the background must not grow the face without end.
+        face.r = std::clamp(face.r, 0.6f * face.rStart,
+                            std::min(1.6f * face.rStart, 0.25f * static_cast<float>(std::min(img.cols, img.rows))));
         // Roll: the eye line when both eyes are seen, else the blob's major axis.
         std::optional<float> roll = eyeLineRoll(w, face.pos, face.r, face.roll);
         if (roll && std::abs(angleDiffDeg(*roll, face.roll)) > 40.0f && !acquiring) roll.reset();
@@ -870,9 +931,16 @@ struct Tracker::Impl {
         // Hand shape from the distribution of the hand's own contour cells.
         if (!ambiguous && !m.ownMask.empty()) {
             t.lastHist = maskShapeHistogram(m.ownMask);
-            t.histValid = true;
+            // Finger reach, measured from the palm's inscribed disk away from the forearm.
+            float reach = 0.0f;
+            if (m.palmRadiusCells > 0.0f) {
+                const cv::Point2f toArm = t.rings.empty() ? cv::Point2f(0, 1) : cv::Point2f{t.rings[0].x, t.rings[0].y} - t.pos;
+                const cv::Point2f pc((m.palmCentre.x + 0.5f - static_cast<float>(w.roi.x)) / w.cellX - 0.5f,
+                                     (m.palmCentre.y + 0.5f - static_cast<float>(w.roi.y)) / w.cellY - 0.5f);
+                reach = fingerReach(m.ownMask, pc, m.palmRadiusCells, cv::Point2f(-toArm.x / w.cellX, -toArm.y / w.cellY));
+            }
             const HandShape before = t.shape.hysteresis().shape();
-            const HandShape now = t.shape.update(t.lastHist);
+            const HandShape now = t.shape.update(t.lastHist, reach);
             if (t.shape.hysteresis().changed() && before != HandShape::Unknown)
                 events.push_back({h == 0 ? PartId::RightHand : PartId::LeftHand,
                                   now == HandShape::Fist ? ShapeEvent::Kind::Press : ShapeEvent::Kind::Release,

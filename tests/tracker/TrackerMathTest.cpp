@@ -8,6 +8,7 @@
 #include "tracker/Centroid.h"
 #include "tracker/ChainModel.h"
 #include "tracker/HandShapeClassifier.h"
+#include "tracker/SkinModel.h"
 
 namespace hd {
 namespace {
@@ -190,6 +191,74 @@ TEST(Hysteresis, FlipsOnlyAfterEnoughVotes) {
     EXPECT_EQ(h.update(HandShape::Open), HandShape::Fist);
     EXPECT_EQ(h.update(HandShape::Open), HandShape::Fist);
     EXPECT_EQ(h.update(HandShape::Open), HandShape::Open);
+}
+
+}  // namespace
+}  // namespace hd
+
+namespace hd {
+namespace {
+
+// Chroma common behind the person loses its weight; skin chroma absent from the background keeps it.
+TEST(SkinModelBackground, RatioSuppressesBackgroundChroma) {
+    cv::Mat face(32, 32, CV_8UC3, cv::Scalar(120, 150, 205));      // skin (BGR)
+    face(cv::Rect(0, 0, 32, 12)).setTo(cv::Scalar(150, 200, 170));  // a third: pale green wall
+    SkinModel skin;
+    ASSERT_TRUE(skin.learn(face, cv::Rect(0, 0, 32, 32)));
+    auto probOf = [&](cv::Scalar bgr) {
+        cv::Mat px(1, 1, CV_8UC3, bgr), ycc;
+        cv::cvtColor(px, ycc, cv::COLOR_BGR2YCrCb);
+        const cv::Vec3b v = ycc.at<cv::Vec3b>(0, 0);
+        return static_cast<int>(skin.probability(v[0], v[1], v[2]));
+    };
+    const int wallBefore = probOf(cv::Scalar(150, 200, 170));
+    const int skinBefore = probOf(cv::Scalar(120, 150, 205));
+    EXPECT_GT(wallBefore, 100);
+    cv::Mat wall(32, 32, CV_8UC3, cv::Scalar(150, 200, 170)), wallYcc;
+    cv::cvtColor(wall, wallYcc, cv::COLOR_BGR2YCrCb);
+    ASSERT_TRUE(skin.setBackground(wallYcc, {}));
+    EXPECT_TRUE(skin.hasBackground());
+    EXPECT_LT(probOf(cv::Scalar(150, 200, 170)), wallBefore / 4);
+    EXPECT_GE(probOf(cv::Scalar(120, 150, 205)), skinBefore * 9 / 10);
+    // Too few samples: refused, model unchanged.
+    EXPECT_FALSE(skin.setBackground(cv::Mat(2, 2, CV_8UC3, cv::Scalar(0, 0, 0)), {}));
+    skin.clearBackground();
+    EXPECT_FALSE(skin.hasBackground());
+    EXPECT_EQ(probOf(cv::Scalar(150, 200, 170)), wallBefore);
+}
+
+}  // namespace
+}  // namespace hd
+
+namespace hd {
+namespace {
+
+// Finger reach: a drawn fist reaches about one palm radius, a drawn open hand well beyond;
+// cells on the forearm side (a bare forearm) are left out.
+TEST(FingerReach, FistShortOpenLongForearmIgnored) {
+    cv::Mat fist = cv::Mat::zeros(40, 40, CV_8UC1);
+    cv::circle(fist, cv::Point(20, 20), 6, 255, cv::FILLED);
+    // A forearm leaving the fist downwards.
+    cv::Mat fistArm = fist.clone();
+    cv::rectangle(fistArm, cv::Point(16, 20), cv::Point(24, 39), 255, cv::FILLED);
+    cv::Mat open = fist.clone();
+    for (int dx : {-6, -2, 2, 6}) cv::line(open, cv::Point(20 + dx / 2, 20), cv::Point(20 + dx, 7), 255, 2);
+    const cv::Point2f c(20, 20), away(0, -1);
+    const float rf = fingerReach(fist, c, 6.0f, away);
+    EXPECT_GT(rf, 0.8f);
+    EXPECT_LE(rf, kFistReach);
+    EXPECT_NEAR(fingerReach(fistArm, c, 6.0f, away), rf, 1e-4f);
+    EXPECT_GE(fingerReach(open, c, 6.0f, away), kOpenReach);
+    // Undefined: empty mask, tiny palm, wrong type.
+    EXPECT_EQ(fingerReach(cv::Mat(), c, 6.0f, away), 0.0f);
+    EXPECT_EQ(fingerReach(fist, c, 0.5f, away), 0.0f);
+    EXPECT_EQ(fingerReach(cv::Mat::ones(8, 8, CV_32FC1), c, 6.0f, away), 0.0f);
+    // The vote: reach decides outside the dead zone, the histograms inside it.
+    HandShapeClassifier cls;
+    const ShapeHistogram openH = defaultOpenTemplate();
+    EXPECT_EQ(cls.vote(openH, kFistReach - 0.05f), HandShape::Fist);
+    EXPECT_EQ(cls.vote(defaultFistTemplate(), kOpenReach + 0.05f), HandShape::Open);
+    EXPECT_EQ(cls.vote(openH, 0.0f), cls.vote(openH));
 }
 
 }  // namespace

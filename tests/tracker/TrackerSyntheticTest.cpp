@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -14,8 +15,11 @@
 namespace hd {
 namespace {
 
-synth::AccuracyReport runScenario(const std::string& scenario, int width, int height) {
+synth::AccuracyReport runScenario(const std::string& scenario, int width, int height, std::uint64_t seed = 1,
+                                  synth::Background background = synth::Background::Plain) {
     synth::SynthConfig cfg;
+    cfg.seed = seed;
+    cfg.background = background;
     cfg.scenario = scenario;
     cfg.width = width;
     cfg.height = height;
@@ -42,8 +46,20 @@ TEST(TrackerSynthetic, SteeringMedianErrorBelowTwoPercent) {
     const auto r = runScenario("steering", 320, 240);
     EXPECT_LT(r.medianErrorPct, 2.0);
     EXPECT_EQ(r.identitySwaps, 0);
+    // Fist through the turn: measured 0.88 with the finger reach (0.80 before it).
+    EXPECT_GT(r.shapeAccuracy, 0.85);
     EXPECT_EQ(r.handFramesLost, 0);
     EXPECT_LT(r.rollMedianErrorDeg, 5.0);
+}
+
+// Seed 2 puts the driver in front of a pale green wall whose chroma the generic skin prior
+// accepts: before the background ratio and the face-size bounds the "face" swallowed the wall
+// (radius 309 px at 640x480) and both hands were lost in every frame. Measured now: 0.49 %.
+TEST(TrackerSynthetic, PaleWallIsNotSkin) {
+    const auto r = runScenario("steering", 640, 480, 2);
+    EXPECT_LT(r.medianErrorPct, 2.0);
+    EXPECT_EQ(r.handFramesLost, 0);
+    EXPECT_LT(r.faceMedianErrorPx, 10.0);
 }
 
 TEST(TrackerSynthetic, HeadRollMedianErrorBelowFiveDegrees) {
@@ -63,19 +79,31 @@ TEST(TrackerSynthetic, PedalsAndDepth) {
 TEST(TrackerSynthetic, ShapesAreRecognisedMostOfTheTime) {
     const auto r = runScenario("shapes", 320, 240);
     EXPECT_TRUE(r.trackerGivesShapes);
-    // Measured 0.80 at 320x240: below the 95% goal, kept as a regression guard.
-    EXPECT_GT(r.shapeAccuracy, 0.7);
+    // Measured 0.85 at 320x240 with the finger reach (0.80 before): below the 95% goal, kept as
+    // a regression guard.
+    EXPECT_GT(r.shapeAccuracy, 0.8);
+}
+
+// A cluttered room (shapes in skin-like colours behind the person): before the background
+// ratio the right hand was acquired on a beige rectangle (worst median 18 % of the diagonal).
+// Measured now at 320x240: 0.69 % (steering), 1.55 % (cross_hands, worst of all scenarios).
+TEST(TrackerSynthetic, ClutteredBackgroundIsNotSkin) {
+    for (const char* s : {"steering", "cross_hands"}) {
+        const auto r = runScenario(s, 320, 240, 1, synth::Background::Cluttered);
+        EXPECT_LT(r.medianErrorPct, 2.0) << s;
+        EXPECT_EQ(r.handFramesLost, 0) << s;
+    }
 }
 
 // Fig. 7 of the paper: (1-a) crossed hands, (1-b) crossed arms, (2-a) hands piled on arms,
 // (2-b) hands covering the face. The goal is no identity swap at all; measured at 320x240 the
-// scorer still counts up to 2 short swap events in 1-a and 1-b and 1 in 2-a (see TRACKER.md), so
-// these guards hold the median accuracy, the absence of lost frames and the measured swap counts.
+// scorer still counts 2 swap events in 1-b and none in the others (see TRACKER.md), so these
+// guards hold the median accuracy, the absence of lost frames and the measured swap counts.
 TEST(TrackerSynthetic, Fig7CrossedHandsAndArms) {
     for (const char* s : {"cross_hands", "cross_arms"}) {
         const auto r = runScenario(s, 320, 240);
         EXPECT_LT(r.medianErrorPct, 2.0) << s;
-        EXPECT_LE(r.identitySwaps, 2) << s;
+        EXPECT_LE(r.identitySwaps, std::string(s) == "cross_hands" ? 0 : 2) << s;
         EXPECT_EQ(r.handFramesLost, 0) << s;
     }
 }
@@ -83,7 +111,7 @@ TEST(TrackerSynthetic, Fig7CrossedHandsAndArms) {
 TEST(TrackerSynthetic, Fig7HandsOnArmsAndOverFace) {
     const auto a = runScenario("hands_on_arms", 320, 240);
     EXPECT_LT(a.medianErrorPct, 2.0);
-    EXPECT_LE(a.identitySwaps, 1);
+    EXPECT_EQ(a.identitySwaps, 0);
     const auto f = runScenario("hands_over_face", 320, 240);
     EXPECT_LT(f.medianErrorPct, 2.0);
     EXPECT_EQ(f.identitySwaps, 0);
