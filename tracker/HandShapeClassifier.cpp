@@ -143,6 +143,29 @@ float fingerReach(const cv::Mat& mask, cv::Point2f palmCentre, float palmRadius,
         return 0.0f;
     const float n = std::hypot(awayFromForearm.x, awayFromForearm.y);
     const cv::Point2f u = n > 0.0f ? awayFromForearm / n : cv::Point2f(0, 0);
+    // A limb as wide as a forearm (it survives an erosion that removes fingers) that leaves the palm
+    // further than a finger tip reaches (the forearm when the chain's direction is wrong, e.g. a
+    // hand lowered to the frame's edge): its cells' mean direction.
+    const float limb = kLimbReach * palmRadius;
+    const int ks = 2 * static_cast<int>(std::lround(0.2f * palmRadius)) + 1;
+    cv::Mat solid;
+    cv::erode(mask, solid, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(ks, ks)));
+    cv::Point2f far(0, 0);
+    int farCount = 0;
+    for (int j = 0; j < solid.rows; ++j) {
+        const std::uint8_t* row = solid.ptr<std::uint8_t>(j);
+        for (int i = 0; i < mask.cols; ++i) {
+            if (!row[i]) continue;
+            const cv::Point2f q(static_cast<float>(i) - palmCentre.x, static_cast<float>(j) - palmCentre.y);
+            const float r = std::hypot(q.x, q.y);
+            if (q.dot(u) < 0.0f || r <= limb) continue;
+            far += q / r;
+            ++farCount;
+        }
+    }
+    const float farN = std::hypot(far.x, far.y);
+    const bool hasLimb = farCount >= 3 && farN > 0.0f;
+    const cv::Point2f v = hasLimb ? far / farN : cv::Point2f(0, 0);
     std::vector<float> d;
     for (int j = 0; j < mask.rows; ++j) {
         const std::uint8_t* row = mask.ptr<std::uint8_t>(j);
@@ -150,7 +173,9 @@ float fingerReach(const cv::Mat& mask, cv::Point2f palmCentre, float palmRadius,
             if (!row[i]) continue;
             const cv::Point2f q(static_cast<float>(i) - palmCentre.x, static_cast<float>(j) - palmCentre.y);
             if (q.dot(u) < 0.0f) continue;  // the forearm side
-            d.push_back(std::hypot(q.x, q.y));
+            const float r = std::hypot(q.x, q.y);
+            if (hasLimb && q.dot(v) > kLimbCos * r) continue;  // the limb's sector
+            d.push_back(r);
         }
     }
     if (d.size() < 4) return 0.0f;

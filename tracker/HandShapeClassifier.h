@@ -50,6 +50,10 @@ float fingerReach(const cv::Mat& mask, cv::Point2f palmCentre, float palmRadius,
 /// the radial histograms decide.
 inline constexpr float kOpenReach = 1.27f;
 inline constexpr float kFistReach = 1.24f;
+/// Cells further than this (palm radii) on the far side are a limb, not fingers; cells within the
+/// cone of cosine kLimbCos around that limb's direction are left out of the reach.
+inline constexpr float kLimbReach = 2.2f;
+inline constexpr float kLimbCos = 0.5f;
 
 /// Built-in templates drawn procedurally (a palm with five spread fingers; a closed fist), through
 /// the same descriptor code, at the given mask size.

@@ -249,6 +249,11 @@ TEST(FingerReach, FistShortOpenLongForearmIgnored) {
     EXPECT_LE(rf, kFistReach);
     EXPECT_NEAR(fingerReach(fistArm, c, 6.0f, away), rf, 1e-4f);
     EXPECT_GE(fingerReach(open, c, 6.0f, away), kOpenReach);
+    // A forearm on the side the chain calls "away" (wrong chain direction): as wide as a forearm and
+    // longer than any finger, so it is a limb, left out of the reach; the thin fingers above are not.
+    cv::Mat fistArmUp = fist.clone();
+    cv::rectangle(fistArmUp, cv::Point(16, 0), cv::Point(24, 20), 255, cv::FILLED);
+    EXPECT_LE(fingerReach(fistArmUp, c, 6.0f, away), kFistReach);
     // Undefined: empty mask, tiny palm, wrong type.
     EXPECT_EQ(fingerReach(cv::Mat(), c, 6.0f, away), 0.0f);
     EXPECT_EQ(fingerReach(fist, c, 0.5f, away), 0.0f);
