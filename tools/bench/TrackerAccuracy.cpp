@@ -19,6 +19,7 @@
 #include "tools/synth/CamShiftBaseline.h"
 #include "tools/synth/SizeArg.h"
 #include "tools/synth/SyntheticDriver.h"
+#include "tools/synth/ToolCli.h"
 #include "tracker/MotionCsv.h"
 #if HANDDRIVE_HAS_TRACKER
 #include "tools/bench/HandDriveUnderTest.h"
@@ -84,10 +85,9 @@ std::string targetSummary(const std::vector<Run>& runs, const std::vector<std::s
     return out;
 }
 
-int fail(const std::string& message) {
-    std::cerr << "tracker_accuracy: " << message << '\n';
-    return 2;
-}
+constexpr std::string_view kTool = "tracker_accuracy";
+
+int fail(const std::string& message) { return hd::tools::failWith(kTool, message); }
 
 }  // namespace
 
@@ -111,13 +111,7 @@ int main(int argc, char** argv) {
     app.add_option("--out-dir", outDir, "also write truth and tracked CSVs here, for handdrive-score");
     app.add_flag("--baseline-only", onlyBaseline, "run only CamShift");
     app.add_flag("--vary-person", varyPerson, "a build and seat position drawn from the seed");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        return fail(std::string(e.what()) + " (see --help)");
-    }
+    if (auto rc = hd::tools::parseCommandLine(app, argc, argv, kTool)) return *rc;
     const auto bg = parseBackground(background);
     if (!bg) return fail(bg.error());
     if (!outDir.empty()) {

@@ -17,6 +17,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "tools/synth/SyntheticDriver.h"
+#include "tools/synth/ToolCli.h"
 #include "tracker/Tracker.h"
 
 namespace {
@@ -45,14 +46,7 @@ int main(int argc, char** argv) {
     app.add_option("--frames", frames, "timed frames per size")->check(CLI::Range(10, 5000));
     app.add_option("--warmup", warmup, "untimed frames first (the tracker finds the person)")->check(CLI::Range(1, 1000));
     app.add_option("--scenario", scenario, "synthetic scenario");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        std::cerr << "tracker_latency: " << e.what() << " (see --help)\n";
-        return 2;
-    }
+    if (auto rc = hd::tools::parseCommandLine(app, argc, argv, "tracker_latency")) return *rc;
     cv::setNumThreads(1);  // one core, like the paper's measurement and the figures in ENVIRONMENT.md
     std::vector<Row> rows = {{{160, 120}, 3.9}, {{320, 240}, 15.5}, {{640, 480}, 67.3}, {{1280, 720}, -1.0}};
     for (Row& row : rows) {
@@ -64,8 +58,7 @@ int main(int argc, char** argv) {
         cfg.noiseSigma = 2.0;
         hd::synth::SyntheticDriver driver(cfg);
         if (!driver.ok()) {
-            std::cerr << "tracker_latency: " << driver.error() << '\n';
-            return 2;
+            return hd::tools::failWith("tracker_latency", driver.error());
         }
         std::vector<cv::Mat> clip;
         std::vector<double> trackMs, coldMs, cvtMs;

@@ -9,14 +9,14 @@
 
 #include "tools/synth/AccuracyScore.h"
 #include "tools/synth/SizeArg.h"
+#include "tools/synth/ToolCli.h"
 #include "tracker/MotionCsv.h"
 
 namespace {
 
-int fail(const std::string& message) {
-    std::cerr << "handdrive-score: " << message << '\n';
-    return 2;
-}
+constexpr std::string_view kTool = "handdrive-score";
+
+int fail(const std::string& message) { return hd::tools::failWith(kTool, message); }
 
 }  // namespace
 
@@ -30,13 +30,7 @@ int main(int argc, char** argv) {
     app.add_option("--name", names, "row label, one per --truth (default: the tracker CSV's path)");
     app.add_option("--size", size, "frame size WxH the videos were made at (the truth CSV does not record it)");
     app.add_option("--tolerance", tolerance, "recovery tolerance as a fraction of the diagonal (also at least the part's radius)");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        return fail(std::string(e.what()) + " (see --help)");
-    }
+    if (auto rc = hd::tools::parseCommandLine(app, argc, argv, kTool)) return *rc;
     if (truths.size() != csvs.size())
         return fail("expected as many --csv as --truth files (" + std::to_string(truths.size()) + " --truth, " +
                     std::to_string(csvs.size()) + " --csv)");

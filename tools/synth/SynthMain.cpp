@@ -15,6 +15,7 @@
 #include "tools/synth/Scenario.h"
 #include "tools/synth/SizeArg.h"
 #include "tools/synth/SyntheticDriver.h"
+#include "tools/synth/ToolCli.h"
 #include "tracker/MotionCsv.h"
 
 namespace {
@@ -41,10 +42,9 @@ void drawTruth(cv::Mat& img, const hd::MotionFrame& t) {
     }
 }
 
-int fail(const std::string& message) {
-    std::cerr << "handdrive-synth: " << message << '\n';
-    return 2;
-}
+constexpr std::string_view kTool = "handdrive-synth";
+
+int fail(const std::string& message) { return hd::tools::failWith(kTool, message); }
 
 }  // namespace
 
@@ -77,13 +77,7 @@ int main(int argc, char** argv) {
     app.add_option("--sheet", sheetPath, "also write a contact sheet (PNG) of 12 evenly spaced frames, for a quick look");
     app.add_flag("--draw-truth", markTruth, "draw the ground truth onto the written frames (for looking, not for tracking)");
     app.add_flag("--list", list, "print the scenario names and exit");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        return fail(std::string(e.what()) + " (see --help)");
-    }
+    if (auto rc = hd::tools::parseCommandLine(app, argc, argv, kTool)) return *rc;
     if (list) {
         for (const auto& n : hd::synth::Scenario::names()) std::cout << n << '\n';
         return 0;
