@@ -192,11 +192,15 @@ Measurement measurePart(const Window& w, cv::Point2f start, float r, float maxD,
     cv::Point2f x = start;
     const float cellArea = w.cellX * w.cellY;
     const float r2 = r * r, max2 = maxD * maxD;
+    // The masks are gathered on the last pass only. A part that converges early gets one more
+    // pass at its converged centre for them (without it a hand held still had no shape mask);
+    // that pass changes nothing else of the measurement.
+    bool finalPass = false, extraPass = false;
     for (int it = 0; it < iterations; ++it) {
         CentroidAccumulator col, edg;
         double sxx = 0, syy = 0, sxy = 0;
         int diskCells = 0, diskSkin = 0, diskOwn = 0, skinCount = 0;
-        const bool last = it + 1 == iterations;
+        const bool last = finalPass || it + 1 == iterations;
         if (last && wantMask) {
             m.ownMask = cv::Mat::zeros(w.skin.size(), CV_8UC1);
             m.coreMask = cv::Mat::zeros(w.skin.size(), CV_8UC1);
@@ -239,6 +243,10 @@ Measurement measurePart(const Window& w, cv::Point2f start, float r, float maxD,
                 if (e && e[i]) edg.add(px, py);
             }
         }
+        if (finalPass) {
+            extraPass = true;
+            break;
+        }
         const Centroid c = col.result();
         const Centroid ec = edg.result();
         m.fill = diskCells ? static_cast<float>(diskSkin) / static_cast<float>(diskCells) : 0.0f;
@@ -264,7 +272,7 @@ Measurement measurePart(const Window& w, cv::Point2f start, float r, float maxD,
         const float sl = std::hypot(step.x, step.y);
         if (sl > 0.5f * r) step *= 0.5f * r / sl;
         x += step;
-        if (sl < 0.05f * w.cellX) break;
+        if (sl < 0.05f * w.cellX) finalPass = true;
     }
     m.p = x;
     if (wantMask && m.valid && palmWeight > 0.0f) {
@@ -287,7 +295,9 @@ Measurement measurePart(const Window& w, cv::Point2f start, float r, float maxD,
                 m.palmRadiusCells = static_cast<float>(maxV);
                 m.palmCentre = pc.p;
             }
-            if (pc.valid()) m.p = (x * (wc + we) + pc.p * palmWeight) / (wc + we + palmWeight);
+            // The prior moves only a centre that was still moving: at rest the Eq. 3 centre is
+            // kept as it converged (the prior's pull then only adds jitter).
+            if (pc.valid() && !extraPass) m.p = (x * (wc + we) + pc.p * palmWeight) / (wc + we + palmWeight);
         }
     }
     return m;

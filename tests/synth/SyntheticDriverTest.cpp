@@ -428,5 +428,35 @@ TEST(SyntheticDriver, BadConfigsAreRejectedWithOneLine) {
     check(c, "noise");
 }
 
+// A hand's shape is in the truth only while the whole hand can be seen: not while its finger
+// tips may be outside the frame (the pedals' reverse zone lowers the left hand to the bottom
+// edge) and not while the other hand hides part of it (crossed hands).
+TEST(SyntheticDriver, ShapeIsUnknownWhileTheHandIsNotWhollyInView) {
+    for (const char* scenario : {"pedals", "cross_hands"}) {
+        SyntheticDriver d(smallConfig(scenario));
+        ASSERT_TRUE(d.ok()) << d.error();
+        int hiddenOrAtEdge = 0, judged = 0;
+        cv::Mat frame;
+        MotionFrame t;
+        while (d.next(frame, t)) {
+            for (PartId id : {PartId::RightHand, PartId::LeftHand}) {
+                const PartEstimate& h = t[id];
+                if (h.state != TrackState::Tracking) continue;
+                const float edge = static_cast<float>(kShapeEdgeRadii) * h.radius;
+                const bool atEdge = h.x < edge || h.y < edge || h.x >= 320.0f - edge || h.y >= 240.0f - edge;
+                const bool hidden = h.confidence < 1.0f - static_cast<float>(kShapeHiddenFraction);
+                if (atEdge || hidden) {
+                    ++hiddenOrAtEdge;
+                    EXPECT_EQ(h.shape, HandShape::Unknown) << scenario << " frame " << t.frameIndex;
+                } else if (h.shape != HandShape::Unknown) {
+                    ++judged;
+                }
+            }
+        }
+        EXPECT_GT(hiddenOrAtEdge, 10) << scenario;  // the rule is exercised
+        EXPECT_GT(judged, 100) << scenario;         // and most frames are still judged
+    }
+}
+
 }  // namespace
 }  // namespace hd::synth

@@ -46,8 +46,8 @@ TEST(TrackerSynthetic, SteeringMedianErrorBelowTwoPercent) {
     const auto r = runScenario("steering", 320, 240);
     EXPECT_LT(r.medianErrorPct, 2.0);
     EXPECT_EQ(r.identitySwaps, 0);
-    // Fist through the turn: measured 0.88 with the finger reach (0.80 before it).
-    EXPECT_GT(r.shapeAccuracy, 0.85);
+    // Fist through the turn: measured 0.920 (0.80 before the finger reach, 0.88 with it).
+    EXPECT_GT(r.shapeAccuracy, 0.90);
     EXPECT_EQ(r.handFramesLost, 0);
     EXPECT_LT(r.rollMedianErrorDeg, 5.0);
 }
@@ -79,9 +79,11 @@ TEST(TrackerSynthetic, PedalsAndDepth) {
 TEST(TrackerSynthetic, ShapesAreRecognisedMostOfTheTime) {
     const auto r = runScenario("shapes", 320, 240);
     EXPECT_TRUE(r.trackerGivesShapes);
-    // Measured 0.85 at 320x240 with the finger reach (0.80 before): below the 95% goal, kept as
-    // a regression guard.
-    EXPECT_GT(r.shapeAccuracy, 0.8);
+    // Measured 0.943 at 320x240: 0.80 before the finger reach, 0.85 with it, and 0.93 since a
+    // hand held still gets a shape mask (before, a part that converged early had none, so a
+    // resting hand kept whatever shape it had while moving). Below the 95% goal; a regression
+    // guard.
+    EXPECT_GT(r.shapeAccuracy, 0.92);
 }
 
 // A cluttered room (shapes in skin-like colours behind the person): before the background

@@ -512,7 +512,10 @@ void SyntheticDriver::Impl::renderFrame(std::int64_t index, cv::Mat& out, Motion
                                                     : TrackState::Tracking;
         e.confidence = static_cast<float>(std::clamp(frac, 0.0, 1.0));
         const double f = pose.openness[s];
-        e.shape = f >= 1.0 ? HandShape::Open : f <= 0.0 ? HandShape::Fist : HandShape::Unknown;
+        const double edge = kShapeEdgeRadii * e.radius;
+        const bool whole = P.x >= edge && P.y >= edge && P.x < W - edge && P.y < H - edge &&
+                           frac >= 1.0 - kShapeHiddenFraction;
+        e.shape = !whole ? HandShape::Unknown : f >= 1.0 ? HandShape::Open : f <= 0.0 ? HandShape::Fist : HandShape::Unknown;
         // Support rings up the forearm, wrist to elbow, for drawing and for chain-model tests.
         const cv::Point2d Wr = px(arm.wrist), E = px(arm.elbow);
         for (int k = 1; k <= 3; ++k) {

@@ -52,6 +52,12 @@ bool isSkin(std::uint8_t value);
 /// Fraction of a part's own pixels that must be hidden by parts drawn in front of it for the truth
 /// to say `occluded` ("mostly hidden").
 inline constexpr double kOccludedVisibleFraction = 0.5;
+/// A hand's shape can be judged only when all of it is in view: the truth gives its shape as
+/// `unknown` while the hand is opening or closing, while more than this fraction of its pixels is
+/// hidden, or while its finger tips may be outside the frame (closer than kShapeEdgeRadii palm
+/// radii to an edge).
+inline constexpr double kShapeHiddenFraction = 0.1;
+inline constexpr double kShapeEdgeRadii = 2.0;
 
 class SyntheticDriver {
 public:
