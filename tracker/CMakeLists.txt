@@ -5,6 +5,8 @@ add_library(handdrive_tracker
   Centroid.cpp
   ChainModel.cpp
   HandShapeClassifier.cpp
+  GridMorphology.cpp
+  GridResample.cpp
   SkinModel.cpp
   FaceDetector.cpp
   Tracker.cpp

@@ -7,6 +7,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "tracker/GridMorphology.h"
+
 namespace hd {
 
 ShapeHistogram radialHistogram(const std::vector<cv::Point2f>& contour, cv::Point2f centre, float scale) {
@@ -149,7 +151,7 @@ float fingerReach(const cv::Mat& mask, cv::Point2f palmCentre, float palmRadius,
     const float limb = kLimbReach * palmRadius;
     const int ks = 2 * static_cast<int>(std::lround(0.2f * palmRadius)) + 1;
     cv::Mat solid;
-    cv::erode(mask, solid, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(ks, ks)));
+    erodeRect(mask, solid, ks, ks);
     cv::Point2f far(0, 0);
     int farCount = 0;
     for (int j = 0; j < solid.rows; ++j) {

@@ -12,6 +12,8 @@
 #include "tracker/Centroid.h"
 #include "tracker/ChainModel.h"
 #include "tracker/FaceDetector.h"
+#include "tracker/GridMorphology.h"
+#include "tracker/GridResample.h"
 #include "tracker/SkinModel.h"
 
 namespace hd {
@@ -45,13 +47,6 @@ enum class Edges : std::uint8_t {
     ContourAndLuma,  ///< plus strong luminance edges next to skin (a hand lying on other skin)
 };
 
-// Structuring element that removes fingers (about a quarter of the palm radius wide on the hand
-// grid) but keeps the palm and the forearm: the palm centre is what a hand's position means.
-const cv::Mat& fingerKernel() {
-    static const cv::Mat k = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5));
-    return k;
-}
-
 // Fills `w` (its buffers are reused from call to call: no allocation in steady state).
 void sampleWindow(Window& w, const cv::Mat& bgr, const SkinModel& skin, cv::Point2f centre, float half, int grid,
                   int skinThreshold, Edges edges, bool palmCore = false) {
@@ -66,9 +61,9 @@ void sampleWindow(Window& w, const cv::Mat& bgr, const SkinModel& skin, cv::Poin
     const float cell = 2.0f * half / static_cast<float>(grid);
     const cv::Size size(std::clamp(static_cast<int>(std::lround(static_cast<float>(r.width) / cell)), 2, grid),
                         std::clamp(static_cast<int>(std::lround(static_cast<float>(r.height) / cell)), 2, grid));
-    // INTER_LINEAR on the ROI computes each grid cell from its 2x2 source neighbourhood only: the
-    // cost is that of the grid, whatever the frame size.
-    cv::resize(bgr(r), w.bgrCells, size, 0, 0, cv::INTER_NEAREST);
+    // Nearest-neighbour: each grid cell reads one source pixel, so the cost is that of the grid,
+    // whatever the frame size.
+    resizeNearest(bgr(r), w.bgrCells, size);
     cv::cvtColor(w.bgrCells, w.ycc, cv::COLOR_BGR2YCrCb);
     w.roi = r;
     w.cellX = static_cast<float>(r.width) / static_cast<float>(size.width);
@@ -83,16 +78,18 @@ void sampleWindow(Window& w, const cv::Mat& bgr, const SkinModel& skin, cv::Poin
         for (int x = 0; x < size.width; ++x) out[x] = skin.probability(in[x][0], in[x][1], in[x][2]) > thr ? 255 : 0;
     }
     // One opening removes isolated skin-coloured cells (noise, background specks).
-    cv::morphologyEx(w.skin, w.skin, cv::MORPH_OPEN, cv::Mat());
+    openSquare(w.skin, w.skin, 3);
     if (palmCore) {
-        cv::morphologyEx(w.skin, w.coreBuf, cv::MORPH_OPEN, fingerKernel());
+        // The 5x5 ellipse removes fingers (about a quarter of the palm radius wide on the hand
+        // grid) but keeps the palm and the forearm: the palm centre is what a hand's position means.
+        openEllipse5(w.skin, w.coreBuf);
         w.core = w.coreBuf;
     } else {
         w.core = w.skin;
     }
     if (edges != Edges::None) {
         // Eq. 2's edge pixels: the contour of the (palm) skin region (morphological gradient).
-        cv::morphologyEx(w.core, w.edgeBuf, cv::MORPH_GRADIENT, cv::Mat());
+        gradient3(w.core, w.edgeBuf);
         w.edge = w.edgeBuf;
         if (edges == Edges::ContourAndLuma) {
             cv::Mat y, gx, gy, mag, dil;
@@ -102,7 +99,7 @@ void sampleWindow(Window& w, const cv::Mat& bgr, const SkinModel& skin, cv::Poin
             cv::convertScaleAbs(gx, gx);
             cv::convertScaleAbs(gy, gy);
             cv::addWeighted(gx, 0.5, gy, 0.5, 0, mag);
-            cv::dilate(w.skin, dil, cv::Mat());
+            dilateRect(w.skin, dil, 3, 3);
             cv::Mat strong = (mag > 40) & dil;
             cv::bitwise_or(w.edge, strong, w.edge);
         }

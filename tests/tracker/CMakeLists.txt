@@ -4,6 +4,8 @@ add_executable(tracker_tests
   TrackerDrawnTest.cpp
   TrackerInputTest.cpp
   FrameSourceTest.cpp
+  GridMorphologyTest.cpp
+  GridResampleTest.cpp
   DrawnScene.cpp
 )
 target_link_libraries(tracker_tests PRIVATE handdrive_tracker opencv_videoio GTest::gtest_main handdrive_warnings)
