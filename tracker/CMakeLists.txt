@@ -15,5 +15,5 @@ add_library(handdrive_tracker
 )
 target_include_directories(handdrive_tracker PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(handdrive_tracker
-  PUBLIC opencv_core opencv_imgproc
+  PUBLIC opencv_core opencv_imgproc opencv_video
   PRIVATE opencv_objdetect opencv_videoio handdrive_warnings)

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include <opencv2/imgproc.hpp>
+#include <opencv2/video/tracking.hpp>
 
 #include "tracker/Centroid.h"
 #include "tracker/ChainModel.h"
@@ -368,6 +369,9 @@ struct HandTrack {
     HandShapeClassifier shape;
     ShapeHistogram lastHist{};
     bool histValid = false;
+    /// Luma around the hand at the end of the last frame, on a fixed grid, for its motion.
+    cv::Rect motionArea;
+    cv::Mat motionLuma;
 };
 
 struct FaceTrack {
@@ -427,6 +431,17 @@ struct Tracker::Impl {
     }
 
     static constexpr int kPureOverlapFrames = 12;
+    // handMotion: the luma patch covers kMotionHalf R1 each side of the hand on a fixed grid (the
+    // cost does not grow with the frame). Over the other forearm the skin measurement moves the
+    // motion-predicted hand by this fraction of its difference only (measured on the synthetic set:
+    // 0.05-0.1 keep every identity on the plain background, 0.2 does not; 0.05 is worse cluttered).
+    static constexpr int kMotionGrid = 48;
+    static constexpr float kMotionHalf = 2.0f;
+    static constexpr float kOverArmPull = 0.1f;
+    // followArmToItsEnd: how far it looks along the arm, and the run of skin beyond the estimate
+    // that means the estimate is not at the hand (finger tips reach about 1.6), both in R1.
+    static constexpr float kArmEndSearch = 8.0f;
+    static constexpr float kArmEndTrigger = 2.6f;
     int skinThr() const { return static_cast<int>(std::lround(s.skinThreshold * 255.0f)); }
     // Image side of a hand: the person's right hand is on the image's left unless mirrored.
     float sideSign(int hand) const {
@@ -859,11 +874,88 @@ struct Tracker::Impl {
     // ---------------------------------------------------------------------------------------
     // Hands: tracking
     // ---------------------------------------------------------------------------------------
+    // Luma of `area` of the frame on a kMotionGrid x kMotionGrid grid (nearest neighbour).
+    static void sampleLuma(const cv::Mat& img, cv::Rect area, cv::Mat& luma) {
+        cv::Mat cells;
+        resizeNearest(img(area), cells, cv::Size(kMotionGrid, kMotionGrid));
+        cv::cvtColor(cells, luma, cv::COLOR_BGR2GRAY);
+    }
+
+    // The patch is kept only while the hand is within two R1 of lying on the other forearm (it is
+    // used from the first frame it lies there): elsewhere it would cost a few us for nothing.
+    void keepMotionPatchNearTheOtherArm(const cv::Mat& img, int h) {
+        HandTrack& t = hands[static_cast<std::size_t>(h)];
+        const HandTrack& o = hands[static_cast<std::size_t>(1 - h)];
+        t.motionLuma.release();
+        if (!t.active || !o.active) return;
+        bool near = false;
+        for (const SupportRing& ring : o.rings)
+            if (dist(t.pos, {ring.x, ring.y}) < 3.0f * t.r + ring.radius) near = true;
+        if (near) keepMotionPatch(img, t);
+    }
+
+    void keepMotionPatch(const cv::Mat& img, HandTrack& t) {
+        const float half = kMotionHalf * t.r;
+        const cv::Rect want(cvRound(t.pos.x - half), cvRound(t.pos.y - half), cvRound(2 * half), cvRound(2 * half));
+        t.motionArea = want & cv::Rect(0, 0, img.cols, img.rows);
+        t.motionLuma.release();
+        if (t.motionArea != want || want.width < kMotionGrid / 2) return;
+        sampleLuma(img, t.motionArea, t.motionLuma);
+    }
+
+    // Beyond the paper: the hand's own motion since the last frame, the median displacement of the
+    // corners of its luma (outline, knuckles, creases) within R1 of its centre, followed by
+    // OpenCV's pyramidal Lucas-Kanade. Unlike the skin centroid it does not care whose skin lies
+    // under the hand: a hand moving over the other, still forearm moves, the forearm does not.
+    // Nothing when fewer than four corners are found or followed.
+    std::optional<cv::Point2f> handMotion(const cv::Mat& img, const HandTrack& t) const {
+        if (t.motionLuma.empty()) return std::nullopt;
+        cv::Mat now;
+        sampleLuma(img, t.motionArea, now);
+        const float cell = static_cast<float>(t.motionArea.width) / kMotionGrid;
+        cv::Mat mask = cv::Mat::zeros(kMotionGrid, kMotionGrid, CV_8UC1);
+        cv::circle(mask, cv::Point(kMotionGrid / 2, kMotionGrid / 2), cvRound(t.r / cell), 255, cv::FILLED);
+        std::vector<cv::Point2f> before, after;
+        cv::goodFeaturesToTrack(t.motionLuma, before, 24, 0.02, 2.0, mask);
+        if (before.size() < 4) return std::nullopt;
+        std::vector<std::uint8_t> ok;
+        std::vector<float> err;
+        cv::calcOpticalFlowPyrLK(t.motionLuma, now, before, after, ok, err, cv::Size(9, 9), 2);
+        std::vector<float> dx, dy;
+        for (std::size_t i = 0; i < before.size(); ++i)
+            if (ok[i]) {
+                dx.push_back(after[i].x - before[i].x);
+                dy.push_back(after[i].y - before[i].y);
+            }
+        if (dx.size() < 4) return std::nullopt;
+        auto median = [](std::vector<float>& v) {
+            std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+            return v[v.size() / 2];
+        };
+        return cv::Point2f(median(dx), median(dy)) * cell;
+    }
+
     void trackHand(const cv::Mat& img, int h, bool acquiring) {
         HandTrack& t = hands[static_cast<std::size_t>(h)];
         if (!t.active) return;
         const HandTrack& o = hands[static_cast<std::size_t>(1 - h)];
-        const cv::Point2f pred = t.pos + t.vel;
+        cv::Point2f pred = t.pos + t.vel;
+        const bool touchingOther = o.active && dist(pred, o.pos) < 1.0f * (t.r + o.r);
+        // Over the other forearm (Fig. 7, 1-b) the skin under the hand is that arm's too: its rings
+        // claim it as soon as the estimate lags the hand by about R1, and the skin centroid then
+        // settles on one of the forearms. There the hand's own motion (handMotion) predicts it and
+        // the skin measurement only nudges it (kOverArmPull).
+        bool onOtherArm = false;
+        if (o.active && !touchingOther && !acquiring)
+            for (const SupportRing& ring : o.rings)
+                if (dist(t.pos, {ring.x, ring.y}) < t.r + ring.radius) onOtherArm = true;
+        bool moving = false;  // predicted by handMotion
+        if (onOtherArm) {
+            if (const auto moved = handMotion(img, t)) {
+                pred = t.pos + *moved;
+                moving = true;
+            }
+        }
         const bool nearOther = o.active && dist(pred, o.pos) < 1.0f * (t.r + o.r);
         const bool nearFace = face.active && dist(pred, face.pos) < face.r + 0.8f * t.r;
         Window& w = scratch_[1]; sampleWindow(w, img, skin, pred, s.handWindowScale * t.r, s.gridSize, skinThr(),
@@ -921,7 +1013,7 @@ struct Tracker::Impl {
                 t.conf = 0.4f;
             }
         } else {
-            t.pos = m.p;
+            t.pos = moving ? pred + kOverArmPull * (m.p - pred) : m.p;
             t.vel = acquiring ? cv::Point2f{0, 0} : 0.6f * t.vel + 0.4f * (t.pos - prev);
             t.state = TrackState::Tracking;
             t.conf = std::clamp(m.ownFill * 1.4f, 0.0f, 1.0f);
@@ -936,7 +1028,7 @@ struct Tracker::Impl {
             }
         }
         // Hand shape from the distribution of the hand's own contour cells.
-        if (!ambiguous && !m.ownMask.empty()) {
+        if (!ambiguous && !moving && !m.ownMask.empty()) {
             t.lastHist = maskShapeHistogram(m.ownMask);
             // Finger reach, measured from the palm's inscribed disk away from the forearm.
             float reach = 0.0f;
@@ -956,6 +1048,58 @@ struct Tracker::Impl {
             t.shape.updateUnknown();
             t.histValid = false;
         }
+        if (!acquiring && !nearOther && !nearFace && t.state == TrackState::Tracking) followArmToItsEnd(img, t, o);
+    }
+
+    // Beyond the paper: a hand is where its arm ends. An estimate that slid back onto its own
+    // forearm (a hand crossing the other forearm, Fig. 7, 1-b) sits on skin that runs on, away from
+    // its chain, across the other forearm to the real hand. When that run is longer than any
+    // finger reaches (kArmEndTrigger R1), the hand is moved to its end. The run is sampled along a
+    // line in the frame, three samples across, and must not reach the face, the neck or the other
+    // hand (skin too) or run out of the frame or the search.
+    void followArmToItsEnd(const cv::Mat& img, HandTrack& t, const HandTrack& o) {
+        if (t.rings.empty()) return;
+        const cv::Point2f u = unit(t.pos - cv::Point2f{t.rings[0].x, t.rings[0].y});
+        if (!(std::abs(u.x) + std::abs(u.y) > 0.0f)) return;
+        const cv::Point2f n(-u.y, u.x);
+        const float step = 0.25f * t.r;
+        const int steps = static_cast<int>(kArmEndSearch / 0.25f);
+        cv::Mat samples(1, 3 * steps, CV_8UC3, cv::Scalar(0, 0, 0));
+        std::vector<bool> usable(static_cast<std::size_t>(steps), false);
+        for (int k = 0; k < steps; ++k) {
+            const cv::Point2f q = t.pos + u * (step * static_cast<float>(k + 1));
+            bool ok = true;
+            for (int a = -1; a <= 1; ++a) {
+                const cv::Point2f p = q + n * (0.35f * t.r * static_cast<float>(a));
+                const int x = cvRound(p.x), y = cvRound(p.y);
+                if (x < 0 || y < 0 || x >= img.cols || y >= img.rows) { ok = false; continue; }
+                samples.at<cv::Vec3b>(0, 3 * k + a + 1) = img.at<cv::Vec3b>(y, x);
+            }
+            if (face.active && (dist(q, face.pos) < 1.3f * face.r ||
+                                (std::abs(q.x - face.pos.x) < 0.6f * face.r && q.y > face.pos.y && q.y < face.pos.y + 2.4f * face.r)))
+                ok = false;
+            if (o.active && dist(q, o.pos) < 1.3f * o.r) ok = false;
+            usable[static_cast<std::size_t>(k)] = ok;
+        }
+        cv::Mat ycc;
+        cv::cvtColor(samples, ycc, cv::COLOR_BGR2YCrCb);
+        int run = 0;
+        for (int k = 0; k < steps; ++k) {
+            if (!usable[static_cast<std::size_t>(k)]) return;  // stopped by something else: no decision
+            int skinCount = 0;
+            for (int a = 0; a < 3; ++a) {
+                const cv::Vec3b c = ycc.at<cv::Vec3b>(0, 3 * k + a);
+                skinCount += skin.probability(c[0], c[1], c[2]) > skinThr();
+            }
+            if (skinCount < 2) break;
+            run = k + 1;
+        }
+        if (run == steps) return;  // runs on out of the search: not a clear end
+        const float reach = step * static_cast<float>(run);
+        if (reach < kArmEndTrigger * t.r) return;
+        // The run ends at the finger tips or the knuckles: the palm is about one R1 back.
+        t.pos += u * (reach - t.r);
+        t.vel = {0, 0};
     }
 
     // Eq. 4 chain: each ring measures its own skin centroid (X2') in a small window, then is
@@ -964,6 +1108,7 @@ struct Tracker::Impl {
     // turn by at most kMaxTurnDeg per frame, and the rings are placed along it. Left free, a ring
     // that catches skin of the hand itself wraps round the hand and then steals the hand's pixels.
     void trackRings(const cv::Mat& img, int h) {
+        keepMotionPatchNearTheOtherArm(img, h);
         HandTrack& t = hands[static_cast<std::size_t>(h)];
         if (!t.active || t.rings.empty()) return;
         constexpr float kMaxTurnDeg = 30.0f;

@@ -105,7 +105,10 @@ TEST(TrackerSynthetic, Fig7CrossedHandsAndArms) {
     for (const char* s : {"cross_hands", "cross_arms"}) {
         const auto r = runScenario(s, 320, 240);
         EXPECT_LT(r.medianErrorPct, 2.0) << s;
-        EXPECT_LE(r.identitySwaps, std::string(s) == "cross_hands" ? 0 : 2) << s;
+        // cross_arms had 2 swap events until a hand over the other forearm was carried by its own
+        // motion and put back at the end of its arm (95th percentile error then 18 %, now 1.7 %).
+        EXPECT_EQ(r.identitySwaps, 0) << s;
+        EXPECT_LT(r.p95ErrorPct, 4.0) << s;
         EXPECT_EQ(r.handFramesLost, 0) << s;
     }
 }
