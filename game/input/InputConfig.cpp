@@ -1,10 +1,10 @@
 #include "input/InputConfig.h"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
+
+#include "sim/TextFile.h"
 
 namespace hd {
 
@@ -114,11 +114,9 @@ std::expected<InputConfig, std::string> parseInputConfig(std::string_view text, 
 }
 
 std::expected<InputConfig, std::string> loadInputConfig(const std::filesystem::path& file) {
-    std::ifstream f(file, std::ios::binary);
-    if (!f) return std::unexpected(file.string() + ": cannot read the controls file");
-    std::ostringstream ss;
-    ss << f.rdbuf();
-    return parseInputConfig(ss.str(), file.string());
+    const auto text = readTextFile(file, "cannot read the controls file");
+    if (!text) return std::unexpected(text.error());
+    return parseInputConfig(*text, file.string());
 }
 
 }  // namespace hd

@@ -1,12 +1,12 @@
 #include "render/Shader.h"
 
 #include <cctype>
-#include <fstream>
-#include <sstream>
 #include <vector>
 
 #include <epoxy/gl.h>
 #include <glm/gtc/type_ptr.hpp>
+
+#include "sim/TextFile.h"
 
 namespace hd {
 
@@ -71,11 +71,7 @@ std::expected<std::uint32_t, std::string> compile(GLenum type, std::string_view 
 }
 
 std::expected<std::string, std::string> readText(const std::filesystem::path& p) {
-    std::ifstream f(p, std::ios::binary);
-    if (!f) return std::unexpected(p.string() + ": shader file not found (expected GLSL source; run from the repository or pass --data-dir)");
-    std::ostringstream ss;
-    ss << f.rdbuf();
-    return ss.str();
+    return readTextFile(p, "shader file not found (expected GLSL source; run from the repository or pass --data-dir)");
 }
 
 }  // namespace

@@ -1,11 +1,12 @@
 #include "sim/CarSettingsFile.h"
 
 #include <cmath>
-#include <fstream>
 #include <numbers>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
+
+#include "sim/TextFile.h"
 
 namespace hd {
 
@@ -81,11 +82,9 @@ std::vector<std::string> carSettingsKeys() {
 }
 
 std::expected<CarSettings, std::string> loadCarSettings(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) return std::unexpected(file.string() + ": cannot open the car file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parseCarSettings(text.str(), file.string());
+    const auto text = readTextFile(file, "cannot open the car file");
+    if (!text) return std::unexpected(text.error());
+    return parseCarSettings(*text, file.string());
 }
 
 std::expected<CarSettings, std::string> parseCarSettings(std::string_view text, std::string_view source,

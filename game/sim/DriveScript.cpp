@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
+
+#include "sim/TextFile.h"
 
 namespace hd {
 
@@ -20,11 +21,9 @@ std::string fmt(double v) {
 }  // namespace
 
 std::expected<DriveScript, std::string> DriveScript::load(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) return std::unexpected(file.string() + ": cannot open the drive script (expected a readable JSON file)");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parse(text.str(), file.string());
+    const auto text = readTextFile(file, "cannot open the drive script (expected a readable JSON file)");
+    if (!text) return std::unexpected(text.error());
+    return parse(*text, file.string());
 }
 
 std::expected<DriveScript, std::string> DriveScript::parse(std::string_view text, std::string_view source) {

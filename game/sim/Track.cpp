@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <numbers>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
+
+#include "sim/TextFile.h"
 
 namespace hd {
 
@@ -59,11 +60,9 @@ std::filesystem::path trackPath(const std::filesystem::path& dataDir, std::strin
 }
 
 std::expected<Track, std::string> Track::load(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) return std::unexpected(file.string() + ": cannot open the track file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return fromJson(text.str(), file.string());
+    const auto text = readTextFile(file, "cannot open the track file");
+    if (!text) return std::unexpected(text.error());
+    return fromJson(*text, file.string());
 }
 
 std::expected<Track, std::string> Track::fromJson(std::string_view text, std::string_view source) {
