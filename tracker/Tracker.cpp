@@ -874,6 +874,13 @@ struct Tracker::Impl {
     // ---------------------------------------------------------------------------------------
     // Hands: tracking
     // ---------------------------------------------------------------------------------------
+    // True when p is closer than reach + ringScale ring radii to one of the arm's support rings.
+    static bool nearRings(cv::Point2f p, const HandTrack& arm, float reach, float ringScale = 1.0f) {
+        return std::any_of(arm.rings.begin(), arm.rings.end(), [&](const SupportRing& ring) {
+            return dist(p, {ring.x, ring.y}) < reach + ringScale * ring.radius;
+        });
+    }
+
     // Luma of `area` of the frame on a kMotionGrid x kMotionGrid grid (nearest neighbour).
     static void sampleLuma(const cv::Mat& img, cv::Rect area, cv::Mat& luma) {
         cv::Mat cells;
@@ -887,19 +894,11 @@ struct Tracker::Impl {
         HandTrack& t = hands[static_cast<std::size_t>(h)];
         const HandTrack& o = hands[static_cast<std::size_t>(1 - h)];
         t.motionLuma.release();
-        if (!t.active || !o.active) return;
-        bool near = false;
-        for (const SupportRing& ring : o.rings)
-            if (dist(t.pos, {ring.x, ring.y}) < 3.0f * t.r + ring.radius) near = true;
-        if (near) keepMotionPatch(img, t);
-    }
-
-    void keepMotionPatch(const cv::Mat& img, HandTrack& t) {
+        if (!t.active || !o.active || !nearRings(t.pos, o, 3.0f * t.r)) return;
         const float half = kMotionHalf * t.r;
         const cv::Rect want(cvRound(t.pos.x - half), cvRound(t.pos.y - half), cvRound(2 * half), cvRound(2 * half));
         t.motionArea = want & cv::Rect(0, 0, img.cols, img.rows);
-        t.motionLuma.release();
-        if (t.motionArea != want || want.width < kMotionGrid / 2) return;
+        if (t.motionArea != want || want.width < kMotionGrid / 2) return;  // at the frame's edge, or tiny
         sampleLuma(img, t.motionArea, t.motionLuma);
     }
 
@@ -945,10 +944,7 @@ struct Tracker::Impl {
         // claim it as soon as the estimate lags the hand by about R1, and the skin centroid then
         // settles on one of the forearms. There the hand's own motion (handMotion) predicts it and
         // the skin measurement only nudges it (kOverArmPull).
-        bool onOtherArm = false;
-        if (o.active && !touchingOther && !acquiring)
-            for (const SupportRing& ring : o.rings)
-                if (dist(t.pos, {ring.x, ring.y}) < t.r + ring.radius) onOtherArm = true;
+        const bool onOtherArm = o.active && !touchingOther && !acquiring && nearRings(t.pos, o, t.r);
         bool moving = false;  // predicted by handMotion
         if (onOtherArm) {
             if (const auto moved = handMotion(img, t)) {
@@ -980,10 +976,7 @@ struct Tracker::Impl {
             // Hidden behind something that can hide a hand (the other hand or arm, the face):
             // occluded, predicted, for up to maxOccludedFrames. Gone with nothing in front of it
             // (out of the picture, dropped to the lap): lost after a few frames, and searched for.
-            bool occluder = nearOther || nearFace;
-            if (o.active)
-                for (const SupportRing& ring : o.rings)
-                    if (dist(pred, {ring.x, ring.y}) < t.r + 1.5f * ring.radius) occluder = true;
+            const bool occluder = nearOther || nearFace || (o.active && nearRings(pred, o, t.r, 1.5f));
             const int limit = occluder ? s.maxOccludedFrames : 4;
             if (++t.missFrames > limit || acquiring) {
                 t.active = false;
