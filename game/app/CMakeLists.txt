@@ -1,13 +1,24 @@
-# handdrive: the application. The only target that links everything.
-add_executable(handdrive
-  main.cpp
+# handdrive_app: the application's pieces (subcommands, game loops, the gesture pipeline), in a
+# library so tests can drive them; the executable is main.cpp alone. The only code that links
+# everything.
+add_library(handdrive_app STATIC
   TrackCommand.cpp
   DriveCommand.cpp DriveSession.cpp
   ViewCommand.cpp
   PlayCommand.cpp
   GameLoop.cpp
   VideoRecorder.cpp
+  DemoDriver.cpp
+  GestureSource.cpp
+  GestureDrive.cpp
 )
-target_include_directories(handdrive PRIVATE ${CMAKE_SOURCE_DIR}/game)
-target_link_libraries(handdrive PRIVATE handdrive_sim handdrive_tracker handdrive_render handdrive_trackmesh opencv_core opencv_imgproc opencv_videoio PkgConfig::EPOXY glfw CLI11::CLI11 handdrive_warnings)
+target_include_directories(handdrive_app PUBLIC ${CMAKE_SOURCE_DIR}/game ${CMAKE_SOURCE_DIR})
+target_link_libraries(handdrive_app
+  PUBLIC handdrive_sim handdrive_tracker handdrive_gesture handdrive_synth handdrive_render handdrive_trackmesh
+         opencv_core opencv_imgproc opencv_videoio PkgConfig::EPOXY glfw CLI11::CLI11
+  PRIVATE handdrive_warnings)
+target_compile_definitions(handdrive_app PRIVATE HANDDRIVE_DATA_DIR="${HANDDRIVE_DATA_DIR}")
+
+add_executable(handdrive main.cpp)
+target_link_libraries(handdrive PRIVATE handdrive_app handdrive_warnings)
 target_compile_definitions(handdrive PRIVATE HANDDRIVE_DATA_DIR="${HANDDRIVE_DATA_DIR}")

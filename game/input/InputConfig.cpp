@@ -8,6 +8,22 @@
 
 namespace hd {
 
+std::string_view toString(GameAction a) {
+    switch (a) {
+        case GameAction::None: return "none";
+        case GameAction::Reset: return "reset";
+        case GameAction::Camera: return "camera";
+        case GameAction::Pause: return "pause";
+    }
+    return "none";
+}
+
+std::optional<GameAction> parseGameAction(std::string_view name) {
+    for (GameAction a : {GameAction::None, GameAction::Reset, GameAction::Camera, GameAction::Pause})
+        if (toString(a) == name) return a;
+    return std::nullopt;
+}
+
 bool isKnownKeyName(std::string_view n) {
     if (n.size() == 1 && ((n[0] >= 'A' && n[0] <= 'Z') || (n[0] >= '0' && n[0] <= '9'))) return true;
     if (n.size() >= 2 && n.size() <= 3 && n[0] == 'F') {
@@ -56,7 +72,7 @@ std::expected<InputConfig, std::string> parseInputConfig(std::string_view text, 
         return std::unexpected(src + ": not valid JSON (" + std::string(e.what()) + ")");
     }
     InputConfig c;
-    if (auto r = onlyKeys(root, {"keyboard", "gamepad"}, src); !r) return std::unexpected(r.error());
+    if (auto r = onlyKeys(root, {"keyboard", "gamepad", "hand_buttons", "gestures"}, src); !r) return std::unexpected(r.error());
     if (root.contains("keyboard")) {
         const json& k = root["keyboard"];
         const std::string w = src + ": keyboard";
@@ -109,6 +125,35 @@ std::expected<InputConfig, std::string> parseInputConfig(std::string_view text, 
         c.gamepad.stickDeadZone = *sd;
         c.gamepad.triggerDeadZone = *td;
         c.gamepad.steerExponent = *ex;
+    }
+    if (root.contains("hand_buttons")) {
+        const json& h = root["hand_buttons"];
+        const std::string w = src + ": hand_buttons";
+        if (auto r = onlyKeys(h, {"right_fist", "right_open", "left_fist", "left_open"}, w); !r) return std::unexpected(r.error());
+        const std::pair<const char*, GameAction*> slots[] = {{"right_fist", &c.handButtons.rightFist},
+                                                             {"right_open", &c.handButtons.rightOpen},
+                                                             {"left_fist", &c.handButtons.leftFist},
+                                                             {"left_open", &c.handButtons.leftOpen}};
+        for (const auto& [name, slot] : slots) {
+            if (!h.contains(name)) continue;
+            const json& v = h[name];
+            const auto a = v.is_string() ? parseGameAction(v.get<std::string>()) : std::nullopt;
+            if (!a) return std::unexpected(w + "." + name + ": expected \"none\", \"reset\", \"camera\" or \"pause\", got " + v.dump());
+            *slot = *a;
+        }
+    }
+    if (root.contains("gestures")) {
+        const json& g = root["gestures"];
+        const std::string w = src + ": gestures";
+        if (auto r = onlyKeys(g, {"full_lock_deg", "dead_zone_deg", "zone_hysteresis"}, w); !r) return std::unexpected(r.error());
+        auto fl = number(g, "full_lock_deg", 20.0f, 360.0f, c.gestures.fullLockDeg, w);
+        auto dz = number(g, "dead_zone_deg", 0.0f, 15.0f, c.gestures.deadZoneDeg, w);
+        auto zh = number(g, "zone_hysteresis", 0.0f, 1.0f, c.gestures.zoneHysteresis, w);
+        for (auto* r : {&fl, &dz, &zh})
+            if (!*r) return std::unexpected(r->error());
+        c.gestures.fullLockDeg = *fl;
+        c.gestures.deadZoneDeg = *dz;
+        c.gestures.zoneHysteresis = *zh;
     }
     return c;
 }

@@ -9,7 +9,9 @@
 //                "keys": {"left": ["LEFT", "A"], "right": ["RIGHT", "D"], "throttle": ["UP", "W"], "back": ["DOWN", "S"],
 //                         "brake": ["SPACE"], "reset": ["R"], "pause": ["P"], "camera": ["C"], "fullscreen": ["F11"],
 //                         "quit": ["ESCAPE"]}},
-//   "gamepad": {"stick_dead_zone": 0.12, "trigger_dead_zone": 0.05, "steer_exponent": 1.5}
+//   "gamepad": {"stick_dead_zone": 0.12, "trigger_dead_zone": 0.05, "steer_exponent": 1.5},
+//   "hand_buttons": {"right_fist": "none", "right_open": "none", "left_fist": "camera", "left_open": "none"},
+//   "gestures": {"full_lock_deg": 120, "dead_zone_deg": 2, "zone_hysteresis": 0.16}
 // }
 // Every field is optional; unknown fields and unknown key names are errors.
 
@@ -20,6 +22,7 @@
 #include <vector>
 
 #include "input/GamepadMapping.h"
+#include "input/HandButtonBindings.h"
 #include "input/KeyboardDriver.h"
 
 namespace hd {
@@ -37,10 +40,19 @@ struct KeyBindings {
     std::vector<std::string> quit{"ESCAPE"};
 };
 
+/// The few gesture settings a player may want to change; the rest comes from calibration.
+struct GestureConfig {
+    float fullLockDeg = 120.0f;      ///< hand travel around the wheel for full lock, degrees (each side)
+    float deadZoneDeg = 2.0f;        ///< wheel angles this small steer straight, degrees
+    float zoneHysteresis = 0.16f;    ///< pedal-zone hysteresis band, face radii
+};
+
 struct InputConfig {
     KeyboardSettings keyboard;
     KeyBindings keys;
     GamepadSettings gamepad;
+    HandButtonBindings handButtons;
+    GestureConfig gestures;
 };
 
 /// Key names accepted in bindings: A..Z, 0..9, F1..F12, LEFT, RIGHT, UP, DOWN, SPACE, ESCAPE, ENTER,

@@ -319,6 +319,23 @@ std::expected<Scenario, std::string> Scenario::make(const std::string& name, std
     return s;
 }
 
+Scenario Scenario::perform(std::function<DriverCommand(double)> commands, double durationS, const BodyLayout& body) {
+    Scenario s;
+    s.name_ = "perform";
+    s.body_ = body;
+    s.durationS_ = durationS;
+    const BodyLayout& b = s.body_;
+    s.script_ = [b, commands = std::move(commands)](double t) {
+        const DriverCommand c = commands(t);
+        Pose p = restPose(b, t);
+        p.palm[kRight] = steeringPalm(b, c.wheelAngleDeg) + sway(t, 0.0, 0.003);
+        p.palm[kLeft] = {b.leftRest.x + 0.005 * std::sin(0.8 * t), c.pedalHandY};
+        p.openness = {c.rightOpenness, c.leftOpenness};
+        return p;
+    };
+    return s;
+}
+
 Pose Scenario::at(double t) const {
     if (durationS_ > 0.0) t = std::fmod(std::max(0.0, t), durationS_);
     return script_(t);

@@ -25,8 +25,22 @@ struct Pose {
     bool rightArmInFront = true;                ///< draw order of the two arms when they overlap
 };
 
+/// What a performing driver is asked to do (Scenario::perform): the wheel angle the right hand
+/// holds and where the left hand is, in the body's own terms.
+struct DriverCommand {
+    double wheelAngleDeg = 0.0;   ///< + = turning right (steeringPalm); the right hand grips the rim
+    double pedalHandY = 0.73;     ///< left palm height, body units (BodyLayout::pedalY: the zones' centres)
+    double rightOpenness = 0.0;   ///< 0 = fist (gripping the wheel), 1 = open
+    double leftOpenness = 1.0;
+};
+
 class Scenario {
 public:
+    /// A driver performing commands that come from outside (a drive being driven, an autopilot
+    /// through the demo driver): the pose at time t is `commands(t)` on top of the rest pose, with
+    /// the same small idle sway as every scenario. `durationS` > 0.
+    static Scenario perform(std::function<DriverCommand(double)> commands, double durationS, const BodyLayout& body = {});
+
     /// Builds a scenario by name (see names()) for a body of the given proportions; the error
     /// names the scenario and lists the valid ones.
     static std::expected<Scenario, std::string> make(const std::string& name, std::uint64_t seed = 1,

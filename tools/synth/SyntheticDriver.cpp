@@ -130,11 +130,21 @@ struct SyntheticDriver::Impl {
 // Set-up: colours, background, noise
 // ---------------------------------------------------------------------------------------------
 void SyntheticDriver::Impl::build() {
-    if (auto v = validate(config); !v) {
-        error = v.error();
-        return;
+    if (scenario) {
+        // A scenario handed in: the config's name does not matter, everything else must be valid.
+        SynthConfig named = config;
+        named.scenario = Scenario::names().front();
+        if (auto v = validate(named); !v) {
+            error = v.error();
+            return;
+        }
+    } else {
+        if (auto v = validate(config); !v) {
+            error = v.error();
+            return;
+        }
+        scenario = *Scenario::make(config.scenario, config.seed, config.varyPerson ? variedBody(config.seed) : BodyLayout{});
     }
-    scenario = *Scenario::make(config.scenario, config.seed, config.varyPerson ? variedBody(config.seed) : BodyLayout{});
     frameCount = config.frames > 0 ? config.frames
                                    : std::max<std::int64_t>(1, std::llround(scenario->durationS() * config.fps));
     cv::RNG rng(config.seed * 2654435761u + 1u);
@@ -543,6 +553,15 @@ void SyntheticDriver::Impl::renderFrame(std::int64_t index, cv::Mat& out, Motion
 // ---------------------------------------------------------------------------------------------
 SyntheticDriver::SyntheticDriver(const SynthConfig& config) : impl_(std::make_unique<Impl>()) {
     impl_->config = config;
+    try {
+        impl_->build();
+    } catch (const cv::Exception& e) {
+        impl_->error = std::string("synthetic driver: OpenCV error while setting up: ") + e.what();
+    }
+}
+SyntheticDriver::SyntheticDriver(const SynthConfig& config, Scenario scenario) : impl_(std::make_unique<Impl>()) {
+    impl_->config = config;
+    impl_->scenario = std::move(scenario);
     try {
         impl_->build();
     } catch (const cv::Exception& e) {

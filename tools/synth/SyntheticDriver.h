@@ -62,6 +62,9 @@ inline constexpr double kShapeEdgeRadii = 2.0;
 class SyntheticDriver {
 public:
     explicit SyntheticDriver(const SynthConfig& config);
+    /// Renders `scenario` (e.g. Scenario::perform) instead of the one named in the config; the
+    /// config's scenario name is ignored.
+    SyntheticDriver(const SynthConfig& config, Scenario scenario);
     ~SyntheticDriver();
     /// Movable (a moved-from driver may only be destroyed or assigned to), not copyable.
     SyntheticDriver(SyntheticDriver&&) noexcept;

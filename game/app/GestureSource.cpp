@@ -1,0 +1,99 @@
+#include "app/GestureSource.h"
+
+#include <chrono>
+#include <cstdlib>
+
+namespace hd {
+
+std::expected<InputSpec, std::string> InputSpec::parse(const std::string& text) {
+    InputSpec s;
+    if (text.empty()) return std::unexpected(std::string("--input: expected demo, camera, camera:N or a video file"));
+    if (text == "demo") return s;
+    if (text == "camera") {
+        s.kind = Kind::Camera;
+        return s;
+    }
+    if (text.rfind("camera:", 0) == 0) {
+        const std::string n = text.substr(7);
+        char* end = nullptr;
+        const long v = std::strtol(n.c_str(), &end, 10);
+        if (n.empty() || end != n.c_str() + n.size() || v < 0 || v > 63)
+            return std::unexpected("--input '" + text + "': expected camera:N with N a camera number 0..63");
+        s.kind = Kind::Camera;
+        s.cameraIndex = static_cast<int>(v);
+        return s;
+    }
+    s.kind = Kind::File;
+    s.path = text;
+    return s;
+}
+
+std::expected<std::unique_ptr<GestureSource>, std::string> GestureSource::open(const InputSpec& spec, const Simulation& sim,
+                                                                                const GestureSourceSettings& settings) {
+    std::unique_ptr<GestureSource> g(new GestureSource());
+    g->spec_ = spec;
+    TrackerSettings ts;
+    ts.mirrored = settings.mirrored;
+    if (spec.kind == InputSpec::Kind::Demo) {
+        auto demo = DemoDriver::create(sim, settings.demo);
+        if (!demo) return std::unexpected(demo.error());
+        g->demo_ = std::move(*demo);
+        ts.mirrored = false;  // the generator's camera is not mirrored
+    } else if (spec.kind == InputSpec::Kind::File) {
+        auto f = FrameSource::open(spec.path, settings.size);
+        if (!f) return std::unexpected("--input: " + f.error());
+        g->frames_ = std::move(*f);
+    } else if (spec.cameraIndex >= 0) {
+        auto f = FrameSource::open("camera:" + std::to_string(spec.cameraIndex), settings.size);
+        if (!f) return std::unexpected("--input: " + f.error());
+        g->frames_ = std::move(*f);
+    } else {
+        // "camera": the first one that opens.
+        for (int i = 0; i < 10 && !g->frames_; ++i)
+            if (auto f = FrameSource::open("camera:" + std::to_string(i), settings.size)) g->frames_ = std::move(*f);
+        if (!g->frames_) return std::unexpected(std::string("--input camera: no webcam opens (tried camera:0 .. camera:9)"));
+    }
+    g->tracker_ = std::make_unique<Tracker>(ts);
+    return g;
+}
+
+double GestureSource::fps() const { return demo_ ? demo_->settings().fps : frames_->fps(); }
+
+std::optional<double> GestureSource::nextFrameTimeS() const {
+    if (demo_) return static_cast<double>(index_) / demo_->settings().fps;
+    if (spec_.kind == InputSpec::Kind::File) return static_cast<double>(index_) / frames_->fps();
+    return std::nullopt;
+}
+
+std::optional<TrackedFrame> GestureSource::next(const Simulation& sim) {
+    TrackedFrame out;
+    double timeS = 0.0;
+    std::int64_t index = index_;
+    if (demo_) {
+        MotionFrame truth;
+        if (!demo_->frame(sim, index_, out.image, truth)) {
+            endMessage_ = "demo driver: the clip ended after " + std::to_string(index_) + " frames";
+            return std::nullopt;
+        }
+        timeS = static_cast<double>(index_) / demo_->settings().fps;
+    } else {
+        auto f = frames_->next();
+        if (!f) {
+            endMessage_ = frames_->error().empty()
+                              ? frames_->name() + ": the video ended after " + std::to_string(index_) + " frames"
+                              : frames_->error();
+            return std::nullopt;
+        }
+        out.image = std::move(f->image);
+        index = f->index;
+        // Files are timed by their frame rate (deterministic); cameras by their capture clock.
+        timeS = spec_.kind == InputSpec::Kind::File ? static_cast<double>(f->index) / frames_->fps() : f->timeS;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    out.motion = tracker_->track(out.image, index, timeS);
+    out.trackMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    ++index_;
+    return out;
+}
+
+}  // namespace hd
