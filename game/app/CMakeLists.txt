@@ -11,6 +11,7 @@ add_library(handdrive_app STATIC
   DemoDriver.cpp
   GestureSource.cpp
   GestureDrive.cpp
+  CalibrateCommand.cpp
 )
 target_include_directories(handdrive_app PUBLIC ${CMAKE_SOURCE_DIR}/game ${CMAKE_SOURCE_DIR})
 target_link_libraries(handdrive_app

@@ -3,70 +3,90 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gesture/Calibration.h"
+
 namespace hd {
+
+namespace {
+
+int zoneIndex(PedalZone z) {
+    switch (z) {
+        case PedalZone::Forward: return 0;
+        case PedalZone::Brake: return 2;
+        case PedalZone::Reverse: return 3;
+        case PedalZone::Neutral:
+        case PedalZone::None: break;
+    }
+    return 1;
+}
+
+/// The pose a person strikes for each calibration prompt: the wheel at rest or at full lock (the
+/// lock they have learned), the pedal hand at their own natural zone heights.
+GestureIntent calibrationPose(CalibrationStep step, const GestureSettings& g) {
+    GestureIntent p;
+    switch (step) {
+        case CalibrationStep::FullLeft: p.wheelAngleRad = -g.steering.wheel.fullLeftRad; break;
+        case CalibrationStep::FullRight: p.wheelAngleRad = g.steering.wheel.fullRightRad; break;
+        case CalibrationStep::Raise: p.zone = PedalZone::Forward, p.depth = 1.0f; break;
+        case CalibrationStep::Brake: p.zone = PedalZone::Brake, p.depth = 0.5f; break;
+        case CalibrationStep::Lower: p.zone = PedalZone::Reverse; break;
+        case CalibrationStep::Rest:
+        case CalibrationStep::Neutral: break;
+    }
+    return p;
+}
+
+}  // namespace
 
 std::expected<std::unique_ptr<DemoDriver>, std::string> DemoDriver::create(const Simulation& sim, const DemoDriverSettings& s) {
     if (!sim.track()) return std::unexpected(std::string("--input demo: the demo driver needs a circuit, not --track flat"));
     std::unique_ptr<DemoDriver> d(new DemoDriver());
     d->settings_ = s;
     d->pilot_ = std::make_unique<Autopilot>(*sim.track(), sim.settings().car);
-    d->lock_ = KeyboardDriver(s.gestures.speedLimit);
+    d->mind_ = std::make_unique<DriverIntent>(s.gestures);
     d->command_ = std::make_shared<synth::DriverCommand>();
     d->body_ = synth::BodyLayout{};
-    d->pedalY_ = d->command_->pedalHandY;
+    d->pedalY_ = d->command_->pedalHandY = synth::pedalHandY(d->body_, 1, 0.0);
     synth::SynthConfig config;
     config.width = s.width;
     config.height = s.height;
     config.fps = s.fps;
     config.seed = s.seed;
     config.noiseSigma = s.noiseSigma;
-    config.frames = static_cast<std::int64_t>(std::ceil(s.durationS * s.fps)) + 1;
+    const double total = s.durationS + s.getReadyS + (s.calibrateFirst ? calibrationDurationS() : 0.0) + 1.0;
+    config.frames = static_cast<std::int64_t>(std::ceil(total * s.fps));
     auto command = d->command_;
-    auto scenario = synth::Scenario::perform([command](double) { return *command; }, s.durationS + 1.0, d->body_);
+    auto scenario = synth::Scenario::perform([command](double) { return *command; }, total, d->body_);
     d->person_ = std::make_unique<synth::SyntheticDriver>(config, std::move(scenario));
     if (!d->person_->ok()) return std::unexpected("--input demo: " + d->person_->error());
     return d;
 }
 
 void DemoDriver::decide(const Simulation& sim, double t) {
-    const GestureSettings& g = settings_.gestures;
-    const CarState& car = sim.car();
-    intended_ = pilot_->drive(car, sim.trackStatus().projection);
-
-    // Pedals: the autopilot's continuous throttle/brake become a zone and a depth into it. Near
-    // the target speed the person rests in Neutral, which holds the speed (SpeedHold).
-    PedalZone want = PedalZone::Neutral;
-    if (intended_.brake > 0.15f) want = PedalZone::Brake;
-    else if (intended_.throttle > 0.25f || (car.speedMps < 3.0f && intended_.throttle > 0.0f)) want = PedalZone::Forward;
     const double dt = lastT_ < 0.0 ? 0.0 : t - lastT_;
-    zoneSinceS_ += dt;
-    if (want != zone_ && zoneSinceS_ >= settings_.minZoneHoldS) {
-        zone_ = want;
-        zoneSinceS_ = 0.0;
+    lastT_ = t;
+    const double start = settings_.getReadyS + (settings_.calibrateFirst ? calibrationDurationS() : 0.0);
+    const CalibrationPrompt* prompt =
+        settings_.calibrateFirst && t >= settings_.getReadyS ? calibrationPromptAt(t - settings_.getReadyS) : nullptr;
+    calibrating_ = prompt != nullptr;
+    if (t < start && !prompt) {
+        intended_ = Controls{};
+        intent_ = GestureIntent{};
+    } else if (calibrating_) {
+        intended_ = Controls{};
+        intent_ = calibrationPose(prompt->step, settings_.gestures);
+    } else {
+        intended_ = pilot_->drive(sim.car(), sim.trackStatus().projection);
+        intent_ = mind_->update(intended_, sim.car().speedMps, dt);
     }
-    float depth = 0.0f;
-    if (zone_ == PedalZone::Forward) depth = (intended_.throttle - g.pedals.minThrottle) / (1.0f - g.pedals.minThrottle);
-    if (zone_ == PedalZone::Brake) depth = (intended_.brake - g.pedals.minBrake) / (1.0f - g.pedals.minBrake);
-    const float heightFaceR = heightFor(zone_, std::clamp(depth, 0.0f, 1.0f), g.pedals);
-
-    // Wheel: the steer the autopilot wants, divided by the speed-sensitive lock the gesture side
-    // will multiply by, turned into hand travel.
-    const float lock = std::max(lock_.lockAt(car.speedMps), 1e-3f);
-    const float wheelRad = steerToWheel(std::clamp(intended_.steer / lock, -1.0f, 1.0f), g.steering.wheel, g.steering.deadZoneRad);
-
-    // Gesture units (the tracker's face radii below its face centre) to the generator's body
-    // units; the wheel angle needs no conversion (the generator's wheel is the default wheel).
-    const double faceR = 0.5 * (body_.faceAxes.x + body_.faceAxes.y);
-    const double trackedR = faceR * settings_.trackedFaceRadiusScale;
-    const double trackedFaceY = body_.faceCentre.y + settings_.trackedFaceOffsetY * faceR;
-    const double targetY = trackedFaceY + heightFaceR * trackedR;
-    const double targetWheelDeg = static_cast<double>(wheelRad) / static_cast<double>(kDegToRad);
-
+    const double targetY = synth::pedalHandY(body_, zoneIndex(intent_.zone), intent_.depth);
+    const double targetWheelDeg = static_cast<double>(intent_.wheelAngleRad) / static_cast<double>(kDegToRad);
     // Hands follow the intention with a first-order lag, as a person's do.
     const double u = dt > 0.0 ? 1.0 - std::exp(-dt / std::max(settings_.handLagS, 1e-3)) : 1.0;
-    wheelDeg_ += (targetWheelDeg - wheelDeg_) * u;
+    const double maxStep = settings_.maxWheelRateDegS * dt;
+    wheelDeg_ += std::clamp((targetWheelDeg - wheelDeg_) * u, -maxStep, maxStep);
+    if (dt == 0.0) wheelDeg_ = targetWheelDeg;
     pedalY_ += (targetY - pedalY_) * u;
-    lastT_ = t;
     command_->wheelAngleDeg = wheelDeg_;
     command_->pedalHandY = pedalY_;
 }

@@ -2,13 +2,12 @@
 // DemoDriver: a synthetic person who drives the car with their hands, for `--input demo`, the
 // headless main job and the end-to-end tests. The person "looks at the road" (the autopilot reads
 // the car's state), decides what to do, and shows it the only way a HandDrive player can: by
-// turning an invisible wheel and moving the left hand through the pedal zones, rendered by the
-// project's generator (tools/synth). The car is driven by what the tracker and the gesture module
-// make of those frames, never by the autopilot directly.
+// turning an invisible wheel and moving the left hand through the pedal zones (DriverIntent),
+// rendered by the project's generator (tools/synth). The car is driven by what the tracker and
+// the gesture module make of those frames, never by the autopilot directly.
 //
-// The person uses the gesture module's own documented mapping backwards (steerToWheel,
-// heightFor), as a player who has learned the defaults would, moves their hands with a human lag,
-// and keeps a pedal zone for at least `minZoneHoldS`.
+// The person can first perform the guided calibration (Calibration.h) in their own natural poses,
+// as a new player would, and then drive. Their hands follow their intention with a human lag.
 
 #include <cstdint>
 #include <expected>
@@ -17,7 +16,7 @@
 
 #include <opencv2/core/mat.hpp>
 
-#include "gesture/GestureControls.h"
+#include "gesture/DriverIntent.h"
 #include "sim/Autopilot.h"
 #include "sim/Simulation.h"
 #include "tools/synth/Scenario.h"
@@ -33,14 +32,17 @@ struct DemoDriverSettings {
     std::uint64_t seed = 1;      ///< clothing, noise
     double noiseSigma = 2.0;     ///< sensor noise, grey levels
     double durationS = 3600.0;   ///< longest drive the clip can hold, s
-    double handLagS = 0.08;      ///< the person's hands follow their intention with this time constant, s
-    double minZoneHoldS = 0.3;   ///< a pedal zone is held at least this long, s
-    GestureSettings gestures;    ///< the mapping the person performs (the player's defaults)
-    /// Where the tracker puts the face relative to the drawn face (its centre offset down and its
-    /// radius, in drawn face radii): the person performs in the tracker's face units, as a
-    /// calibrated player would. Measured on the standard person (see the lap test's report).
-    double trackedFaceOffsetY = 0.03;
-    double trackedFaceRadiusScale = 1.235;
+    double handLagS = 0.08;      ///< the hands follow the intention with this time constant, s
+    /// ... and turn the wheel at most this fast, deg/s. (A brisk real turn reaches 400 deg/s; the
+    /// tracker loses the hand at the bottom of the wheel above about 200: see Calibration.h.)
+    double maxWheelRateDegS = 180.0;
+    bool calibrateFirst = false; ///< perform the calibration sequence before driving
+    /// Before driving, the person sits at rest this long (hands on the wheel and at Neutral), as a
+    /// player does before starting: the tracker acquires the hands in their rest pose. (Acquired
+    /// with the pedal hand already raised, the tracker can settle on the wrist end of the forearm
+    /// and stay there: issue 9.)
+    double getReadyS = 1.0;
+    GestureSettings gestures;    ///< the mapping the person has learned (the defaults)
 };
 
 class DemoDriver {
@@ -51,10 +53,14 @@ public:
     /// the image (8-bit BGR) and the generator's ground truth.
     bool frame(const Simulation& sim, std::int64_t index, cv::Mat& image, MotionFrame& truth);
 
-    /// What the person meant in the last frame (the autopilot's wish, as pedal zone and wheel).
+    /// What the person wanted in the last frame (the autopilot's controls; zero while calibrating).
     const Controls& intended() const { return intended_; }
     /// The pedal zone the person is showing (what the gestures should read).
-    PedalZone intendedZone() const { return zone_; }
+    PedalZone intendedZone() const { return intent_.zone; }
+    /// The wheel angle the person is holding, rad (+ = right).
+    float intendedWheelRad() const { return intent_.wheelAngleRad; }
+    /// True while the calibration sequence is being performed.
+    bool calibrating() const { return calibrating_; }
     const synth::DriverCommand& command() const { return *command_; }
     const DemoDriverSettings& settings() const { return settings_; }
 
@@ -64,13 +70,13 @@ private:
 
     DemoDriverSettings settings_;
     std::unique_ptr<Autopilot> pilot_;
+    std::unique_ptr<DriverIntent> mind_;
     std::shared_ptr<synth::DriverCommand> command_;
     std::unique_ptr<synth::SyntheticDriver> person_;
     synth::BodyLayout body_;
-    KeyboardDriver lock_;
     Controls intended_;
-    PedalZone zone_ = PedalZone::Neutral;
-    double zoneSinceS_ = 0.0;
+    GestureIntent intent_;
+    bool calibrating_ = false;
     double lastT_ = -1.0;
     double wheelDeg_ = 0.0, pedalY_ = 0.0;  ///< the hands' current (lagging) positions
 };

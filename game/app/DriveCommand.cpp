@@ -12,6 +12,7 @@
 #include "app/DriveSession.h"
 #include "app/GameLoop.h"
 #include "app/GestureDrive.h"
+#include "gesture/GestureProfile.h"
 #include "input/InputConfig.h"
 
 #ifndef HANDDRIVE_DATA_DIR
@@ -40,6 +41,7 @@ struct GestureArgs {
     bool mirrored = false;
     double delayS = kDefaultPipelineDelayS;
     std::string controls;  // controls file (hand buttons, gesture settings)
+    std::string profile;   // gesture profile; empty = the calibrated one if any (not for the demo)
 };
 
 /// Runs a drive whose controls come from the hands in `args.input`.
@@ -84,7 +86,17 @@ int runGestureDrive(const DriveOptions& options, bool headless, const GameOption
     GestureDriveSettings ds;
     ds.pipelineDelayS = a.delayS;
     ds.gestures = gestureSettingsFrom(config, spec->kind == InputSpec::Kind::Demo ? false : a.mirrored);
+    // The demo person performs the defaults; the player's own calibration is for the player.
     gs.demo.gestures = ds.gestures;
+    if (!a.profile.empty() || spec->kind != InputSpec::Kind::Demo) {
+        const ProfileLoad p = loadProfileOrDefaults(a.profile.empty() ? defaultProfilePath() : std::filesystem::path(a.profile));
+        if (!p.message.empty()) std::fprintf(stderr, "drive: %s\n", p.message.c_str());
+        else if (!a.profile.empty() && !p.profile) {
+            std::fprintf(stderr, "drive: --profile %s: no such file (expected a profile from `handdrive calibrate`)\n", a.profile.c_str());
+            return 2;
+        }
+        if (p.profile) ds.gestures = p.profile->applyTo(ds.gestures);
+    }
     gs.demo.durationS = std::min(s.durationS(), 3600.0);
     auto source = GestureSource::open(*spec, s.simulation(), gs);
     if (!source) {
@@ -225,6 +237,7 @@ void addDriveCommand(CLI::App& app) {
     cmd->add_option("--pipeline-delay", hands->delayS, "Seconds from a frame's timestamp to its controls applied")
         ->check(CLI::Range(0.0, 1.0))
         ->capture_default_str();
+    cmd->add_option("--profile", hands->profile, "Gesture profile from `handdrive calibrate` (default: yours, if calibrated; the demo uses the defaults)");
     cmd->add_option("--controls", hands->controls, "Controls file (hand buttons, gesture settings); default: built in");
 
     cmd->callback([=] {

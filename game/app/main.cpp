@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "app/CalibrateCommand.h"
 #include "app/DriveCommand.h"
 #include "app/PlayCommand.h"
 #include "app/ViewCommand.h"
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
     hd::addViewCommand(app);
     hd::addPlayCommand(app);
     hd::addTrackCommand(app);
+    hd::addCalibrateCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

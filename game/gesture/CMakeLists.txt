@@ -9,6 +9,7 @@ add_library(handdrive_gesture
   GestureControls.cpp
   GestureProfile.cpp
   Calibration.cpp
+  DriverIntent.cpp
 )
 target_include_directories(handdrive_gesture PUBLIC ${CMAKE_SOURCE_DIR}/game)
 target_link_libraries(handdrive_gesture PUBLIC handdrive_motion handdrive_input handdrive_sim PRIVATE handdrive_warnings)

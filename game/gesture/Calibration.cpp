@@ -68,12 +68,12 @@ bool fitCircle(const std::vector<BodyPoint>& pts, BodyPoint& centre, float& radi
 const std::vector<CalibrationPrompt>& calibrationSequence() {
     static const std::vector<CalibrationPrompt> kSteps = {
         {CalibrationStep::Rest, 0.0, 2.5, "hold the wheel at rest, the left hand at rest"},
-        {CalibrationStep::FullLeft, 2.5, 5.0, "turn the wheel to full left and hold it"},
-        {CalibrationStep::FullRight, 5.0, 7.5, "turn the wheel to full right and hold it"},
-        {CalibrationStep::Raise, 7.5, 9.5, "wheel at rest; raise the left hand high (full throttle)"},
-        {CalibrationStep::Neutral, 9.5, 11.5, "left hand back at rest (hold speed)"},
-        {CalibrationStep::Brake, 11.5, 13.5, "left hand lower (brake)"},
-        {CalibrationStep::Lower, 13.5, 15.5, "left hand lowest (reverse)"},
+        {CalibrationStep::FullLeft, 2.5, 5.5, "turn the wheel to full left and hold it"},
+        {CalibrationStep::FullRight, 5.5, 8.5, "turn the wheel to full right and hold it"},
+        {CalibrationStep::Raise, 8.5, 10.5, "wheel at rest; raise the left hand high (full throttle)"},
+        {CalibrationStep::Neutral, 10.5, 12.5, "left hand back at rest (hold speed)"},
+        {CalibrationStep::Brake, 12.5, 14.5, "left hand lower (brake)"},
+        {CalibrationStep::Lower, 14.5, 16.5, "left hand lowest (reverse)"},
     };
     return kSteps;
 }

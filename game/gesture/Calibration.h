@@ -3,12 +3,15 @@
 // of one, or the demo driver) follows timed prompts:
 //
 //    0.0 -  2.5 s  rest      hold the wheel at rest, the left hand at rest
-//    2.5 -  5.0 s  left      turn the wheel to full left and hold it
-//    5.0 -  7.5 s  right     turn it to full right and hold it
-//    7.5 -  9.5 s  raise     left hand raised high: full throttle
-//    9.5 - 11.5 s  neutral   left hand at rest: hold speed
-//   11.5 - 13.5 s  brake     left hand lower: brake
-//   13.5 - 15.5 s  lower     left hand lowest: reverse
+//    2.5 -  5.5 s  left      turn the wheel to full left and hold it
+//    5.5 -  8.5 s  right     turn it to full right and hold it
+//    8.5 - 10.5 s  raise     left hand raised high: full throttle
+//   10.5 - 12.5 s  neutral   left hand at rest: hold speed
+//   12.5 - 14.5 s  brake     left hand lower: brake
+//   14.5 - 16.5 s  lower     left hand lowest: reverse
+//
+// Turn the wheel calmly (the tracker follows a hand turning the wheel at up to about 200 deg/s;
+// faster, it can stay behind on the forearm at the bottom of the wheel).
 //
 // From the frames it fits the wheel (a circle through everything the right hand did), the rest
 // angle and the two full-lock angles, and the four pedal heights (the borders go midway between

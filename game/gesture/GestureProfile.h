@@ -27,7 +27,7 @@ inline constexpr int kGestureProfileVersion = 1;
 struct GestureProfile {
     WheelGeometry wheel;
     std::array<float, 3> zoneBordersFaceRadii{3.06f, 4.27f, 5.13f};
-    float forwardFullDepthFaceRadii = 1.05f;
+    float forwardFullDepthFaceRadii = 0.74f;
 
     /// The profile applied over `settings` (wheel geometry and zone borders replaced).
     GestureSettings applyTo(GestureSettings settings) const;

@@ -24,7 +24,7 @@ struct PedalZoneSettings {
     /// 4.74 and 5.51; see SteeringWheel.h for the unit).
     std::array<float, 3> bordersFaceRadii{3.06f, 4.27f, 5.13f};
     float hysteresisFaceRadii = 0.16f;  ///< how far past a border the hand must go to change zone
-    float forwardFullDepthFaceRadii = 1.05f;  ///< raise past the border for full throttle
+    float forwardFullDepthFaceRadii = 0.74f;  ///< raise past the border for full throttle (the generator's raised hand)
     float minThrottle = 0.2f;           ///< throttle just inside Forward, 0..1
     float minBrake = 0.3f;              ///< brake just inside Brake, 0..1
 };

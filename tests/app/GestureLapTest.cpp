@@ -8,10 +8,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
+#include "app/CalibrateCommand.h"
 #include "app/DriveSession.h"
 #include "app/GestureDrive.h"
 #include "app/GestureSource.h"
+#include "gesture/GestureProfile.h"
 
 #ifndef HANDDRIVE_SOURCE_DIR
 #define HANDDRIVE_SOURCE_DIR "."
@@ -37,17 +40,18 @@ struct LapResult {
     std::int64_t frames = 0;
 };
 
-LapResult gestureLap(int width, int height) {
+LapResult gestureLap(int width, int height, const std::optional<GestureProfile>& profile = {}) {
     DriveOptions o = lapOptions();
     auto session = DriveSession::create(o);
     EXPECT_TRUE(session.has_value());
     DriveSession& s = **session;
     GestureDriveSettings ds;
+    if (profile) ds.gestures = profile->applyTo(ds.gestures);
     GestureSourceSettings gs;
     gs.demo.width = width;
     gs.demo.height = height;
     gs.demo.durationS = *o.durationS;
-    gs.demo.gestures = ds.gestures;
+    gs.demo.gestures = GestureSettings{};  // the person drives the way they always do
     auto source = GestureSource::open(InputSpec{}, s.simulation(), gs);
     EXPECT_TRUE(source.has_value()) << source.error();
     const DemoDriver* person = (*source)->demo();
@@ -95,6 +99,36 @@ TEST(GestureLap, SyntheticDriverFinishesALapWithTheirHands) {
                 100.0 * r.wrongZoneShare, static_cast<long long>(r.frames));
     ASSERT_TRUE(r.finished);
     EXPECT_LE(std::fabs(r.lapS / autopilotLapS - 1.0), 0.15);
+    EXPECT_LT(r.offTrackS, 0.5);
+    EXPECT_LT(r.steerRms, 0.12);
+    EXPECT_LT(r.wrongZoneShare, 0.10);
+}
+
+TEST(GestureLap, CalibratedDriverFinishesALap) {
+    // The product's first-start flow: the person performs the guided calibration, the profile is
+    // stored and read back, and the lap is driven with it.
+    const auto dir = std::filesystem::temp_directory_path() / "handdrive_lap_test";
+    std::filesystem::create_directories(dir);
+    CalibrateOptions c;
+    c.dataDir = HANDDRIVE_SOURCE_DIR;
+    c.profile = dir / "profile.json";
+    auto said = runCalibration(c);
+    ASSERT_TRUE(said.has_value()) << said.error();
+    std::printf("%s", said->c_str());
+    const ProfileLoad p = loadProfileOrDefaults(c.profile);
+    ASSERT_TRUE(p.profile.has_value()) << p.message;
+    // What it learned is near the person's real geometry, which the defaults were measured from.
+    const GestureProfile defaults;
+    EXPECT_NEAR(p.profile->wheel.hub.y, defaults.wheel.hub.y, 0.3f);
+    EXPECT_NEAR(p.profile->wheel.radius, defaults.wheel.radius, 0.2f);
+    EXPECT_NEAR(p.profile->wheel.fullLeftRad / kDegToRad, 120.0f, 10.0f);
+    EXPECT_NEAR(p.profile->wheel.fullRightRad / kDegToRad, 120.0f, 10.0f);
+    for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(p.profile->zoneBordersFaceRadii[i], defaults.zoneBordersFaceRadii[i], 0.3f);
+
+    const LapResult r = gestureLap(320, 240, p.profile);
+    std::printf("[ lap, calibrated ] gestures %.2f s, off track %.2f s, steer RMS error %.3f, wrong zone %.1f %%\n", r.lapS, r.offTrackS,
+                r.steerRms, 100.0 * r.wrongZoneShare);
+    ASSERT_TRUE(r.finished);
     EXPECT_LT(r.offTrackS, 0.5);
     EXPECT_LT(r.steerRms, 0.12);
     EXPECT_LT(r.wrongZoneShare, 0.10);

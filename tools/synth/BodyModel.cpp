@@ -1,5 +1,6 @@
 #include "tools/synth/BodyModel.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -63,6 +64,18 @@ BodyLayout variedBody(std::uint64_t seed) {
     b.wristHalfWidth *= build;
     b.offsetX = rng.uniform(-0.05, 0.05);
     return b;
+}
+
+double pedalHandY(const BodyLayout& body, int zone, double depth) {
+    const auto& y = body.pedalY;
+    const double b0 = 0.5 * (y[0] + y[1]), b1 = 0.5 * (y[1] + y[2]), b2 = 0.5 * (y[2] + y[3]);
+    depth = std::clamp(depth, 0.0, 1.0);
+    switch (zone) {
+        case 0: return b0 - depth * (b0 - y[0]);
+        case 2: return b1 + depth * (b2 - b1);
+        case 3: return y[3];
+        default: return y[1];
+    }
 }
 
 cv::Point2d steeringPalm(const BodyLayout& body, double angleDeg) {

@@ -66,6 +66,12 @@ struct ArmPose {
 /// The palm always stays where asked (the ground truth is the drawn palm).
 ArmPose poseArm(const BodyLayout& body, int side, cv::Point2d palm, double handScale);
 
+/// Height (y, body units) of the pedal hand for zone `zone` (0 raised = forward, 1 neutral,
+/// 2 brake, 3 lowered = reverse) and a depth 0..1 into the forward or brake zone: this person's
+/// zone borders lie midway between their pedalY heights; full throttle is their raised height,
+/// full brake the brake|reverse border. Neutral and reverse ignore the depth.
+double pedalHandY(const BodyLayout& body, int zone, double depth);
+
 /// Position of the right-hand palm at steering-wheel angle `angleDeg` (0 = hands at 9 and 3
 /// o'clock, + = the driver turns right: the right hand, on the image's left, moves down).
 cv::Point2d steeringPalm(const BodyLayout& body, double angleDeg);
