@@ -120,16 +120,21 @@ std::expected<GestureProfile, std::string> Calibration::finish() const {
     if (rest.size() < 5) return std::unexpected(std::string("calibration: rest: the right hand was not seen"));
     p.wheel.restAngleRad = median(rest);
     // Full lock: follow the angle continuously from rest, as the wheel itself does.
-    std::vector<float> left, right;
+    // A hand lost during a fast swing can make consecutive samples more than half a turn apart,
+    // and the continuous angle then lands on the wrong side; the plain angle (right for locks
+    // under half a turn) is used in that case.
+    std::vector<float> left, right, leftRaw, rightRaw;
     float unwrapped = 0.0f;
     for (const Sample& s : samples_) {
         if (s.t >= promptOf(CalibrationStep::FullRight).endS || !measured(s.right)) continue;
         const float raw = wrapAngleRad(handAngleRad(p.wheel.hub, body.toBody(s.right.x, s.right.y)) - p.wheel.restAngleRad);
         unwrapped = unwrapAngleRad(unwrapped, raw);
-        if (settled(s, CalibrationStep::FullLeft)) left.push_back(unwrapped);
-        if (settled(s, CalibrationStep::FullRight)) right.push_back(unwrapped);
+        if (settled(s, CalibrationStep::FullLeft)) left.push_back(unwrapped), leftRaw.push_back(raw);
+        if (settled(s, CalibrationStep::FullRight)) right.push_back(unwrapped), rightRaw.push_back(raw);
     }
-    const float l = -median(left), r = median(right);
+    float l = -median(left), r = median(right);
+    if (!(l > 0.0f)) l = -median(leftRaw);
+    if (!(r > 0.0f)) r = median(rightRaw);
     char buf[160];
     if (!(l >= kMinLockRad)) {
         std::snprintf(buf, sizeof buf, "calibration: full left: the wheel turned %.0f degrees left, expected at least %.0f",
