@@ -42,12 +42,13 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 set(HANDDRIVE_DATA_DIR "${CMAKE_SOURCE_DIR}")
 
 # ---------------------------------------------------------------------------------------------
-# Modules (dependency direction: tracker, sim -> render -> app; never back)
+# Modules (dependency direction: tracker, sim -> input, render -> platform -> app; never back)
 # ---------------------------------------------------------------------------------------------
 add_subdirectory(tracker)
 add_subdirectory(game/sim)
 add_subdirectory(game/input)
 add_subdirectory(game/render)
+add_subdirectory(game/platform)
 add_subdirectory(tools/synth)
 add_subdirectory(tools/assets)
 add_subdirectory(game/app)

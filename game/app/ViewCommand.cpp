@@ -11,9 +11,9 @@
 #include <GLFW/glfw3.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "platform/GlfwWindow.h"
 #include "render/Camera.h"
 #include "render/EglContext.h"
-#include "render/GlfwWindow.h"
 #include "render/GltfLoader.h"
 #include "render/ImageIo.h"
 #include "render/MeshBuilder.h"

@@ -1,5 +1,5 @@
 # handdrive_input: pure input logic (keyboard steering ramp, gamepad dead zones) -> Controls.
-# No GLFW here: the device polling that feeds it lives in game/render/GlfwWindow.cpp.
+# No GLFW here: the device polling that feeds it lives in game/platform/GlfwWindow.cpp.
 add_library(handdrive_input
   GamepadMapping.cpp
   InputConfig.cpp

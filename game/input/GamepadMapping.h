@@ -1,6 +1,6 @@
 #pragma once
 // GamepadMapping: GLFW-style gamepad axes and buttons -> Controls. Pure logic; GLFW polling lives in
-// game/render/GlfwWindow.cpp and fills GamepadReading.
+// game/platform/GlfwWindow.cpp and fills GamepadReading.
 
 #include "sim/Controls.h"
 

@@ -1,6 +1,6 @@
 #pragma once
 // GlContext: the one interface the renderer needs from "something that holds an OpenGL 3.3 core
-// context": a GLFW window (GlfwWindow.h) or a headless EGL surfaceless context with an offscreen
+// context": a GLFW window (platform/GlfwWindow.h) or a headless EGL surfaceless context with an offscreen
 // framebuffer (EglContext.h). Both load GL through libepoxy, so the renderer does not care which.
 
 #include <cstdint>

@@ -4,8 +4,9 @@
 #include <cstdio>
 
 #include <epoxy/gl.h>
-#include <GLFW/glfw3.h>
 #include <imgui.h>
+// The one GLFW dependency of the renderer: ImGui's own GLFW backend feeds the pause menu mouse and
+// keys from the window it is handed. Windows and game input are game/platform's (GlfwWindow).
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 

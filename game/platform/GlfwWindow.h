@@ -1,6 +1,8 @@
 #pragma once
-// GlfwWindow: a desktop window with an OpenGL 3.3 core context (GLFW 3.3), plus the device polling
-// that feeds the pure input logic in game/input: keyboard keys -> DriveKeys, gamepad -> GamepadReading.
+// GlfwWindow: the platform layer's desktop window with an OpenGL 3.3 core context (GLFW 3.3), plus the
+// device polling that feeds the pure input logic in game/input: keyboard keys -> DriveKeys, gamepad ->
+// GamepadReading. The renderer sees it only as a GlContext; it lives here, not in game/render, so that
+// handdrive_render needs neither game/input nor GLFW's window and input API.
 // GLFW 3.3 has no headless platform: without a display, create() fails with one line and the caller
 // falls back to EglContext.
 

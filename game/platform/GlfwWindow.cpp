@@ -1,4 +1,4 @@
-#include "render/GlfwWindow.h"
+#include "platform/GlfwWindow.h"
 
 #include <epoxy/gl.h>
 // epoxy must come first: it replaces the system GL header GLFW would otherwise include.
