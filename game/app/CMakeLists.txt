@@ -9,5 +9,5 @@ add_executable(handdrive
   VideoRecorder.cpp
 )
 target_include_directories(handdrive PRIVATE ${CMAKE_SOURCE_DIR}/game)
-target_link_libraries(handdrive PRIVATE handdrive_sim handdrive_tracker handdrive_input handdrive_render handdrive_platform handdrive_trackmesh opencv_core opencv_imgproc opencv_videoio PkgConfig::EPOXY glfw CLI11::CLI11 handdrive_warnings)
+target_link_libraries(handdrive PRIVATE handdrive_sim handdrive_tracker handdrive_input handdrive_render handdrive_platform opencv_core opencv_imgproc opencv_videoio PkgConfig::EPOXY glfw CLI11::CLI11 handdrive_warnings)
 target_compile_definitions(handdrive PRIVATE HANDDRIVE_DATA_DIR="${HANDDRIVE_DATA_DIR}")

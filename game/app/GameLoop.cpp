@@ -10,7 +10,6 @@
 
 #include <glm/gtc/quaternion.hpp>
 
-#include "TrackMesh.h"
 #include "app/VideoRecorder.h"
 #include "input/GamepadMapping.h"
 #include "input/KeyboardDriver.h"
@@ -18,6 +17,7 @@
 #include "render/EglContext.h"
 #include "render/GameScene.h"
 #include "render/ImageIo.h"
+#include "render/TrackMesh.h"
 #include "sim/Autopilot.h"
 #include "sim/FixedTimestep.h"
 

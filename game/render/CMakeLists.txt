@@ -16,6 +16,7 @@ add_library(handdrive_render
   ModelData.cpp
   Renderer.cpp
   Shader.cpp
+  TrackMesh.cpp
 )
 target_include_directories(handdrive_render PUBLIC ${CMAKE_SOURCE_DIR}/game)
 # glfw stays PRIVATE here for one reason only: Hud.cpp starts Dear ImGui's GLFW backend

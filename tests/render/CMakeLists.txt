@@ -12,7 +12,7 @@ add_executable(render_unit_tests
   ShaderLogTest.cpp
   TrackMeshTest.cpp
 )
-target_link_libraries(render_unit_tests PRIVATE handdrive_render handdrive_input handdrive_trackmesh GTest::gtest_main handdrive_warnings)
+target_link_libraries(render_unit_tests PRIVATE handdrive_render handdrive_input GTest::gtest_main handdrive_warnings)
 target_compile_definitions(render_unit_tests PRIVATE HANDDRIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(render_unit_tests)
 

@@ -1,4 +1,4 @@
-#include "TrackMesh.h"
+#include "render/TrackMesh.h"
 
 #include <cmath>
 

@@ -4,9 +4,8 @@
 add_executable(generate_car GenerateCar.cpp)
 target_link_libraries(generate_car PRIVATE handdrive_render handdrive_warnings)
 
-# The circuit scene is built from the simulation's Track, so what you see is what the car drives on.
-add_library(handdrive_trackmesh STATIC TrackMesh.cpp)
-target_include_directories(handdrive_trackmesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(handdrive_trackmesh PUBLIC handdrive_render handdrive_sim PRIVATE handdrive_warnings)
+# The circuit scene is built from the simulation's Track (render/TrackMesh.h, in handdrive_render,
+# which the game also uses at start for a track without a committed model), so what you see is what
+# the car drives on.
 add_executable(generate_track GenerateTrack.cpp)
-target_link_libraries(generate_track PRIVATE handdrive_trackmesh handdrive_warnings)
+target_link_libraries(generate_track PRIVATE handdrive_render handdrive_warnings)

@@ -4,8 +4,8 @@
 
 #include <cstdio>
 
-#include "TrackMesh.h"
 #include "render/GltfWriter.h"
+#include "render/TrackMesh.h"
 
 int main(int argc, char** argv) {
     if (argc != 3) {
