@@ -42,9 +42,10 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 set(HANDDRIVE_DATA_DIR "${CMAKE_SOURCE_DIR}")
 
 # ---------------------------------------------------------------------------------------------
-# Modules (dependency direction: tracker, sim -> input, render -> platform -> app; never back)
+# Modules (dependency direction: common -> sim -> input, render -> platform -> app; tracker -> app; never back)
 # ---------------------------------------------------------------------------------------------
 add_subdirectory(tracker)
+add_subdirectory(game/common)
 add_subdirectory(game/sim)
 add_subdirectory(game/input)
 add_subdirectory(game/render)

@@ -1,4 +1,5 @@
 # Every test is registered with CTest; all run headless.
+add_subdirectory(common)
 add_subdirectory(sim)
 add_subdirectory(tracker)
 add_subdirectory(render)

@@ -6,4 +6,4 @@ add_library(handdrive_input
   KeyboardDriver.cpp
 )
 target_include_directories(handdrive_input PUBLIC ${CMAKE_SOURCE_DIR}/game)
-target_link_libraries(handdrive_input PUBLIC handdrive_sim PRIVATE nlohmann_json::nlohmann_json handdrive_warnings)
+target_link_libraries(handdrive_input PUBLIC handdrive_sim PRIVATE handdrive_common nlohmann_json::nlohmann_json handdrive_warnings)

@@ -6,7 +6,7 @@
 #include <epoxy/gl.h>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "sim/TextFile.h"
+#include "common/TextFile.h"
 
 namespace hd {
 

@@ -12,11 +12,10 @@ add_library(handdrive_sim
   Autopilot.cpp
   DriveScript.cpp
   Telemetry.cpp
-  TextFile.cpp
 )
 target_include_directories(handdrive_sim PUBLIC ${CMAKE_SOURCE_DIR}/game)
 target_link_libraries(handdrive_sim
   PUBLIC PkgConfig::BULLET glm::glm nlohmann_json::nlohmann_json
-  PRIVATE handdrive_warnings)
+  PRIVATE handdrive_common handdrive_warnings)
 # Bit-identical trajectories need the compiler to keep our floating-point expressions as written.
 target_compile_options(handdrive_sim PRIVATE -ffp-contract=off)

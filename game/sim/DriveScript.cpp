@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/TextFile.h"
+#include "common/TextFile.h"
 
 namespace hd {
 

@@ -1,4 +1,4 @@
-#include "sim/TextFile.h"
+#include "common/TextFile.h"
 
 #include <filesystem>
 #include <fstream>
