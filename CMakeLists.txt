@@ -42,9 +42,10 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 set(HANDDRIVE_DATA_DIR "${CMAKE_SOURCE_DIR}")
 
 # ---------------------------------------------------------------------------------------------
-# Modules (dependency direction: common -> sim -> input, render -> platform -> app; tracker -> app; never back)
+# Modules (dependency direction: common -> sim -> input, render -> platform -> app; tracker, synth -> app; never back)
 # ---------------------------------------------------------------------------------------------
 add_subdirectory(tracker)
+add_subdirectory(synth)
 add_subdirectory(game/common)
 add_subdirectory(game/sim)
 add_subdirectory(game/input)

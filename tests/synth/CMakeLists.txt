@@ -7,7 +7,7 @@ add_executable(synth_tests
   SynthCliTest.cpp
 )
 target_include_directories(synth_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-target_link_libraries(synth_tests PRIVATE handdrive_synth opencv_imgproc opencv_objdetect GTest::gtest_main handdrive_warnings)
+target_link_libraries(synth_tests PRIVATE handdrive_synth handdrive_synth_tools handdrive_tracker opencv_imgproc opencv_objdetect GTest::gtest_main handdrive_warnings)
 target_compile_definitions(synth_tests PRIVATE
   HANDDRIVE_SYNTH_EXE="$<TARGET_FILE:handdrive-synth>"
   HANDDRIVE_SCORE_EXE="$<TARGET_FILE:handdrive-score>")

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "synth/SyntheticDriver.h"
 #include "tools/synth/AccuracyScore.h"
-#include "tools/synth/SyntheticDriver.h"
 
 namespace hd::synth {
 namespace {

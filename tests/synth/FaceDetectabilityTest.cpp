@@ -7,7 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 
-#include "tools/synth/SyntheticDriver.h"
+#include "synth/SyntheticDriver.h"
 
 namespace hd::synth {
 namespace {

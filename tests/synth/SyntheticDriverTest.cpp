@@ -1,4 +1,4 @@
-#include "tools/synth/SyntheticDriver.h"
+#include "synth/SyntheticDriver.h"
 
 #include <algorithm>
 #include <cmath>

@@ -11,9 +11,9 @@ add_executable(tracker_tests
 target_link_libraries(tracker_tests PRIVATE handdrive_tracker opencv_videoio GTest::gtest_main handdrive_warnings)
 gtest_discover_tests(tracker_tests)
 
-# End-to-end runs on the synthetic driver set (needs tools/synth).
+# End-to-end runs on the synthetic driver set (synth/, scored by tools/synth).
 add_executable(tracker_synthetic_tests TrackerSyntheticTest.cpp)
-target_link_libraries(tracker_synthetic_tests PRIVATE handdrive_tracker handdrive_synth GTest::gtest_main handdrive_warnings)
+target_link_libraries(tracker_synthetic_tests PRIVATE handdrive_tracker handdrive_synth handdrive_synth_tools GTest::gtest_main handdrive_warnings)
 gtest_discover_tests(tracker_synthetic_tests DISCOVERY_TIMEOUT 30)
 
 # `handdrive track` end to end: a short synthetic clip in, MotionCsv and overlay out; bad inputs

@@ -1,4 +1,4 @@
-// End-to-end: HandDrive's tracker on the synthetic driver videos (tools/synth), scored by the
+// End-to-end: HandDrive's tracker on the synthetic driver videos (synth/), scored by the
 // shared scorer against exact ground truth. Generated in memory at test time; deterministic
 // (fixed seed), so the thresholds below are regression guards on measured behaviour.
 #include <gtest/gtest.h>
@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "synth/SyntheticDriver.h"
 #include "tools/synth/AccuracyScore.h"
-#include "tools/synth/SyntheticDriver.h"
 #include "tracker/Tracker.h"
 
 namespace hd {

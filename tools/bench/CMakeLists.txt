@@ -7,7 +7,7 @@ target_compile_definitions(sim_bench PRIVATE HANDDRIVE_DATA_DIR="${HANDDRIVE_DAT
 # tracker_accuracy (synth): HandDrive's tracker vs the CamShift baseline on the synthetic set.
 # HandDrive's tracker joins in as soon as its implementation is in the tree.
 add_executable(tracker_accuracy TrackerAccuracy.cpp)
-target_link_libraries(tracker_accuracy PRIVATE handdrive_synth CLI11::CLI11 handdrive_warnings)
+target_link_libraries(tracker_accuracy PRIVATE handdrive_synth handdrive_synth_tools handdrive_tracker CLI11::CLI11 handdrive_warnings)
 if(EXISTS "${CMAKE_SOURCE_DIR}/tracker/Tracker.cpp")
   target_compile_definitions(tracker_accuracy PRIVATE HANDDRIVE_HAS_TRACKER=1)
 else()
@@ -22,4 +22,4 @@ target_compile_definitions(render_frame_bench PRIVATE HANDDRIVE_DATA_DIR="${HAND
 
 # tracker_latency (tracker): the paper's Table 1, beside one full-frame cvtColor of the same frames.
 add_executable(tracker_latency TrackerLatency.cpp)
-target_link_libraries(tracker_latency PRIVATE handdrive_tracker handdrive_synth CLI11::CLI11 handdrive_warnings)
+target_link_libraries(tracker_latency PRIVATE handdrive_tracker handdrive_synth handdrive_synth_tools CLI11::CLI11 handdrive_warnings)

@@ -15,10 +15,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "synth/SyntheticDriver.h"
 #include "tools/synth/AccuracyScore.h"
 #include "tools/synth/CamShiftBaseline.h"
 #include "tools/synth/SizeArg.h"
-#include "tools/synth/SyntheticDriver.h"
 #include "tools/synth/ToolCli.h"
 #include "tracker/MotionCsv.h"
 #if HANDDRIVE_HAS_TRACKER

@@ -16,7 +16,7 @@
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "tools/synth/SyntheticDriver.h"
+#include "synth/SyntheticDriver.h"
 #include "tools/synth/ToolCli.h"
 #include "tracker/Tracker.h"
 

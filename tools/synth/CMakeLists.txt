@@ -1,22 +1,19 @@
-# handdrive_synth: synthetic driver videos with exact per-frame ground truth, the accuracy scorer
-# and the CamShift baseline. OpenCV and handdrive_tracker only.
-add_library(handdrive_synth
+# handdrive_synth_tools: what only the tests, benchmarks and the two programs below need beside the
+# synthetic driver (synth/, handdrive_synth): the accuracy scorer, the CamShift baseline behind
+# TrackerUnderTest, "WxH" size arguments and the tools' command-line conventions (ToolCli.h).
+add_library(handdrive_synth_tools
   AccuracyScore.cpp
-  BodyModel.cpp
   CamShiftBaseline.cpp
-  Palette.cpp
-  Scenario.cpp
   SizeArg.cpp
-  SynthConfig.cpp
-  SyntheticDriver.cpp
 )
-target_include_directories(handdrive_synth PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(handdrive_synth
-  PUBLIC handdrive_tracker opencv_core opencv_imgproc
-  PRIVATE opencv_imgcodecs opencv_video handdrive_warnings)
+target_include_directories(handdrive_synth_tools PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(handdrive_synth_tools
+  PUBLIC handdrive_motion opencv_core opencv_imgproc
+  PRIVATE opencv_video handdrive_warnings)
 
 add_executable(handdrive-synth SynthMain.cpp)
-target_link_libraries(handdrive-synth PRIVATE handdrive_synth opencv_videoio opencv_imgcodecs CLI11::CLI11 handdrive_warnings)
+target_link_libraries(handdrive-synth PRIVATE handdrive_synth handdrive_synth_tools handdrive_tracker
+  opencv_videoio opencv_imgcodecs CLI11::CLI11 handdrive_warnings)
 
 add_executable(handdrive-score ScoreMain.cpp)
-target_link_libraries(handdrive-score PRIVATE handdrive_synth CLI11::CLI11 handdrive_warnings)
+target_link_libraries(handdrive-score PRIVATE handdrive_synth_tools handdrive_tracker CLI11::CLI11 handdrive_warnings)

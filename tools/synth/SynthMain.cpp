@@ -12,9 +12,9 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "tools/synth/Scenario.h"
+#include "synth/Scenario.h"
+#include "synth/SyntheticDriver.h"
 #include "tools/synth/SizeArg.h"
-#include "tools/synth/SyntheticDriver.h"
 #include "tools/synth/ToolCli.h"
 #include "tracker/MotionCsv.h"
 

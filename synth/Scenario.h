@@ -11,7 +11,7 @@
 
 #include <opencv2/core/types.hpp>
 
-#include "tools/synth/BodyModel.h"
+#include "synth/BodyModel.h"
 
 namespace hd::synth {
 

@@ -1,4 +1,4 @@
-#include "tools/synth/Palette.h"
+#include "synth/Palette.h"
 
 #include <utility>
 

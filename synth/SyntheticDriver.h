@@ -17,8 +17,8 @@
 
 #include <opencv2/core/mat.hpp>
 
-#include "tools/synth/Scenario.h"
-#include "tools/synth/SynthConfig.h"
+#include "synth/Scenario.h"
+#include "synth/SynthConfig.h"
 #include "tracker/MotionFrame.h"
 
 namespace hd::synth {

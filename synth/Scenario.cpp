@@ -1,4 +1,4 @@
-#include "tools/synth/Scenario.h"
+#include "synth/Scenario.h"
 
 #include <algorithm>
 #include <cmath>

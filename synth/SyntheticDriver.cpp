@@ -1,4 +1,4 @@
-#include "tools/synth/SyntheticDriver.h"
+#include "synth/SyntheticDriver.h"
 
 #include <algorithm>
 #include <array>
@@ -10,7 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "tools/synth/Palette.h"
+#include "synth/Palette.h"
 
 namespace hd::synth {
 

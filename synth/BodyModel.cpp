@@ -1,4 +1,4 @@
-#include "tools/synth/BodyModel.h"
+#include "synth/BodyModel.h"
 
 #include <cmath>
 #include <numbers>

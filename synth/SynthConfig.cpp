@@ -1,11 +1,11 @@
-#include "tools/synth/SynthConfig.h"
+#include "synth/SynthConfig.h"
 
 #include <array>
 #include <cmath>
 #include <string_view>
 
-#include "tools/synth/Palette.h"
-#include "tools/synth/Scenario.h"
+#include "synth/Palette.h"
+#include "synth/Scenario.h"
 
 namespace hd::synth {
 
