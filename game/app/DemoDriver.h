@@ -3,7 +3,7 @@
 // headless main job and the end-to-end tests. The person "looks at the road" (the autopilot reads
 // the car's state), decides what to do, and shows it the only way a HandDrive player can: by
 // turning an invisible wheel and moving the left hand through the pedal zones (DriverIntent),
-// rendered by the project's generator (tools/synth). The car is driven by what the tracker and
+// rendered by the project's generator (synth/). The car is driven by what the tracker and
 // the gesture module make of those frames, never by the autopilot directly.
 //
 // The person can first perform the guided calibration (Calibration.h) in their own natural poses,
@@ -19,8 +19,8 @@
 #include "gesture/DriverIntent.h"
 #include "sim/Autopilot.h"
 #include "sim/Simulation.h"
-#include "tools/synth/Scenario.h"
-#include "tools/synth/SyntheticDriver.h"
+#include "synth/Scenario.h"
+#include "synth/SyntheticDriver.h"
 #include "tracker/MotionFrame.h"
 
 namespace hd {

@@ -10,14 +10,14 @@
 
 #include <glm/gtc/quaternion.hpp>
 
-#include "TrackMesh.h"
 #include "app/VideoRecorder.h"
 #include "input/GamepadMapping.h"
 #include "input/KeyboardDriver.h"
+#include "platform/GlfwWindow.h"
 #include "render/EglContext.h"
 #include "render/GameScene.h"
-#include "render/GlfwWindow.h"
 #include "render/ImageIo.h"
+#include "render/TrackMesh.h"
 #include "sim/Autopilot.h"
 #include "sim/FixedTimestep.h"
 

@@ -8,7 +8,7 @@
 // right, y down, where the face radius is the tracker's (which takes in hair and ears: 1.235 times
 // the drawn face's mean semi-axis on the project's synthetic driver). Defaults come from the body:
 // a seated driver's wheel hub sits about 3.9 tracked face radii below the face centre, the
-// gripping hand about 1.4 from the hub (tools/synth/BodyModel.h, measured through the tracker); a
+// gripping hand about 1.4 from the hub (synth/BodyModel.h, measured through the tracker); a
 // calibration profile replaces them.
 
 #include "gesture/BodyFrame.h"
