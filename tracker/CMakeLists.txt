@@ -14,6 +14,14 @@ add_library(handdrive_tracker
   GridResample.cpp
   SkinModel.cpp
   FaceDetector.cpp
+  SearchWindow.cpp
+  PartMeasurement.cpp
+  FaceAcquisition.cpp
+  FaceTracker.cpp
+  HandAcquisition.cpp
+  HandMotion.cpp
+  HandTracker.cpp
+  HandIdentity.cpp
   Tracker.cpp
   FrameSource.cpp
   TrackerOverlay.cpp

@@ -1,0 +1,110 @@
+#include "tracker/FaceAcquisition.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+namespace hd {
+
+cv::Mat reducedYCrCb(const cv::Mat& img, int widthCells, const TrackerTuning& tuning) {
+    const int gw = widthCells;
+    const int gh = std::max(tuning.reducedFrameMinHeightCells,
+                            static_cast<int>(std::lround(gw * static_cast<double>(img.rows) / img.cols)));
+    cv::Mat cells, ycc;
+    cv::resize(img, cells, cv::Size(gw, gh), 0, 0, cv::INTER_NEAREST);
+    cv::cvtColor(cells, ycc, cv::COLOR_BGR2YCrCb);
+    return ycc;
+}
+
+// A background/foreground ratio. Without a face: the band along the top and the two side bands of
+// the upper 60 % (a driver sits in the middle, hands low). With a face: the whole frame but the
+// face, the neck and the tracked hands; the hands and forearms not yet tracked are a few per cent
+// of it, too little to outweigh the face's own share of their chroma, while a wall or a piece of
+// furniture in a skin-like colour is far more common there than on the face.
+void learnBackground(SkinModel& skin, const cv::Mat& ycc, float sx, float sy, const cv::Rect* faceRect,
+                     const HandPair& hands, const TrackerTuning& tuning) {
+    const TrackerTuning& t = tuning;
+    const int gw = ycc.cols, gh = ycc.rows;
+    cv::Mat bg;
+    if (!faceRect) {
+        bg = cv::Mat::zeros(ycc.size(), CV_8UC1);
+        const int band = std::max(t.bgMinBandCells, gw / t.bgSideBandDivisor);
+        bg(cv::Rect(0, 0, gw, std::max(t.bgMinBandCells, gh / t.bgTopBandDivisor))).setTo(255);
+        const int sideH = std::max(t.bgMinBandCells, gh * t.bgSideBandHeightTenths / 10);
+        bg(cv::Rect(0, 0, band, sideH)).setTo(255);
+        bg(cv::Rect(gw - band, 0, band, sideH)).setTo(255);
+    } else {
+        bg = cv::Mat(ycc.size(), CV_8UC1, cv::Scalar(255));
+        const float fx = static_cast<float>(faceRect->x), fy = static_cast<float>(faceRect->y);
+        const float fw = static_cast<float>(faceRect->width), fh = static_cast<float>(faceRect->height);
+        const cv::Point c(static_cast<int>((fx + 0.5f * fw) / sx), static_cast<int>((fy + 0.5f * fh) / sy));
+        cv::ellipse(bg, c,
+                    cv::Size(static_cast<int>(t.bgFaceMaskScale * fw / sx) + 1,
+                             static_cast<int>(t.bgFaceMaskScale * fh / sy) + 1),
+                    0, 0, 360, 0, cv::FILLED);
+        // The neck, below the face.
+        cv::rectangle(bg, cv::Point(static_cast<int>((fx + t.bgNeckLeft * fw) / sx), c.y),
+                      cv::Point(static_cast<int>((fx + t.bgNeckRight * fw) / sx),
+                                static_cast<int>((fy + t.bgNeckBottom * fh) / sy)),
+                      0, cv::FILLED);
+    }
+    for (const HandTrack& h : hands)
+        if (h.active)
+            cv::circle(bg, cv::Point(static_cast<int>(h.pos.x / sx), static_cast<int>(h.pos.y / sy)),
+                       static_cast<int>(t.bgHandMaskR1 * h.r / sx) + 1, 0, cv::FILLED);
+    skin.setBackground(ycc, bg);
+}
+
+std::optional<cv::Rect> faceFromSkin(const cv::Mat& img, SkinModel& skin, int skinThreshold, const HandPair& hands,
+                                     const TrackerTuning& tuning) {
+    const TrackerTuning& t = tuning;
+    const int gw = t.reducedFrameWidthCells;
+    cv::Mat ycc = reducedYCrCb(img, gw, t), prob, mask;
+    const int gh = ycc.rows;
+    if (!skin.learned())
+        learnBackground(skin, ycc, static_cast<float>(img.cols) / static_cast<float>(gw),
+                        static_cast<float>(img.rows) / static_cast<float>(gh), nullptr, hands, t);
+    skin.backProject(ycc, prob);
+    cv::threshold(prob, mask, skinThreshold * t.faceSkinThresholdScale, 255, cv::THRESH_BINARY);
+    cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::Mat());
+    cv::Mat labels, stats, cents;
+    const int n = cv::connectedComponentsWithStats(mask, labels, stats, cents, 8, CV_32S);
+    int best = -1;
+    for (int k = 1; k < n; ++k) {
+        const int area = stats.at<int>(k, cv::CC_STAT_AREA);
+        const int w = stats.at<int>(k, cv::CC_STAT_WIDTH);
+        if (area < gw * gh / t.minFaceBlobAreaDivisor || w < t.minFaceBlobWidthCells) continue;
+        // A face is a small part of a driver's frame: a blob as wide as half the frame or
+        // covering a sixth of it is the wall or the furniture, not a face.
+        if (w > gw / t.maxFaceBlobWidthDivisor || area > gw * gh / t.maxFaceBlobAreaDivisor ||
+            stats.at<int>(k, cv::CC_STAT_HEIGHT) > gh * t.maxFaceBlobHeightThirds / 3)
+            continue;
+        if (best < 0 || stats.at<int>(k, cv::CC_STAT_TOP) < stats.at<int>(best, cv::CC_STAT_TOP)) best = k;
+    }
+    if (best < 0) return std::nullopt;
+    // Width of the blob's top part (the face; the neck below is narrower).
+    const int top = stats.at<int>(best, cv::CC_STAT_TOP);
+    int maxW = 0, sumX = 0, cnt = 0;
+    for (int y = top; y < std::min(gh, top + gh / t.faceTopRowsDivisor); ++y) {
+        int minX = gw, maxX = -1;
+        for (int x = 0; x < gw; ++x)
+            if (labels.at<int>(y, x) == best) {
+                minX = std::min(minX, x);
+                maxX = std::max(maxX, x);
+                sumX += x;
+                ++cnt;
+            }
+        if (maxX >= minX) maxW = std::max(maxW, maxX - minX + 1);
+    }
+    if (cnt == 0 || maxW < t.minFaceTopWidthCells) return std::nullopt;
+    const double sx = static_cast<double>(img.cols) / gw, sy = static_cast<double>(img.rows) / gh;
+    const double halfW = 0.5 * maxW * sx;
+    const double cx = (static_cast<double>(sumX) / cnt + 0.5) * sx;
+    const double h = t.faceHeightPerWidth * halfW;
+    return cv::Rect(static_cast<int>(cx - halfW), static_cast<int>(top * sy), static_cast<int>(2 * halfW),
+                    static_cast<int>(h)) &
+           cv::Rect(0, 0, img.cols, img.rows);
+}
+
+}  // namespace hd

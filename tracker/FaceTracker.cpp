@@ -1,0 +1,194 @@
+#include "tracker/FaceTracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include <opencv2/imgproc.hpp>
+
+#include "tracker/Centroid.h"
+#include "tracker/FaceAcquisition.h"
+#include "tracker/PointMath.h"
+
+namespace hd {
+
+namespace {
+
+// Before any detection: far enough back that the first frame runs the detector.
+constexpr std::int64_t kDetectorNeverRan = -1000000;
+
+// Roll from the eye line: the non-skin cells (eyes, brows) of the face's upper half form a
+// left and a right cluster; the line through their centroids turns with the head. Its angle is
+// far less biased than the blob's axis, which the neck, the ears and the hair line all pull
+// towards upright. Cells are split in face coordinates of the previous roll.
+std::optional<float> eyeLineRoll(const SearchWindow& w, cv::Point2f centre, float r, float rollPrevDeg,
+                                 const TrackerTuning& tuning) {
+    if (!w.valid()) return std::nullopt;
+    const float t = rollPrevDeg * static_cast<float>(CV_PI) / 180.0f;
+    // Image -> face coordinates (u right, v down, upright): rotate by +roll (y down flips the sense).
+    const float c = std::cos(t), sn = std::sin(t);
+    CentroidAccumulator left, right;
+    for (int j = 0; j < w.skin.rows; ++j) {
+        const std::uint8_t* sk = w.skin.ptr<std::uint8_t>(j);
+        for (int i = 0; i < w.skin.cols; ++i) {
+            if (sk[i]) continue;
+            const float dx = w.fx(i) - centre.x, dy = w.fy(j) - centre.y;
+            const float u = c * dx - sn * dy;
+            const float v = sn * dx + c * dy;
+            if (v < -tuning.eyeBandTopFaceR * r || v > tuning.eyeBandBottomFaceR * r) continue;
+            const float au = std::abs(u);
+            if (au < tuning.eyeMinOffsetFaceR * r || au > tuning.eyeMaxOffsetFaceR * r) continue;
+            (u < 0 ? left : right).add(w.fx(i), w.fy(j));
+        }
+    }
+    const Centroid l = left.result(), rr = right.result();
+    if (l.mass < tuning.minEyeCells || rr.mass < tuning.minEyeCells) return std::nullopt;
+    // Balanced clusters only: a hand or hair covering one eye would tilt the line.
+    if (l.mass > tuning.maxEyeClusterRatio * rr.mass || rr.mass > tuning.maxEyeClusterRatio * l.mass)
+        return std::nullopt;
+    const cv::Point2f d = rr.p - l.p;
+    if (std::hypot(d.x, d.y) < tuning.minEyeSpacingFaceR * r) return std::nullopt;
+    return static_cast<float>(std::atan2(-d.y, d.x) * 180.0 / CV_PI);
+}
+
+}  // namespace
+
+FaceTracker::FaceTracker(const TrackerSettings& settings, const TrackerTuning& tuning)
+    : settings_(settings),
+      tuning_(tuning),
+      detector_(settings.faceCascadePath, settings.detectorWidth),
+      lastDetectorFrame_(kDetectorNeverRan) {}
+
+void FaceTracker::reset() {
+    face_ = FaceTrack{};
+    lastDetectorFrame_ = kDetectorNeverRan;
+}
+
+void FaceTracker::start(cv::Point2f centre, float radius) {
+    face_ = FaceTrack{};
+    face_.active = true;
+    face_.state = TrackState::Tracking;
+    face_.pos = centre;
+    face_.r = radius;
+    face_.rStart = radius;
+    face_.rCal = 0;
+    face_.conf = tuning_.startConfidence;
+}
+
+bool FaceTracker::acquire(const cv::Mat& img, std::int64_t frameIndex, std::int64_t framesSeen, SkinModel& skin,
+                          const HandPair& hands) {
+    const TrackerTuning& t = tuning_;
+    if (frameIndex - lastDetectorFrame_ < settings_.detectorRetryFrames && framesSeen > 1) return false;
+    lastDetectorFrame_ = frameIndex;
+    std::optional<cv::Rect> rect = detector_.detect(img);
+    bool fromHaar = rect.has_value();
+    if (!rect) rect = faceFromSkin(img, skin, skinLevel(settings_.skinThreshold), hands, t);
+    if (!rect || rect->width < t.minFaceSidePx || rect->height < t.minFaceSidePx) return false;
+    // The skin model comes from the inner face (cheeks, forehead, nose): the central part of
+    // the detected rectangle, away from hair and background.
+    const cv::Rect inner(rect->x + rect->width / 4,
+                         rect->y + rect->height / 4 + (fromHaar ? 0 : rect->height / t.fallbackSkinOffsetDivisor),
+                         rect->width / 2, rect->height / 2);
+    if (!skin.learn(img, inner)) return false;
+    {
+        const int gw = t.reducedFrameWidthCells;
+        const cv::Mat ycc = reducedYCrCb(img, gw, t);
+        learnBackground(skin, ycc, static_cast<float>(img.cols) / static_cast<float>(gw),
+                        static_cast<float>(img.rows) / static_cast<float>(ycc.rows), &*rect, hands, t);
+    }
+    const float r = 0.5f * static_cast<float>(std::sqrt(
+                               rect->width * (fromHaar ? rect->width * t.haarRadiusAspect : rect->height * t.fallbackRadiusAspect)));
+    start({static_cast<float>(rect->x) + 0.5f * static_cast<float>(rect->width),
+           static_cast<float>(rect->y) +
+               0.5f * static_cast<float>(rect->height) * (fromHaar ? 1.0f : t.fallbackCentreHalfHeights)},
+          std::max(t.minFaceRadiusPx, r));
+    // Settle on the skin blob before the hands are searched for.
+    for (int k = 0; k < t.faceSettlePasses; ++k) track(img, true, framesSeen, skin, hands);
+    return face_.active;
+}
+
+void FaceTracker::appendCompetitors(std::vector<Competitor>& c) const {
+    if (!face_.active) return;
+    const TrackerTuning& t = tuning_;
+    c.push_back({face_.pos, face_.r});
+    // The neck runs down the face's axis, so it turns with the roll.
+    const float a = face_.roll * static_cast<float>(CV_PI) / 180.0f;
+    const cv::Point2f down(-std::sin(a), std::cos(a));
+    c.push_back({face_.pos + down * (t.neckTopFaceR * face_.r), t.neckRadiusFaceR * face_.r,
+                 face_.pos + down * (t.neckBottomFaceR * face_.r)});
+}
+
+void FaceTracker::track(const cv::Mat& img, bool acquiring, std::int64_t framesSeen, SkinModel& skin,
+                        const HandPair& hands) {
+    if (!face_.active) return;
+    const TrackerTuning& t = tuning_;
+    FaceTrack& face = face_;
+    const cv::Point2f pred = face.pos + face.vel;
+    SearchWindow& w = window_;
+    sampleWindow(w, img, skin, pred, settings_.faceWindowScale * face.r, settings_.gridSize, skinLevel(settings_.skinThreshold),
+                 Edges::None, t);
+    std::vector<Competitor> others;
+    bool handOver = false;
+    for (const HandTrack& h : hands)
+        if (h.active) {
+            others.push_back({h.pos, h.r});
+            if (dist(h.pos, pred) < face.r + t.handOverFaceR1 * h.r) handOver = true;
+        }
+    const Measurement m = measurePart(w, pred, face.r, t.faceMeasureFaceR, others, t.faceColorWeight, t.faceEdgeWeight,
+                                      acquiring ? t.faceAcquireIterations : t.faceTrackIterations, false, t);
+    if (!m.valid || m.area < t.minFaceAreaDisks * static_cast<float>(CV_PI) * face.r * face.r) {
+        face.vel *= t.faceMissVelocityKeep;
+        if (++face.missFrames > settings_.maxOccludedFrames || acquiring) {
+            face = FaceTrack{};
+            return;
+        }
+        face.state = TrackState::Occluded;
+        face.conf = t.faceOccludedConfidence;
+        return;
+    }
+    face.missFrames = 0;
+    if (handOver && !acquiring) {
+        // A hand in front of the face: hold the face still (faces move slowly) rather than let
+        // the hand's skin drag it; keep the roll.
+        face.vel = {0, 0};
+        face.state = TrackState::Occluded;
+        face.conf = t.faceHandOverConfidence;
+        return;
+    }
+    const cv::Point2f prev = face.pos;
+    face.pos = m.p;
+    face.vel = acquiring ? cv::Point2f{0, 0}
+                         : t.faceVelocityKeep * face.vel + t.faceVelocityGain * (face.pos - prev) * t.faceVelocityScale;
+    // Equivalent radius from the second moments (robust to the holes of eyes and mouth): a uniform
+    // ellipse with semi-axes a, b has variances a^2/4, b^2/4, so sqrt(ab) = 2 (l1 l2)^(1/4).
+    const double det = std::max(0.0, m.mu20 * m.mu02 - m.mu11 * m.mu11);
+    const float rMeas = static_cast<float>(2.0 * std::pow(det, 0.25));
+    if (rMeas > t.minFaceRadiusMeasurePx && std::isfinite(rMeas))
+        face.r = acquiring ? rMeas : t.faceRadiusKeep * face.r + t.faceRadiusGain * rMeas;
+    // Bounded by the detection and by the frame: skin chroma leaking into the background must not
+    // grow the face without end.
+    face.r = std::clamp(face.r, t.faceRadiusMinStart * face.rStart,
+                        std::min(t.faceRadiusMaxStart * face.rStart,
+                                 t.faceRadiusMaxFrameSide * static_cast<float>(std::min(img.cols, img.rows))));
+    // Roll: the eye line when both eyes are seen, else the blob's major axis.
+    std::optional<float> roll = eyeLineRoll(w, face.pos, face.r, face.roll, t);
+    if (roll && std::abs(angleDiffDeg(*roll, face.roll)) > t.maxRollJumpDeg && !acquiring) roll.reset();
+    if (!roll && elongation(m.mu20, m.mu02, m.mu11) > t.minRollElongation) roll = uprightRollDeg(m.mu20, m.mu02, m.mu11);
+    if (roll) face.roll = acquiring ? *roll : face.roll + t.rollGain * angleDiffDeg(*roll, face.roll);
+    if (face.calFrames < t.calibrationFrames && !acquiring) {
+        face.rCal = face.calFrames == 0 ? face.r : t.calibrationKeep * face.rCal + t.calibrationGain * face.r;
+        ++face.calFrames;
+    }
+    face.state = TrackState::Tracking;
+    face.conf = std::clamp(m.ownFill * t.faceFillConfidence, 0.0f, 1.0f);
+    // Slow adaptation of the skin model to lighting, from the inner face only.
+    if (!acquiring && settings_.skinAdaptRate > 0 && framesSeen % settings_.skinAdaptFrames == 0 && w.valid()) {
+        cv::Mat inner = cv::Mat::zeros(w.ycc.size(), CV_8UC1);
+        const cv::Point c(static_cast<int>((face.pos.x - static_cast<float>(w.roi.x)) / w.cellX),
+                          static_cast<int>((face.pos.y - static_cast<float>(w.roi.y)) / w.cellY));
+        cv::circle(inner, c, std::max(1, static_cast<int>(t.skinAdaptFaceR * face.r / w.cellX)), 255, cv::FILLED);
+        skin.adaptFromYCrCb(w.ycc, inner, settings_.skinAdaptRate);
+    }
+}
+
+}  // namespace hd

@@ -1,0 +1,36 @@
+#pragma once
+// HandAcquisition: finding hands to start from. On a reduced frame, the skin that is not already
+// explained (the face and its neck, a tracked hand and its whole forearm) falls into blobs; each
+// large one is a forearm with its hand, and the hand is the blob's end nearer the lap.
+
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
+
+#include "tracker/FaceTracker.h"
+#include "tracker/HandTrack.h"
+#include "tracker/SkinModel.h"
+#include "tracker/TrackerTuning.h"
+
+namespace hd {
+
+/// A blob that may be a hand with its forearm.
+struct HandCandidate {
+    cv::Point2f palm;     ///< where the hand starts, pixels
+    cv::Point2f towards;  ///< a point up its forearm (the chain starts that way), pixels
+    float area;           ///< blob area, reduced-frame cells
+    float side;           ///< image x relative to the face, pixels (< 0: the image's left)
+};
+
+/// R1 of a new hand: the calibrated R1 of the right hand, else of the left, else a fraction of
+/// the face's radius.
+float newHandRadius(const HandPair& hands, const FaceTrack& face, const TrackerTuning& tuning);
+
+/// The candidates of `img` (8UC3), largest first. `handRadius`: newHandRadius(); `skinThreshold`:
+/// 0..255; `mirrored`: TrackerSettings::mirrored.
+std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrack& face, const HandPair& hands,
+                                              const SkinModel& skin, int skinThreshold, bool mirrored,
+                                              float handRadius, const TrackerTuning& tuning);
+
+}  // namespace hd

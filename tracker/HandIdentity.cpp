@@ -1,0 +1,38 @@
+#include "tracker/HandIdentity.h"
+
+#include <initializer_list>
+
+#include "tracker/ChainModel.h"
+#include "tracker/PointMath.h"
+
+namespace hd {
+
+void HandIdentity::reset() {
+    mergedFrames_ = 0;
+    sinceSeparated_ = kSeparatedLongAgo;
+}
+
+void HandIdentity::update(HandPair& hands) {
+    HandTrack& a = hands[0];
+    HandTrack& b = hands[1];
+    if (!a.active || !b.active) {
+        mergedFrames_ = 0;
+        return;
+    }
+    const float d = dist(a.pos, b.pos);
+    if (d < tuning_.mergedHandsScale * (a.r + b.r)) {
+        ++mergedFrames_;
+        sinceSeparated_ = 0;
+        return;
+    }
+    if (mergedFrames_ == 0) {
+        // Clear of each other: remember where each chain ends (towards the elbow).
+        for (HandTrack* t : {&a, &b}) updateElbowAnchor(*t, tuning_);
+        return;
+    }
+    // Just separated after overlapping.
+    ++sinceSeparated_;
+    if (sinceSeparated_ >= tuning_.separatedFrames) mergedFrames_ = 0;
+}
+
+}  // namespace hd

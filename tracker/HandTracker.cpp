@@ -1,0 +1,298 @@
+#include "tracker/HandTracker.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
+
+#include <opencv2/imgproc.hpp>
+
+#include "tracker/ChainModel.h"
+#include "tracker/HandAcquisition.h"
+#include "tracker/HandMotion.h"
+#include "tracker/PartMeasurement.h"
+#include "tracker/PointMath.h"
+
+namespace hd {
+
+HandTracker::HandTracker(const TrackerSettings& settings, const TrackerTuning& tuning)
+    : settings_(settings), tuning_(tuning) {
+    reset();
+}
+
+void HandTracker::reset() {
+    for (HandTrack& h : hands_) {
+        h = HandTrack{};
+        h.shape = HandShapeClassifier(settings_.shapeHysteresisFrames, settings_.shapeMargin);
+    }
+}
+
+void HandTracker::deactivateAll() {
+    for (HandTrack& t : hands_) t.active = false;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Acquisition
+// ---------------------------------------------------------------------------------------------
+
+void HandTracker::start(int h, cv::Point2f palm, cv::Point2f forearmTowards, float r) {
+    HandTrack& t = hands_[static_cast<std::size_t>(h)];
+    // The shape templates (perhaps recalibrated) and the calibrated R1 survive a restart.
+    HandShapeClassifier keep = t.shape;
+    keep.resetState();
+    const float rCal = t.rCal;
+    t = HandTrack{};
+    t.shape = keep;
+    t.active = true;
+    t.state = TrackState::Tracking;
+    t.pos = palm;
+    t.r = r;
+    t.rCal = rCal;
+    t.calFrames = rCal > 0 ? tuning_.calibrationFrames : 0;
+    t.conf = tuning_.startConfidence;
+    t.rings = straightChain(palm, r, forearmTowards, settings_.ringsPerArm, settings_.ringRadiusScale * r);
+    t.elbow = t.rings.empty() ? forearmTowards : cv::Point2f{t.rings.back().x, t.rings.back().y};
+}
+
+void HandTracker::acquire(const cv::Mat& img, const FaceTracker& face, const SkinModel& skin,
+                          std::int64_t framesSeen, std::vector<ShapeEvent>& events) {
+    if (!face.active()) return;
+    const bool needR = !hands_[0].active, needL = !hands_[1].active;
+    if (!needR && !needL) return;
+    const float rGuess = newHandRadius(hands_, face.face(), tuning_);
+    const std::vector<HandCandidate> cands =
+        findHandCandidates(img, face.face(), hands_, skin, hd::skinLevel(settings_.skinThreshold), settings_.mirrored,
+                           rGuess, tuning_);
+    std::array<bool, 2> used{false, false};
+    std::vector<bool> taken(cands.size(), false);
+    // First by side (right hand on the image's left when unmirrored), then anything left.
+    for (int h = 0; h < 2; ++h) {
+        if (hands_[static_cast<std::size_t>(h)].active) continue;
+        for (std::size_t c = 0; c < cands.size(); ++c) {
+            if (taken[c]) continue;
+            const bool bothLost = needR && needL;
+            if (bothLost && cands[c].side * imageSideSign(h, settings_.mirrored) < 0) continue;
+            start(h, cands[c].palm, cands[c].towards, rGuess);
+            taken[c] = true;
+            used[static_cast<std::size_t>(h)] = true;
+            break;
+        }
+    }
+    for (int h = 0; h < 2; ++h)
+        if (used[static_cast<std::size_t>(h)]) {
+            // Settle the new hand on its blob within this frame.
+            track(img, h, true, face, skin, framesSeen, events);
+        }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Tracking
+// ---------------------------------------------------------------------------------------------
+
+void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTracker& faceTracker,
+                        const SkinModel& skin, std::int64_t framesSeen, std::vector<ShapeEvent>& events) {
+    const TrackerTuning& k = tuning_;
+    HandTrack& t = hands_[static_cast<std::size_t>(h)];
+    if (!t.active) return;
+    const HandTrack& o = hands_[static_cast<std::size_t>(1 - h)];
+    const FaceTrack& face = faceTracker.face();
+    cv::Point2f pred = t.pos + t.vel;
+    const bool touchingOther = o.active && dist(pred, o.pos) < k.handsOverlapScale * (t.r + o.r);
+    // Over the other forearm (Fig. 7, 1-b) the skin under the hand is that arm's too: its rings
+    // claim it as soon as the estimate lags the hand by about R1, and the skin centroid then
+    // settles on one of the forearms. There the hand's own motion (handMotion) predicts it and
+    // the skin measurement only nudges it (overArmSkinPull).
+    const bool onOtherArm =
+        o.active && !touchingOther && !acquiring && nearRings(t.pos, o.rings, k.onOtherArmR1 * t.r);
+    bool moving = false;  // predicted by handMotion
+    if (onOtherArm) {
+        if (const auto moved = handMotion(img, t, k)) {
+            pred = t.pos + *moved;
+            moving = true;
+        }
+    }
+    const bool nearOther = o.active && dist(pred, o.pos) < k.handsOverlapScale * (t.r + o.r);
+    const bool nearFace = face.active && dist(pred, face.pos) < face.r + k.nearFaceR1 * t.r;
+    SearchWindow& w = handWindow_;
+    sampleWindow(w, img, skin, pred, settings_.handWindowScale * t.r, settings_.gridSize,
+                 hd::skinLevel(settings_.skinThreshold), nearFace || nearOther ? Edges::ContourAndLuma : Edges::Contour,
+                 k, true);
+    // Two hands on top of each other (Fig. 7, 1-a): the cells cannot be split between them, and
+    // letting them compete deadlocks each estimate on the other's path. Both then read the
+    // merged blob and lean on their motion prediction; identities are checked when they part.
+    t.overlapFrames = nearOther ? t.overlapFrames + 1 : 0;
+    // The other hand, both forearms (this hand's own too: its forearm must not pull it), the face
+    // and the neck.
+    std::vector<Competitor> others;
+    for (int g = 0; g < 2; ++g) {
+        const HandTrack& u = hands_[static_cast<std::size_t>(g)];
+        if (!u.active) continue;
+        if (g != h) others.push_back({u.pos, u.r});
+        appendForearm(others, u);
+    }
+    faceTracker.appendCompetitors(others);
+    Measurement m = measurePart(w, pred, t.r, k.handMeasureR1, others, settings_.colorWeight, settings_.edgeWeight,
+                                acquiring ? k.handAcquireIterations : k.handTrackIterations, true, k,
+                                settings_.palmWeight);
+    const float diskArea = static_cast<float>(CV_PI) * t.r * t.r;
+    if (!m.valid || m.area < k.minHandAreaDisks * diskArea) {
+        // No own skin: predicted (occluded) for a while, then lost and searched for again.
+        t.pos = pred;
+        t.vel *= nearOther && t.overlapFrames < k.overlapDecayFrames ? k.missOverlapVelocityKeep : k.missVelocityKeep;
+        t.conf = k.handMissConfidence;
+        t.state = TrackState::Occluded;
+        t.shape.updateUnknown();
+        t.histValid = false;
+        // Hidden behind something that can hide a hand (the other hand or arm, the face):
+        // occluded, predicted, for up to maxOccludedFrames. Gone with nothing in front of it
+        // (out of the picture, dropped to the lap): lost after a few frames, and searched for.
+        const bool occluder = nearOther || nearFace || (o.active && nearRings(pred, o.rings, t.r, k.occluderRingR2));
+        const int limit = occluder ? settings_.maxOccludedFrames : k.unseenToLostFrames;
+        if (++t.missFrames > limit || acquiring) {
+            t.active = false;
+            t.state = TrackState::Lost;
+            t.rings.clear();
+        }
+        return;
+    }
+    t.missFrames = 0;
+    const cv::Point2f prev = t.pos;
+    const bool ambiguous = nearOther || (nearFace && m.fill > k.ambiguousFaceFill);
+    if (ambiguous && !acquiring) {
+        // Two skin parts overlap: the split of the cells between them is uncertain, so the
+        // motion prediction weighs as much as the measurement and the velocity is kept.
+        if (nearOther) {
+            // Crossing hands pass through each other within a few frames: pure prediction then.
+            // A hand that stays on the other one (resting on its arm) is measured again,
+            // gently, so that the estimate does not drift away on a dying velocity.
+            const float pull = t.overlapFrames < k.pureOverlapFrames ? 0.0f : k.overlapPull;
+            t.pos = pred + pull * (m.p - pred);
+            if (t.overlapFrames >= k.overlapDecayFrames) t.vel *= k.overlapVelocityKeep;
+            t.state = TrackState::Occluded;
+            t.conf = k.handOverlapConfidence;
+        } else {
+            t.pos = k.overFacePredictionWeight * pred + k.overFaceMeasureWeight * m.p;
+            t.state = TrackState::Tracking;
+            t.conf = k.handOverFaceConfidence;
+        }
+    } else {
+        t.pos = moving ? pred + k.overArmSkinPull * (m.p - pred) : m.p;
+        t.vel = acquiring ? cv::Point2f{0, 0} : k.handVelocityKeep * t.vel + k.handVelocityGain * (t.pos - prev);
+        t.state = TrackState::Tracking;
+        t.conf = std::clamp(m.ownFill * k.handFillConfidence, 0.0f, 1.0f);
+        // R1 follows the part's size: equivalent radius of its own skin (palm + finger bases).
+        const float rMeas = std::sqrt(m.area / static_cast<float>(CV_PI));
+        float rNew = acquiring ? rMeas : k.handRadiusKeep * t.r + k.handRadiusGain * rMeas;
+        if (t.rCal > 0) rNew = std::clamp(rNew, k.handRadiusMinCal * t.rCal, k.handRadiusMaxCal * t.rCal);
+        t.r = std::max(k.minHandRadiusPx, rNew);
+        if (!acquiring && t.calFrames < k.calibrationFrames) {
+            t.rCal = t.calFrames == 0 ? t.r : k.calibrationKeep * t.rCal + k.calibrationGain * t.r;
+            ++t.calFrames;
+        }
+    }
+    // Hand shape from the distribution of the hand's own contour cells.
+    if (!ambiguous && !moving && !m.ownMask.empty()) {
+        t.lastHist = maskShapeHistogram(m.ownMask);
+        // Finger reach, measured from the palm's inscribed disk away from the forearm.
+        float reach = 0.0f;
+        if (m.palmRadiusCells > 0.0f) {
+            const cv::Point2f toArm =
+                t.rings.empty() ? cv::Point2f(0, 1) : cv::Point2f{t.rings[0].x, t.rings[0].y} - t.pos;
+            const cv::Point2f pc((m.palmCentre.x + 0.5f - static_cast<float>(w.roi.x)) / w.cellX - 0.5f,
+                                 (m.palmCentre.y + 0.5f - static_cast<float>(w.roi.y)) / w.cellY - 0.5f);
+            reach = fingerReach(m.ownMask, pc, m.palmRadiusCells, cv::Point2f(-toArm.x / w.cellX, -toArm.y / w.cellY));
+        }
+        const HandShape before = t.shape.hysteresis().shape();
+        const HandShape now = t.shape.update(t.lastHist, reach);
+        if (t.shape.hysteresis().changed() && before != HandShape::Unknown)
+            events.push_back({h == 0 ? PartId::RightHand : PartId::LeftHand,
+                              now == HandShape::Fist ? ShapeEvent::Kind::Press : ShapeEvent::Kind::Release,
+                              framesSeen});
+    } else {
+        t.shape.updateUnknown();
+        t.histValid = false;
+    }
+    if (!acquiring && !nearOther && !nearFace && t.state == TrackState::Tracking)
+        followArmToItsEnd(img, t, o, face, skin);
+}
+
+// Beyond the paper: a hand is where its arm ends. An estimate that slid back onto its own
+// forearm (a hand crossing the other forearm, Fig. 7, 1-b) sits on skin that runs on, away from
+// its chain, across the other forearm to the real hand. When that run is longer than any
+// finger reaches (armEndRunR1), the hand is moved to its end. The run is sampled along a line in
+// the frame, three samples across, and must not reach the face, the neck or the other hand (skin
+// too) or run out of the frame or the search.
+void HandTracker::followArmToItsEnd(const cv::Mat& img, HandTrack& t, const HandTrack& o, const FaceTrack& face,
+                                    const SkinModel& skin) const {
+    const TrackerTuning& k = tuning_;
+    if (t.rings.empty()) return;
+    const cv::Point2f u = unit(t.pos - cv::Point2f{t.rings[0].x, t.rings[0].y});
+    if (!(std::abs(u.x) + std::abs(u.y) > 0.0f)) return;
+    const cv::Point2f n(-u.y, u.x);
+    const float step = k.armEndStepR1 * t.r;
+    const int steps = static_cast<int>(k.armEndSearchR1 / k.armEndStepR1);
+    cv::Mat samples(1, 3 * steps, CV_8UC3, cv::Scalar(0, 0, 0));
+    std::vector<bool> usable(static_cast<std::size_t>(steps), false);
+    for (int s = 0; s < steps; ++s) {
+        const cv::Point2f q = t.pos + u * (step * static_cast<float>(s + 1));
+        bool ok = true;
+        for (int a = -1; a <= 1; ++a) {
+            const cv::Point2f p = q + n * (k.armEndAcrossR1 * t.r * static_cast<float>(a));
+            const int x = cvRound(p.x), y = cvRound(p.y);
+            if (x < 0 || y < 0 || x >= img.cols || y >= img.rows) {
+                ok = false;
+                continue;
+            }
+            samples.at<cv::Vec3b>(0, 3 * s + a + 1) = img.at<cv::Vec3b>(y, x);
+        }
+        if (face.active && (dist(q, face.pos) < k.armEndFaceStopFaceR * face.r ||
+                            (std::abs(q.x - face.pos.x) < k.armEndNeckHalfWidthFaceR * face.r && q.y > face.pos.y &&
+                             q.y < face.pos.y + k.armEndNeckDepthFaceR * face.r)))
+            ok = false;
+        if (o.active && dist(q, o.pos) < k.armEndOtherHandStopR1 * o.r) ok = false;
+        usable[static_cast<std::size_t>(s)] = ok;
+    }
+    cv::Mat ycc;
+    cv::cvtColor(samples, ycc, cv::COLOR_BGR2YCrCb);
+    const int level = hd::skinLevel(settings_.skinThreshold);
+    int run = 0;
+    for (int s = 0; s < steps; ++s) {
+        if (!usable[static_cast<std::size_t>(s)]) return;  // stopped by something else: no decision
+        int skinCount = 0;
+        for (int a = 0; a < 3; ++a) {
+            const cv::Vec3b c = ycc.at<cv::Vec3b>(0, 3 * s + a);
+            skinCount += skin.probability(c[0], c[1], c[2]) > level;
+        }
+        if (skinCount < k.armEndMinSkinSamples) break;
+        run = s + 1;
+    }
+    if (run == steps) return;  // runs on out of the search: not a clear end
+    const float reach = step * static_cast<float>(run);
+    if (reach < k.armEndRunR1 * t.r) return;
+    // The run ends at the finger tips or the knuckles: the palm is about one R1 back.
+    t.pos += u * (reach - t.r);
+    t.vel = {0, 0};
+}
+
+// ---------------------------------------------------------------------------------------------
+// Forearm chain
+// ---------------------------------------------------------------------------------------------
+
+void HandTracker::trackChain(const cv::Mat& img, int h, const FaceTracker& face, const SkinModel& skin) {
+    HandTrack& t = hands_[static_cast<std::size_t>(h)];
+    const HandTrack& o = hands_[static_cast<std::size_t>(1 - h)];
+    keepMotionPatch(img, t, o, tuning_);
+    if (!t.active || t.rings.empty()) return;
+    // The cells the forearm must not take: the hand's own disk (a little larger), the other hand
+    // and its forearm, the face and the neck.
+    std::vector<Competitor> others;
+    others.push_back({t.pos, tuning_.forearmHandExclusionR1 * t.r});
+    if (o.active) {
+        others.push_back({o.pos, o.r});
+        appendForearm(others, o);
+    }
+    face.appendCompetitors(others);
+    fitForearm(img, t, others, skin, hd::skinLevel(settings_.skinThreshold), forearmWindow_, tuning_);
+}
+
+}  // namespace hd

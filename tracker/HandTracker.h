@@ -1,0 +1,63 @@
+#pragma once
+// HandTracker: the hands' room. Acquisition (blobs on a reduced frame, HandAcquisition), then per
+// frame each hand's Eq. 1-3 measurement against the other parts, its states through overlaps and
+// occlusions, its own motion over the other forearm (HandMotion), the arm-end rule, its shape from
+// the shape masks, and its forearm chain (ChainModel).
+
+#include <cstdint>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
+
+#include "tracker/FaceTracker.h"
+#include "tracker/HandShapeClassifier.h"
+#include "tracker/HandTrack.h"
+#include "tracker/SearchWindow.h"
+#include "tracker/SkinModel.h"
+#include "tracker/TrackerSettings.h"
+#include "tracker/TrackerTuning.h"
+
+namespace hd {
+
+class HandTracker {
+public:
+    /// `settings` and `tuning` must outlive the tracker (Tracker's own copies).
+    HandTracker(const TrackerSettings& settings, const TrackerTuning& tuning);
+    HandTracker(const HandTracker&) = delete;
+    HandTracker& operator=(const HandTracker&) = delete;
+
+    /// [0] = the person's right hand, [1] = the left.
+    const HandPair& hands() const { return hands_; }
+    HandPair& hands() { return hands_; }
+
+    /// Forgets both hands (the shape templates go back to the built-in ones).
+    void reset();
+    /// Marks both hands inactive (the face is gone: nothing to search them from).
+    void deactivateAll();
+
+    /// Looks for the hands not tracked (none without a face), starts them on skin blobs (by image
+    /// side when both are lost) and settles them within this frame.
+    void acquire(const cv::Mat& img, const FaceTracker& face, const SkinModel& skin, std::int64_t framesSeen,
+                 std::vector<ShapeEvent>& events);
+    /// One frame of hand `h` (0 right, 1 left); `acquiring`: settling a new track. Shape flips go
+    /// to `events`, stamped `framesSeen`.
+    void track(const cv::Mat& img, int h, bool acquiring, const FaceTracker& face, const SkinModel& skin,
+               std::int64_t framesSeen, std::vector<ShapeEvent>& events);
+    /// One frame of hand `h`'s forearm chain, after both hands were tracked; keeps its motion
+    /// patch for the next frame first.
+    void trackChain(const cv::Mat& img, int h, const FaceTracker& face, const SkinModel& skin);
+
+private:
+    void start(int h, cv::Point2f palm, cv::Point2f forearmTowards, float r);
+    void followArmToItsEnd(const cv::Mat& img, HandTrack& t, const HandTrack& o, const FaceTrack& face,
+                           const SkinModel& skin) const;
+
+    const TrackerSettings& settings_;
+    const TrackerTuning& tuning_;
+    HandPair hands_;
+    SearchWindow handWindow_;     ///< reused buffers
+    SearchWindow forearmWindow_;  ///< reused buffers
+};
+
+}  // namespace hd

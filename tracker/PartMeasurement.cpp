@@ -1,0 +1,172 @@
+#include "tracker/PartMeasurement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <opencv2/imgproc.hpp>
+
+#include "tracker/Centroid.h"
+
+namespace hd {
+
+// The competitors do not move during the iterations, so each cell's best competitor distance is
+// computed once (for skin and edge cells near the start only), and competitors that cannot win
+// any cell of the window are dropped first.
+Measurement measurePart(const SearchWindow& w, cv::Point2f start, float r, float maxD,
+                        const std::vector<Competitor>& others, float wc, float we, int iterations, bool wantMask,
+                        const TrackerTuning& tuning, float palmWeight) {
+    const float shapeReach = tuning.shapeMaskReachR1;
+    Measurement m;
+    if (!w.valid() || !(r > tuning.minPartRadiusPx)) return m;
+    // The centre moves less than r/2 over the iterations; the shape mask looks further out, to the
+    // finger tips.
+    const float reach = std::max(maxD + tuning.measureReachMarginR, wantMask ? shapeReach + tuning.measureReachMarginR : 0.0f) * r;
+    const cv::Rect2f box(start.x - reach, start.y - reach, 2 * reach, 2 * reach);
+    std::vector<Competitor> near;
+    for (const Competitor& c : others) {
+        // Nearest point of the competitor to the box, against the box's farthest reach of self.
+        const cv::Point2f q(std::clamp(c.p.x, box.x, box.x + box.width), std::clamp(c.p.y, box.y, box.y + box.height));
+        float d2 = c.dist2(q);
+        if (c.capsule()) {
+            const cv::Point2f q2(std::clamp(c.b.x, box.x, box.x + box.width), std::clamp(c.b.y, box.y, box.y + box.height));
+            d2 = std::min(d2, c.dist2(q2));
+            const cv::Point2f mid = 0.5f * (c.p + c.b);
+            const cv::Point2f q3(std::clamp(mid.x, box.x, box.x + box.width), std::clamp(mid.y, box.y, box.y + box.height));
+            d2 = std::min(d2, c.dist2(q3));
+        }
+        if (d2 < (maxD * tuning.competitorCullScale * c.r) * (maxD * tuning.competitorCullScale * c.r)) near.push_back(c);
+    }
+    // limit2[cell]: squared normalised distance of the nearest competitor (cells out of reach: -1).
+    const int cols = w.skin.cols, rows = w.skin.rows;
+    thread_local std::vector<float> limit2;
+    limit2.assign(static_cast<std::size_t>(cols * rows), -1.0f);
+    for (int j = 0; j < rows; ++j) {
+        const std::uint8_t* sk = w.skin.ptr<std::uint8_t>(j);
+        const std::uint8_t* e = w.edge.empty() ? nullptr : w.edge.ptr<std::uint8_t>(j);
+        const float py = w.fy(j);
+        if (std::abs(py - start.y) > reach) continue;
+        for (int i = 0; i < cols; ++i) {
+            if (!sk[i] && !(e && e[i])) continue;
+            const cv::Point2f q(w.fx(i), py);
+            if (std::abs(q.x - start.x) > reach) continue;
+            float best = std::numeric_limits<float>::max();
+            for (const Competitor& c : near) best = std::min(best, c.dist2(q) / (c.r * c.r));
+            limit2[static_cast<std::size_t>(j * cols + i)] = best;
+        }
+    }
+    cv::Point2f x = start;
+    const float cellArea = w.cellX * w.cellY;
+    const float r2 = r * r, max2 = maxD * maxD;
+    // The masks are gathered on the last pass only. A part that converges early gets one more
+    // pass at its converged centre for them (without it a hand held still had no shape mask);
+    // that pass changes nothing else of the measurement.
+    bool finalPass = false, extraPass = false;
+    for (int it = 0; it < iterations; ++it) {
+        CentroidAccumulator col, edg;
+        double sxx = 0, syy = 0, sxy = 0;
+        int diskCells = 0, diskSkin = 0, diskOwn = 0, skinCount = 0;
+        const bool last = finalPass || it + 1 == iterations;
+        if (last && wantMask) {
+            m.ownMask = cv::Mat::zeros(w.skin.size(), CV_8UC1);
+            m.coreMask = cv::Mat::zeros(w.skin.size(), CV_8UC1);
+        }
+        for (int j = 0; j < rows; ++j) {
+            const std::uint8_t* sk = w.skin.ptr<std::uint8_t>(j);
+            const std::uint8_t* co = w.core.ptr<std::uint8_t>(j);
+            const std::uint8_t* e = w.edge.empty() ? nullptr : w.edge.ptr<std::uint8_t>(j);
+            const float py = w.fy(j);
+            const float dy = py - x.y;
+            if (dy * dy > std::max(max2, wantMask ? shapeReach * shapeReach : 0.0f) * r2) continue;
+            const float* lim = &limit2[static_cast<std::size_t>(j * cols)];
+            for (int i = 0; i < cols; ++i) {
+                const float px = w.fx(i);
+                const float dx = px - x.x;
+                const float dd = dx * dx + dy * dy;
+                if (dd <= r2) {
+                    ++diskCells;
+                    if (sk[i]) ++diskSkin;
+                }
+                if (lim[i] < 0.0f) continue;  // neither skin nor edge, or out of reach
+                const float d2 = dd / r2;
+                if (lim[i] < d2) continue;
+                if (d2 > max2) {
+                    if (last && wantMask && sk[i] && d2 <= shapeReach * shapeReach) m.ownMask.at<std::uint8_t>(j, i) = 255;
+                    continue;
+                }
+                if (co[i]) {
+                    col.add(px, py);
+                    if (last && wantMask) m.coreMask.at<std::uint8_t>(j, i) = 255;
+                }
+                if (sk[i]) {
+                    ++skinCount;
+                    sxx += dx * dx;
+                    syy += dy * dy;
+                    sxy += dx * dy;
+                    if (d2 <= 1.0f) ++diskOwn;
+                    if (last && wantMask) m.ownMask.at<std::uint8_t>(j, i) = 255;
+                }
+                if (e && e[i]) edg.add(px, py);
+            }
+        }
+        if (finalPass) {
+            extraPass = true;
+            break;
+        }
+        const Centroid c = col.result();
+        const Centroid ec = edg.result();
+        m.fill = diskCells ? static_cast<float>(diskSkin) / static_cast<float>(diskCells) : 0.0f;
+        m.ownFill = diskCells ? static_cast<float>(diskOwn) / static_cast<float>(diskCells) : 0.0f;
+        // Inside a larger skin region (a hand in front of the face) every cell is skin and the
+        // colour centroid only repeats the disk's centre: trust the edges instead.
+        const float wcEff = m.fill > tuning.allSkinFill ? wc * tuning.allSkinColorScale : wc;
+        const auto blended = blendCentroids(c, ec, wcEff, we);
+        if (!blended || c.mass < tuning.minSkinCells || skinCount < tuning.minSkinCells) {
+            m.valid = false;
+            return m;
+        }
+        m.valid = true;
+        m.area = static_cast<float>(skinCount) * cellArea;
+        // Moments about the running centre, shifted to the colour centroid.
+        const double n = skinCount;
+        const double mx = c.p.x - x.x, my = c.p.y - x.y;
+        m.mu20 = sxx / n - mx * mx;
+        m.mu02 = syy / n - my * my;
+        m.mu11 = sxy / n - mx * my;
+        cv::Point2f step = *blended - x;
+        // Stay within the precomputed reach.
+        const float sl = std::hypot(step.x, step.y);
+        if (sl > tuning.maxStepR * r) step *= tuning.maxStepR * r / sl;
+        x += step;
+        if (sl < tuning.convergedStepCells * w.cellX) finalPass = true;
+    }
+    m.p = x;
+    if (wantMask && m.valid && palmWeight > 0.0f) {
+        // Palm prior (beyond the paper): the centre of the largest disk inside the hand's own palm
+        // cells, i.e. the peak of their distance transform. Fingers held together make the hand a
+        // paddle whose centroid sits between palm and finger tips; the palm is its widest part.
+        cv::Mat dt;
+        cv::distanceTransform(m.coreMask, dt, cv::DIST_L2, 3);
+        double maxV = 0;
+        cv::minMaxLoc(dt, nullptr, &maxV);
+        if (maxV >= tuning.minPalmRadiusCells) {
+            CentroidAccumulator peak;
+            for (int j = 0; j < dt.rows; ++j) {
+                const float* d = dt.ptr<float>(j);
+                for (int i = 0; i < dt.cols; ++i)
+                    if (d[i] >= tuning.palmPeakFraction * static_cast<float>(maxV)) peak.add(w.fx(i), w.fy(j), d[i]);
+            }
+            const Centroid pc = peak.result();
+            if (pc.valid()) {
+                m.palmRadiusCells = static_cast<float>(maxV);
+                m.palmCentre = pc.p;
+            }
+            // The prior moves only a centre that was still moving: at rest the Eq. 3 centre is
+            // kept as it converged (the prior's pull then only adds jitter).
+            if (pc.valid() && !extraPass) m.p = (x * (wc + we) + pc.p * palmWeight) / (wc + we + palmWeight);
+        }
+    }
+    return m;
+}
+
+}  // namespace hd

@@ -1,0 +1,337 @@
+#pragma once
+// TrackerTuning: every tuning number of hd::Tracker's rooms, named, with its unit in the name.
+// Plain data with in-class defaults (the values the tracker was measured with, tracker/TRACKER.md);
+// the settings a user may change are in TrackerSettings, these are the tracker's own.
+//
+// Units in the names: Px = frame pixels; Cells = cells of a sampling grid (a search window's grid,
+// or the reduced frame the acquisition scans, `reducedFrameWidthCells` wide); R1 = the hand's
+// radius; FaceR = the face's radius; R2 = a support ring's radius; Deg = degrees; Frames = frames
+// (at 30 fps one frame is 1/30 s: the counts below were measured at 30 fps and mean what they
+// say at that rate; at another rate they last longer or shorter in seconds). A bare fraction
+// (a weight, a gain, a blend) has no unit. Velocities are pixels per frame.
+// A blend written as `old * keep + new * gain` keeps both numbers: 1 - gain is not always the
+// float `keep` (0.85f != 1 - 0.15f), and the figures are kept to the digit.
+
+#include <cstddef>
+
+namespace hd {
+
+struct TrackerTuning {
+    // ---- Search windows (SearchWindow) ------------------------------------------------------
+    /// Smallest half-side of a search window, pixels.
+    float minWindowHalfPx = 2.0f;
+    /// Side of the square opening that removes isolated skin cells, cells.
+    int skinOpeningCells = 3;
+    /// Luminance edge strength (mean of |Sobel x| and |Sobel y|, grey levels) that counts as an
+    /// edge next to skin.
+    int lumaEdgeMin = 40;
+    /// Side of the dilation of the skin cells within which luminance edges count, cells.
+    int lumaEdgeNearSkinCells = 3;
+
+    // ---- Part measurement, Eq. 1-3 (PartMeasurement) ----------------------------------------
+    /// Smallest part radius that is measured at all, pixels.
+    float minPartRadiusPx = 0.5f;
+    /// How far out a hand's shape mask reaches, R1: finger tips are about two palm radii out.
+    float shapeMaskReachR1 = 2.1f;
+    /// Margin added to the measured disk when gathering cells, in the part's radius: the centre
+    /// moves less than half a radius per iteration.
+    float measureReachMarginR = 0.5f;
+    /// Largest step of the centre per iteration, in the part's radius.
+    float maxStepR = 0.5f;
+    /// A competitor farther than this many times (maxD x its radius) from the window cannot win
+    /// a cell of it and is left out.
+    float competitorCullScale = 2.2f;
+    /// Skin fraction of the part's disk above which the part lies inside a larger skin region.
+    float allSkinFill = 0.92f;
+    /// Scale of the colour weight wc inside a larger skin region (the colour centroid then only
+    /// repeats the disk's centre; the edges are trusted instead).
+    float allSkinColorScale = 0.2f;
+    /// Fewest own skin cells (and colour-centroid cells) of a valid measurement.
+    int minSkinCells = 3;
+    /// Step below which the iterations have converged, cells.
+    float convergedStepCells = 0.05f;
+    /// Smallest inscribed palm disk that gives a palm prior, radius in cells.
+    double minPalmRadiusCells = 1.5;
+    /// Cells whose distance-transform value is at least this fraction of the peak form the peak.
+    float palmPeakFraction = 0.85f;
+
+    // ---- Face: roll from the eye line (FaceTracker) -----------------------------------------
+    /// Band of the face, in face coordinates (v down, upright), that holds the eyes: from
+    /// eyeBandTopFaceR above the centre to eyeBandBottomFaceR below it.
+    float eyeBandTopFaceR = 0.45f;
+    float eyeBandBottomFaceR = 0.02f;
+    /// Horizontal distance of eye cells from the face's axis, face radii.
+    float eyeMinOffsetFaceR = 0.12f;
+    float eyeMaxOffsetFaceR = 0.68f;
+    /// Fewest cells of each eye cluster.
+    int minEyeCells = 2;
+    /// Largest ratio of the two clusters' masses (a hand or hair over one eye would tilt the line).
+    double maxEyeClusterRatio = 2.5;
+    /// Smallest distance between the two clusters' centroids, face radii.
+    float minEyeSpacingFaceR = 0.3f;
+
+    // ---- Face: acquisition (FaceAcquisition) ------------------------------------------------
+    /// Width of the reduced frame the face fallback, the background sample and the hand
+    /// acquisition scan, cells.
+    int reducedFrameWidthCells = 96;
+    /// Fewest rows of that reduced frame, cells.
+    int reducedFrameMinHeightCells = 8;
+    /// Background sample without a face: the top band is 1/bgTopBandDivisor of the height, each
+    /// side band 1/bgSideBandDivisor of the width and bgSideBandHeightTenths/10 of the height
+    /// (integer cells), at least bgMinBandCells.
+    int bgTopBandDivisor = 8;
+    int bgSideBandDivisor = 7;
+    int bgSideBandHeightTenths = 6;
+    int bgMinBandCells = 2;
+    /// Background sample with a face: the ellipse left out over the face, half-axes in face
+    /// rectangle sides (plus one cell).
+    float bgFaceMaskScale = 0.9f;
+    /// The neck left out below the face: from bgNeckLeft to bgNeckRight of the face rectangle's
+    /// width, down to bgNeckBottom of its height below its top.
+    float bgNeckLeft = 0.1f;
+    float bgNeckRight = 0.9f;
+    float bgNeckBottom = 2.2f;
+    /// Disk left out around each tracked hand, R1 (plus one cell).
+    float bgHandMaskR1 = 2.5f;
+    /// The skin fallback thresholds the skin probability at this multiple of the skin threshold.
+    int faceSkinThresholdScale = 2;
+    /// Skin blobs the fallback accepts as a face: area at least 1/minFaceBlobAreaDivisor and at
+    /// most 1/maxFaceBlobAreaDivisor of the reduced frame, at least minFaceBlobWidthCells wide,
+    /// at most 1/maxFaceBlobWidthDivisor of the frame wide and maxFaceBlobHeightThirds/3 of it high.
+    int minFaceBlobAreaDivisor = 200;
+    int maxFaceBlobAreaDivisor = 6;
+    int minFaceBlobWidthCells = 4;
+    int maxFaceBlobWidthDivisor = 2;
+    int maxFaceBlobHeightThirds = 2;
+    /// The face's width is measured over the top 1/faceTopRowsDivisor of the frame's rows of the
+    /// blob; narrower than minFaceTopWidthCells is no face.
+    int faceTopRowsDivisor = 4;
+    int minFaceTopWidthCells = 3;
+    /// Height of the fallback's face rectangle, in its width.
+    double faceHeightPerWidth = 2.6;
+    /// Smallest face rectangle side accepted, pixels.
+    int minFaceSidePx = 6;
+    /// The fallback's rectangle includes the forehead's hair line: its skin sample starts
+    /// 1/fallbackSkinOffsetDivisor of its height lower.
+    int fallbackSkinOffsetDivisor = 10;
+    /// Face radius from the rectangle: 0.5 sqrt(width x width x haarRadiusAspect) for a Haar
+    /// detection, 0.5 sqrt(width x height x fallbackRadiusAspect) for the skin fallback.
+    double haarRadiusAspect = 1.25;
+    double fallbackRadiusAspect = 0.8;
+    /// The fallback's face centre lies at this fraction of its rectangle's half-height.
+    float fallbackCentreHalfHeights = 0.85f;
+    /// Smallest face radius a track starts with, pixels.
+    float minFaceRadiusPx = 4.0f;
+    /// Face-tracking passes that settle a new face on its blob before the hands are searched.
+    int faceSettlePasses = 3;
+    /// Confidence of a part just started.
+    float startConfidence = 0.5f;
+
+    // ---- Face: tracking (FaceTracker) -------------------------------------------------------
+    /// A hand closer to the face's prediction than face radius + this many R1 is in front of it.
+    float handOverFaceR1 = 0.6f;
+    /// Measured disk of the face (Eq. 1-3, maxD), face radii.
+    float faceMeasureFaceR = 1.25f;
+    /// Eq. 3 weights of the face (colour only).
+    float faceColorWeight = 1.0f;
+    float faceEdgeWeight = 0.0f;
+    /// Mean-shift iterations of the face while acquiring / per frame.
+    int faceAcquireIterations = 6;
+    int faceTrackIterations = 3;
+    /// Smallest own skin area of a seen face, in face-disk areas (pi R^2).
+    float minFaceAreaDisks = 0.3f;
+    /// Velocity kept per frame while the face is not seen.
+    float faceMissVelocityKeep = 0.5f;
+    /// Confidences: face not seen (occluded), face held still behind a hand.
+    float faceOccludedConfidence = 0.2f;
+    float faceHandOverConfidence = 0.4f;
+    /// Velocity update: vel = vel x faceVelocityKeep + (pos - prev) x faceVelocityGain x
+    /// faceVelocityScale, pixels per frame.
+    float faceVelocityKeep = 0.5f;
+    float faceVelocityGain = 0.5f;
+    float faceVelocityScale = 0.5f;
+    /// Smallest equivalent radius from the moments that updates the face radius, pixels.
+    float minFaceRadiusMeasurePx = 2.0f;
+    /// Face radius smoothing: r x keep + measured x gain.
+    float faceRadiusKeep = 0.85f;
+    float faceRadiusGain = 0.15f;
+    /// Face radius bounds: in the radius that started the track (a lean changes the size by about
+    /// 1.3 at most), and at most this fraction of the frame's smaller side.
+    float faceRadiusMinStart = 0.6f;
+    float faceRadiusMaxStart = 1.6f;
+    float faceRadiusMaxFrameSide = 0.25f;
+    /// An eye-line roll farther than this from the last roll is refused, degrees.
+    float maxRollJumpDeg = 40.0f;
+    /// Blob elongation (major / minor axis) above which its axis gives the roll.
+    float minRollElongation = 1.08f;
+    /// Roll smoothing: roll += gain x (measured - roll).
+    float rollGain = 0.6f;
+    /// Tracked frames that calibrate a part's radius (z = R1 / calibrated R1). Frames: 1/3 s at
+    /// 30 fps.
+    int calibrationFrames = 10;
+    /// Calibrated radius smoothing during calibration: rCal x keep + r x gain.
+    float calibrationKeep = 0.8f;
+    float calibrationGain = 0.2f;
+    /// Face confidence: own skin fill of its disk times this, clamped to 0..1.
+    float faceFillConfidence = 1.3f;
+    /// Radius of the inner face disk the skin model adapts from, face radii.
+    float skinAdaptFaceR = 0.55f;
+
+    // ---- Competitors: the face's neck (FaceTracker) -----------------------------------------
+    /// The neck: a capsule of radius neckRadiusFaceR from neckTopFaceR to neckBottomFaceR below
+    /// the face's centre along its axis, face radii.
+    float neckTopFaceR = 1.1f;
+    float neckBottomFaceR = 2.2f;
+    float neckRadiusFaceR = 0.5f;
+
+    // ---- Hands: acquisition (HandAcquisition) -----------------------------------------------
+    /// Ellipse masked over the face before blobs are searched, half-axes in face radii.
+    float acquireFaceMaskWidthFaceR = 1.35f;
+    float acquireFaceMaskHeightFaceR = 1.5f;
+    /// The neck masked below it: half-width and depth below the face's centre, face radii.
+    float acquireNeckHalfWidthFaceR = 0.9f;
+    float acquireNeckDepthFaceR = 2.4f;
+    /// Disks masked over a tracked hand (R1) and over each of its rings (R2), plus one cell.
+    float acquireHandMaskR1 = 1.6f;
+    float acquireRingMaskR2 = 1.3f;
+    /// The forearm past the last ring, masked as a line this many R2 long and this thick.
+    float acquireForearmLengthR2 = 4.0f;
+    float acquireForearmThicknessR2 = 3.0f;
+    /// R1 of a new hand when no hand was calibrated, face radii.
+    float newHandFaceR = 0.45f;
+    /// Smallest blob taken for a hand, in disks of the new hand's radius (pi R1^2).
+    float minHandBlobDisks = 0.8f;
+    /// The lap, which hands rest near: this many face radii below the face.
+    float lapBelowFaceR = 5.0f;
+    /// A blob longer than this many R1 from its hand end shows a forearm beyond the palm.
+    float forearmSeenR1 = 1.5f;
+    /// Default forearm direction (a sleeve over it): (sideways x this, 1) towards the person's
+    /// side, and the chain points that way this many R1.
+    float defaultForearmSideways = 0.5f;
+    float defaultForearmReachR1 = 4.0f;
+
+    // ---- Hands: tracking (HandTracker) ------------------------------------------------------
+    /// Two hands closer than this many times (R1 + other R1) overlap.
+    float handsOverlapScale = 1.0f;
+    /// A hand whose centre lies within this many R1 + R2 of one of the other arm's rings lies on
+    /// the other arm (its own motion then carries it).
+    float onOtherArmR1 = 1.0f;
+    /// A hand within face radius + this many R1 of the face is near it.
+    float nearFaceR1 = 0.8f;
+    /// Measured disk of a hand (Eq. 1-3, maxD), R1.
+    float handMeasureR1 = 1.3f;
+    /// Mean-shift iterations of a hand while acquiring / per frame.
+    int handAcquireIterations = 8;
+    int handTrackIterations = 3;
+    /// Smallest own skin area of a seen hand, in disks of R1 (pi R1^2).
+    float minHandAreaDisks = 0.2f;
+    /// Frames of overlap after which the velocity of an overlapping hand decays (Frames: 2/3 s at
+    /// 30 fps), and the velocity kept per frame then, while not seen / while seen.
+    int overlapDecayFrames = 20;
+    float missVelocityKeep = 0.7f;
+    float overlapVelocityKeep = 0.9f;
+    /// Velocity kept per frame by an unseen hand that overlaps the other (before the decay).
+    float missOverlapVelocityKeep = 1.0f;
+    /// Confidences: unseen hand, overlapping hands, hand over the face.
+    float handMissConfidence = 0.1f;
+    float handOverlapConfidence = 0.3f;
+    float handOverFaceConfidence = 0.4f;
+    /// An unseen hand near one of the other arm's rings (within R1 + this many R2) is hidden by it.
+    float occluderRingR2 = 1.5f;
+    /// Frames an unseen hand with nothing in front of it stays before it is lost (Frames: 0.13 s at
+    /// 30 fps). Behind something, TrackerSettings::maxOccludedFrames.
+    int unseenToLostFrames = 4;
+    /// Skin fill of the disk above which a hand near the face is ambiguous.
+    float ambiguousFaceFill = 0.85f;
+    /// Frames of overlap that are pure prediction (crossing hands pass through each other within
+    /// them; Frames: 0.4 s at 30 fps), and the pull of the measurement after them.
+    int pureOverlapFrames = 12;
+    float overlapPull = 0.7f;
+    /// Over the face: the position is pred x keep + measured x gain.
+    float overFacePredictionWeight = 0.5f;
+    float overFaceMeasureWeight = 0.5f;
+    /// Over the other forearm the skin measurement moves the motion-predicted hand by this fraction
+    /// of its difference only (measured on the synthetic set: 0.05-0.1 keep every identity on the
+    /// plain background, 0.2 does not; 0.05 is worse cluttered).
+    float overArmSkinPull = 0.1f;
+    /// Velocity update of a seen hand: vel x keep + (pos - prev) x gain, pixels per frame.
+    float handVelocityKeep = 0.6f;
+    float handVelocityGain = 0.4f;
+    /// Hand confidence: own skin fill of its disk times this, clamped to 0..1.
+    float handFillConfidence = 1.4f;
+    /// R1 smoothing: r x keep + measured x gain.
+    float handRadiusKeep = 0.85f;
+    float handRadiusGain = 0.15f;
+    /// R1 bounds, in the calibrated R1; and the smallest R1, pixels.
+    float handRadiusMinCal = 0.7f;
+    float handRadiusMaxCal = 1.8f;
+    float minHandRadiusPx = 2.0f;
+
+    // ---- Hands: own motion over the other forearm (HandMotion) ------------------------------
+    /// The luma patch: this many R1 each side of the hand, on a grid of motionGridCells squared.
+    float motionPatchHalfR1 = 2.0f;
+    int motionGridCells = 48;
+    /// The patch is kept while the hand lies within this many R1 + R2 of the other arm's rings.
+    float motionKeepNearArmR1 = 3.0f;
+    /// goodFeaturesToTrack: most corners, quality level, minimum distance (cells).
+    int motionMaxCorners = 24;
+    double motionCornerQuality = 0.02;
+    double motionCornerMinDistanceCells = 2.0;
+    /// Fewest corners found and followed for a motion.
+    std::size_t motionMinCorners = 4;
+    /// Lucas-Kanade window side (cells) and pyramid levels.
+    int motionFlowWindowCells = 9;
+    int motionFlowLevels = 2;
+
+    // ---- Hands: the arm-end rule (HandTracker) ----------------------------------------------
+    /// Samples along the arm every armEndStepR1, up to armEndSearchR1, three across armEndAcrossR1
+    /// apart; a run of skin longer than armEndRunR1 (finger tips reach about 1.6) moves the hand
+    /// to the run's end, armEndBackR1 back.
+    float armEndStepR1 = 0.25f;
+    float armEndSearchR1 = 8.0f;
+    float armEndAcrossR1 = 0.35f;
+    float armEndRunR1 = 2.6f;
+    /// Samples of the three across that must be skin.
+    int armEndMinSkinSamples = 2;
+    /// The run must not come within armEndFaceStopFaceR of the face, into the neck (half-width
+    /// armEndNeckHalfWidthFaceR, down to armEndNeckDepthFaceR below the face's centre) or within
+    /// armEndOtherHandStopR1 of the other hand.
+    float armEndFaceStopFaceR = 1.3f;
+    float armEndNeckHalfWidthFaceR = 0.6f;
+    float armEndNeckDepthFaceR = 2.4f;
+    float armEndOtherHandStopR1 = 1.3f;
+
+    // ---- Forearm chains, Eq. 4 (ChainModel) -------------------------------------------------
+    /// Largest turn of the forearm's direction per frame, degrees.
+    float maxForearmTurnDeg = 30.0f;
+    /// Largest angle between the forearm and the hand-to-elbow direction, degrees.
+    float maxElbowAngleDeg = 70.0f;
+    /// The forearm window: half-side = half the chain's length + this many R2; grid side, cells.
+    float forearmWindowMarginR2 = 2.0f;
+    int forearmGridCells = 24;
+    /// The hand's own disk, which the forearm's cells must lie outside, R1.
+    float forearmHandExclusionR1 = 1.3f;
+    /// Forearm cells lie within this many R2 of the chain's line.
+    float forearmHalfWidthR2 = 2.5f;
+    /// Forearm skin (in R2^2 areas) needed for the cells to turn the chain.
+    double minForearmMassR2 = 0.5;
+    /// Forearm skin (R2^2 areas) the rings must see for the elbow anchor to move.
+    float elbowMinChainMassR2 = 1.5f;
+    /// Elbow anchor smoothing: elbow x keep + last ring x gain.
+    float elbowKeep = 0.9f;
+    float elbowGain = 0.1f;
+
+    // ---- Identities (HandIdentity) ----------------------------------------------------------
+    /// Hands closer than this many times (R1 + other R1) are merged (identities ambiguous).
+    float mergedHandsScale = 1.2f;
+    /// Frames apart after a merge before the hands count as separated (Frames: 0.1 s at 30 fps).
+    int separatedFrames = 3;
+
+    // ---- Input and manual pick (Tracker) ----------------------------------------------------
+    /// Smallest frame side accepted, pixels.
+    int minFrameSidePx = 16;
+    /// Smallest manual face rectangle side, pixels.
+    int minSeedFaceSidePx = 4;
+};
+
+}  // namespace hd
