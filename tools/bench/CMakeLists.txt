@@ -5,14 +5,14 @@ target_link_libraries(sim_bench PRIVATE handdrive_sim handdrive_warnings)
 target_compile_definitions(sim_bench PRIVATE HANDDRIVE_DATA_DIR="${HANDDRIVE_DATA_DIR}")
 
 # tracker_accuracy (synth): HandDrive's tracker vs the CamShift baseline on the synthetic set.
-# HandDrive's tracker joins in as soon as its implementation is in the tree.
-add_executable(tracker_accuracy TrackerAccuracy.cpp)
-target_link_libraries(tracker_accuracy PRIVATE handdrive_synth CLI11::CLI11 handdrive_warnings)
-if(EXISTS "${CMAKE_SOURCE_DIR}/tracker/Tracker.cpp")
-  target_compile_definitions(tracker_accuracy PRIVATE HANDDRIVE_HAS_TRACKER=1)
-else()
-  target_compile_definitions(tracker_accuracy PRIVATE HANDDRIVE_HAS_TRACKER=0)
+# HandDrive's tracker is always in it, linked by target name: a tracker that is missing or has
+# moved is a configure or compile error, never a benchmark that quietly runs CamShift alone.
+if(NOT TARGET handdrive_tracker)
+  message(FATAL_ERROR "tools/bench: the handdrive_tracker target (tracker/CMakeLists.txt) is missing; "
+                      "tracker_accuracy measures HandDrive's tracker and cannot be built without it")
 endif()
+add_executable(tracker_accuracy TrackerAccuracy.cpp)
+target_link_libraries(tracker_accuracy PRIVATE handdrive_tracker handdrive_synth CLI11::CLI11 handdrive_warnings)
 
 # render_frame_bench (render): headless frame time of the default scene at 1280x720, split into
 # simulation, rendering and readback, against an empty-frame baseline measured in the same run.

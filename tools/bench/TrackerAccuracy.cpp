@@ -15,15 +15,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include "tools/bench/HandDriveUnderTest.h"
 #include "tools/synth/AccuracyScore.h"
 #include "tools/synth/CamShiftBaseline.h"
 #include "tools/synth/SizeArg.h"
 #include "tools/synth/SyntheticDriver.h"
 #include "tools/synth/ToolCli.h"
 #include "tracker/MotionCsv.h"
-#if HANDDRIVE_HAS_TRACKER
-#include "tools/bench/HandDriveUnderTest.h"
-#endif
 
 namespace {
 
@@ -142,9 +140,7 @@ int main(int argc, char** argv) {
             if (!driver.ok()) return fail(driver.error());
 
             std::vector<std::unique_ptr<TrackerUnderTest>> trackers;
-#if HANDDRIVE_HAS_TRACKER
             if (!onlyBaseline) trackers.push_back(std::make_unique<HandDriveUnderTest>());
-#endif
             trackers.push_back(std::make_unique<CamShiftBaseline>());
             std::vector<std::vector<hd::MotionFrame>> tracked(trackers.size());
             std::vector<double> seconds(trackers.size(), 0.0);
@@ -192,7 +188,7 @@ int main(int argc, char** argv) {
     }
     std::cerr << '\n';
     std::cout << "Synthetic set: background " << background << ", noise " << noise << ", seed " << seed << ", skin " << skin << (varyPerson ? ", varied person" : "")
-              << (HANDDRIVE_HAS_TRACKER ? "" : "  (HandDrive's tracker is not built in this tree: CamShift only)") << "\n\n";
+              << "\n\n";
     std::cout << formatAccuracyTable(reports) << '\n';
     std::cout << targetSummary(runs, sizes, trackerNames) << '\n';
     std::cout << "Tracking time (this run, this machine; the accuracy run is not a latency benchmark):\n";
