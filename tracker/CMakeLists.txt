@@ -14,6 +14,7 @@ add_library(handdrive_tracker
   GridResample.cpp
   SkinModel.cpp
   FaceDetector.cpp
+  FrameClock.cpp
   SearchWindow.cpp
   PartMeasurement.cpp
   FaceAcquisition.cpp

@@ -75,11 +75,11 @@ void FaceTracker::start(cv::Point2f centre, float radius) {
     face_.conf = tuning_.startConfidence;
 }
 
-bool FaceTracker::acquire(const cv::Mat& img, std::int64_t frameIndex, std::int64_t framesSeen, SkinModel& skin,
+bool FaceTracker::acquire(const cv::Mat& img, const FrameClock& clock, std::int64_t framesSeen, SkinModel& skin,
                           const HandPair& hands) {
     const TrackerTuning& t = tuning_;
-    if (frameIndex - lastDetectorFrame_ < settings_.detectorRetryFrames && framesSeen > 1) return false;
-    lastDetectorFrame_ = frameIndex;
+    if (clock.now() - lastDetectorFrame_ < settings_.detectorRetryFrames && framesSeen > 1) return false;
+    lastDetectorFrame_ = clock.now();
     std::optional<cv::Rect> rect = detector_.detect(img);
     bool fromHaar = rect.has_value();
     if (!rect) rect = faceFromSkin(img, skin, skinLevel(settings_.skinThreshold), hands, t);
@@ -103,7 +103,7 @@ bool FaceTracker::acquire(const cv::Mat& img, std::int64_t frameIndex, std::int6
                0.5f * static_cast<float>(rect->height) * (fromHaar ? 1.0f : t.fallbackCentreHalfHeights)},
           std::max(t.minFaceRadiusPx, r));
     // Settle on the skin blob before the hands are searched for.
-    for (int k = 0; k < t.faceSettlePasses; ++k) track(img, true, framesSeen, skin, hands);
+    for (int k = 0; k < t.faceSettlePasses; ++k) track(img, true, clock, skin, hands);
     return face_.active;
 }
 
@@ -118,12 +118,14 @@ void FaceTracker::appendCompetitors(std::vector<Competitor>& c) const {
                  face_.pos + down * (t.neckBottomFaceR * face_.r)});
 }
 
-void FaceTracker::track(const cv::Mat& img, bool acquiring, std::int64_t framesSeen, SkinModel& skin,
+void FaceTracker::track(const cv::Mat& img, bool acquiring, const FrameClock& clock, SkinModel& skin,
                         const HandPair& hands) {
     if (!face_.active) return;
     const TrackerTuning& t = tuning_;
     FaceTrack& face = face_;
-    const cv::Point2f pred = face.pos + face.vel;
+    const int step = clock.step();  // nominal frames since the last frame
+    const float stepF = static_cast<float>(step);
+    const cv::Point2f pred = face.pos + face.vel * stepF;
     SearchWindow& w = window_;
     sampleWindow(w, img, skin, pred, settings_.faceWindowScale * face.r, settings_.gridSize, skinLevel(settings_.skinThreshold),
                  Edges::None, t);
@@ -137,8 +139,9 @@ void FaceTracker::track(const cv::Mat& img, bool acquiring, std::int64_t framesS
     const Measurement m = measurePart(w, pred, face.r, t.faceMeasureFaceR, others, t.faceColorWeight, t.faceEdgeWeight,
                                       acquiring ? t.faceAcquireIterations : t.faceTrackIterations, false, t);
     if (!m.valid || m.area < t.minFaceAreaDisks * static_cast<float>(CV_PI) * face.r * face.r) {
-        face.vel *= t.faceMissVelocityKeep;
-        if (++face.missFrames > settings_.maxOccludedFrames || acquiring) {
+        face.vel = decayed(face.vel, t.faceMissVelocityKeep, step);
+        face.missFrames += step;
+        if (face.missFrames > settings_.maxOccludedFrames || acquiring) {
             face = FaceTrack{};
             return;
         }
@@ -158,7 +161,7 @@ void FaceTracker::track(const cv::Mat& img, bool acquiring, std::int64_t framesS
     const cv::Point2f prev = face.pos;
     face.pos = m.p;
     face.vel = acquiring ? cv::Point2f{0, 0}
-                         : t.faceVelocityKeep * face.vel + t.faceVelocityGain * (face.pos - prev) * t.faceVelocityScale;
+                         : t.faceVelocityKeep * face.vel + t.faceVelocityGain * ((face.pos - prev) / stepF) * t.faceVelocityScale;
     // Equivalent radius from the second moments (robust to the holes of eyes and mouth): a uniform
     // ellipse with semi-axes a, b has variances a^2/4, b^2/4, so sqrt(ab) = 2 (l1 l2)^(1/4).
     const double det = std::max(0.0, m.mu20 * m.mu02 - m.mu11 * m.mu11);
@@ -182,7 +185,7 @@ void FaceTracker::track(const cv::Mat& img, bool acquiring, std::int64_t framesS
     face.state = TrackState::Tracking;
     face.conf = std::clamp(m.ownFill * t.faceFillConfidence, 0.0f, 1.0f);
     // Slow adaptation of the skin model to lighting, from the inner face only.
-    if (!acquiring && settings_.skinAdaptRate > 0 && framesSeen % settings_.skinAdaptFrames == 0 && w.valid()) {
+    if (!acquiring && settings_.skinAdaptRate > 0 && clock.reached(settings_.skinAdaptFrames) && w.valid()) {
         cv::Mat inner = cv::Mat::zeros(w.ycc.size(), CV_8UC1);
         const cv::Point c(static_cast<int>((face.pos.x - static_cast<float>(w.roi.x)) / w.cellX),
                           static_cast<int>((face.pos.y - static_cast<float>(w.roi.y)) / w.cellY));

@@ -12,6 +12,7 @@
 #include <opencv2/core/types.hpp>
 
 #include "tracker/FaceDetector.h"
+#include "tracker/FrameClock.h"
 #include "tracker/HandTrack.h"
 #include "tracker/MotionFrame.h"
 #include "tracker/PartMeasurement.h"
@@ -52,14 +53,16 @@ public:
     void reset();
     /// Starts a face track at `centre` with radius `radius` (pixels).
     void start(cv::Point2f centre, float radius);
-    /// Looks for the face (at most every TrackerSettings::detectorRetryFrames frames after the
-    /// first): learns `skin` and the background from it, starts and settles the track. True when
-    /// a face is being tracked afterwards. `framesSeen` counts the frames given to the tracker.
-    bool acquire(const cv::Mat& img, std::int64_t frameIndex, std::int64_t framesSeen, SkinModel& skin,
+    /// Looks for the face (at most every TrackerSettings::detectorRetryFrames nominal frames of
+    /// `clock` after the first frame): learns `skin` and the background from it, starts and settles
+    /// the track. True when a face is being tracked afterwards. `framesSeen` counts the frames
+    /// given to the tracker.
+    bool acquire(const cv::Mat& img, const FrameClock& clock, std::int64_t framesSeen, SkinModel& skin,
                  const HandPair& hands);
-    /// One frame of tracking (`acquiring`: settling a new track, more iterations, no smoothing).
-    /// Adapts `skin` from the inner face every TrackerSettings::skinAdaptFrames frames.
-    void track(const cv::Mat& img, bool acquiring, std::int64_t framesSeen, SkinModel& skin, const HandPair& hands);
+    /// One frame of tracking (`acquiring`: settling a new track, more iterations, no smoothing),
+    /// `clock.step()` nominal frames after the last. Adapts `skin` from the inner face every
+    /// TrackerSettings::skinAdaptFrames nominal frames.
+    void track(const cv::Mat& img, bool acquiring, const FrameClock& clock, SkinModel& skin, const HandPair& hands);
     /// Appends the face and, below it along its axis, the neck (skin too: a hand passing in front
     /// of the chin must not stay on it) to `c`. Nothing when no face is tracked.
     void appendCompetitors(std::vector<Competitor>& c) const;

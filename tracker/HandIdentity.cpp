@@ -12,7 +12,7 @@ void HandIdentity::reset() {
     sinceSeparated_ = kSeparatedLongAgo;
 }
 
-void HandIdentity::update(HandPair& hands) {
+void HandIdentity::update(HandPair& hands, int step) {
     HandTrack& a = hands[0];
     HandTrack& b = hands[1];
     if (!a.active || !b.active) {
@@ -21,7 +21,7 @@ void HandIdentity::update(HandPair& hands) {
     }
     const float d = dist(a.pos, b.pos);
     if (d < tuning_.mergedHandsScale * (a.r + b.r)) {
-        ++mergedFrames_;
+        mergedFrames_ += step;
         sinceSeparated_ = 0;
         return;
     }
@@ -31,7 +31,7 @@ void HandIdentity::update(HandPair& hands) {
         return;
     }
     // Just separated after overlapping.
-    ++sinceSeparated_;
+    sinceSeparated_ += step;
     if (sinceSeparated_ >= tuning_.separatedFrames) mergedFrames_ = 0;
 }
 

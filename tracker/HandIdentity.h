@@ -18,8 +18,9 @@ public:
     explicit HandIdentity(const TrackerTuning& tuning) : tuning_(tuning) {}
 
     void reset();
-    /// Once per frame, after both hands and their chains were tracked.
-    void update(HandPair& hands);
+    /// Once per frame, after both hands and their chains were tracked, `step` nominal frames
+    /// (FrameClock) after the last.
+    void update(HandPair& hands, int step);
 
     /// Frames the two hands have overlapped (0 once they have been apart long enough).
     int mergedFrames() const { return mergedFrames_; }

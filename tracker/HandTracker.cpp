@@ -55,7 +55,7 @@ void HandTracker::start(int h, cv::Point2f palm, cv::Point2f forearmTowards, flo
 }
 
 void HandTracker::acquire(const cv::Mat& img, const FaceTracker& face, const SkinModel& skin,
-                          std::int64_t framesSeen, std::vector<ShapeEvent>& events) {
+                          std::int64_t framesSeen, int step, std::vector<ShapeEvent>& events) {
     if (!face.active()) return;
     const bool needR = !hands_[0].active, needL = !hands_[1].active;
     if (!needR && !needL) return;
@@ -81,7 +81,7 @@ void HandTracker::acquire(const cv::Mat& img, const FaceTracker& face, const Ski
     for (int h = 0; h < 2; ++h)
         if (used[static_cast<std::size_t>(h)]) {
             // Settle the new hand on its blob within this frame.
-            track(img, h, true, face, skin, framesSeen, events);
+            track(img, h, true, face, skin, framesSeen, step, events);
         }
 }
 
@@ -90,13 +90,15 @@ void HandTracker::acquire(const cv::Mat& img, const FaceTracker& face, const Ski
 // ---------------------------------------------------------------------------------------------
 
 void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTracker& faceTracker,
-                        const SkinModel& skin, std::int64_t framesSeen, std::vector<ShapeEvent>& events) {
+                        const SkinModel& skin, std::int64_t framesSeen, int step,
+                        std::vector<ShapeEvent>& events) {
     const TrackerTuning& k = tuning_;
     HandTrack& t = hands_[static_cast<std::size_t>(h)];
     if (!t.active) return;
     const HandTrack& o = hands_[static_cast<std::size_t>(1 - h)];
     const FaceTrack& face = faceTracker.face();
-    cv::Point2f pred = t.pos + t.vel;
+    const float stepF = static_cast<float>(step);  // nominal frames since the last frame
+    cv::Point2f pred = t.pos + t.vel * stepF;
     const bool touchingOther = o.active && dist(pred, o.pos) < k.handsOverlapScale * (t.r + o.r);
     // Over the other forearm (Fig. 7, 1-b) the skin under the hand is that arm's too: its rings
     // claim it as soon as the estimate lags the hand by about R1, and the skin centroid then
@@ -120,7 +122,7 @@ void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTra
     // Two hands on top of each other (Fig. 7, 1-a): the cells cannot be split between them, and
     // letting them compete deadlocks each estimate on the other's path. Both then read the
     // merged blob and lean on their motion prediction; identities are checked when they part.
-    t.overlapFrames = nearOther ? t.overlapFrames + 1 : 0;
+    t.overlapFrames = nearOther ? t.overlapFrames + step : 0;
     // The other hand, both forearms (this hand's own too: its forearm must not pull it), the face
     // and the neck.
     std::vector<Competitor> others;
@@ -138,7 +140,10 @@ void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTra
     if (!m.valid || m.area < k.minHandAreaDisks * diskArea) {
         // No own skin: predicted (occluded) for a while, then lost and searched for again.
         t.pos = pred;
-        t.vel *= nearOther && t.overlapFrames < k.overlapDecayFrames ? k.missOverlapVelocityKeep : k.missVelocityKeep;
+        t.vel = decayed(t.vel,
+                        nearOther && t.overlapFrames < k.overlapDecayFrames ? k.missOverlapVelocityKeep
+                                                                           : k.missVelocityKeep,
+                        step);
         t.conf = k.handMissConfidence;
         t.state = TrackState::Occluded;
         t.shape.updateUnknown();
@@ -148,7 +153,8 @@ void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTra
         // (out of the picture, dropped to the lap): lost after a few frames, and searched for.
         const bool occluder = nearOther || nearFace || (o.active && nearRings(pred, o.rings, t.r, k.occluderRingR2));
         const int limit = occluder ? settings_.maxOccludedFrames : k.unseenToLostFrames;
-        if (++t.missFrames > limit || acquiring) {
+        t.missFrames += step;
+        if (t.missFrames > limit || acquiring) {
             t.active = false;
             t.state = TrackState::Lost;
             t.rings.clear();
@@ -167,7 +173,7 @@ void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTra
             // gently, so that the estimate does not drift away on a dying velocity.
             const float pull = t.overlapFrames < k.pureOverlapFrames ? 0.0f : k.overlapPull;
             t.pos = pred + pull * (m.p - pred);
-            if (t.overlapFrames >= k.overlapDecayFrames) t.vel *= k.overlapVelocityKeep;
+            if (t.overlapFrames >= k.overlapDecayFrames) t.vel = decayed(t.vel, k.overlapVelocityKeep, step);
             t.state = TrackState::Occluded;
             t.conf = k.handOverlapConfidence;
         } else {
@@ -177,7 +183,8 @@ void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTra
         }
     } else {
         t.pos = moving ? pred + k.overArmSkinPull * (m.p - pred) : m.p;
-        t.vel = acquiring ? cv::Point2f{0, 0} : k.handVelocityKeep * t.vel + k.handVelocityGain * (t.pos - prev);
+        t.vel = acquiring ? cv::Point2f{0, 0}
+                          : k.handVelocityKeep * t.vel + k.handVelocityGain * ((t.pos - prev) / stepF);
         t.state = TrackState::Tracking;
         t.conf = std::clamp(m.ownFill * k.handFillConfidence, 0.0f, 1.0f);
         // R1 follows the part's size: equivalent radius of its own skin (palm + finger bases).

@@ -29,4 +29,10 @@ inline cv::Point2f limitTurn(cv::Point2f u, cv::Point2f ref, float maxDeg) {
     return {std::cos(a), std::sin(a)};
 }
 
+/// v damped by `keepPerFrame` once per frame, over `frames` frames (v itself for frames <= 0).
+inline cv::Point2f decayed(cv::Point2f v, float keepPerFrame, int frames) {
+    for (int k = 0; k < frames; ++k) v *= keepPerFrame;
+    return v;
+}
+
 }  // namespace hd

@@ -7,6 +7,7 @@
 
 #include "tracker/Centroid.h"
 #include "tracker/FaceTracker.h"
+#include "tracker/FrameClock.h"
 #include "tracker/HandIdentity.h"
 #include "tracker/HandTracker.h"
 #include "tracker/SkinModel.h"
@@ -14,6 +15,7 @@
 
 // The per-frame order, and where each step lives:
 //   input checks and conversion  (here)
+//   nominal frames elapsed       FrameClock (from the frame's timestamp)
 //   face: acquire or track       FaceTracker (FaceAcquisition for the fallback and background)
 //   hands: track each            HandTracker (PartMeasurement, HandMotion, the arm-end rule)
 //   forearm chains               HandTracker::trackChain -> ChainModel (Eq. 4, rigid forearm)
@@ -56,6 +58,7 @@ struct Tracker::Impl {
     std::vector<ShapeEvent> events;
     std::string inputMsg;
     std::int64_t framesSeen = 0;
+    FrameClock clock{tuning.nominalFrameRateHz};  ///< nominal frames, from the frames' timestamps
     cv::Mat bgr;  ///< the converted frame when the input is not 8UC3
     cv::Size frameSize;
 
@@ -123,6 +126,7 @@ struct Tracker::Impl {
         for (PartId id : kAllParts) out[id].part = id;
         const cv::Mat* imgp = prepare(frame);
         ++framesSeen;
+        const int step = clock.advance(timeS);
         if (!imgp) {
             markAllLost(out);
             return out;
@@ -138,12 +142,12 @@ struct Tracker::Impl {
             frameSize = img.size();
         }
         try {
-            if (!face.active()) face.acquire(img, frameIndex, framesSeen, skin, hands.hands());
-            else face.track(img, false, framesSeen, skin, hands.hands());
-            for (int h = 0; h < 2; ++h) hands.track(img, h, false, face, skin, framesSeen, events);
+            if (!face.active()) face.acquire(img, clock, framesSeen, skin, hands.hands());
+            else face.track(img, false, clock, skin, hands.hands());
+            for (int h = 0; h < 2; ++h) hands.track(img, h, false, face, skin, framesSeen, step, events);
             for (int h = 0; h < 2; ++h) hands.trackChain(img, h, face, skin);
-            identity.update(hands.hands());
-            hands.acquire(img, face, skin, framesSeen, events);
+            identity.update(hands.hands(), step);
+            hands.acquire(img, face, skin, framesSeen, step, events);
             if (!face.active()) hands.deactivateAll();
         } catch (const cv::Exception& e) {
             inputMsg = std::string("tracker: OpenCV error, parts reset: ") + e.what();
@@ -199,6 +203,7 @@ void Tracker::reset() {
     impl_->resetAll();
     impl_->frameSize = {};
     impl_->framesSeen = 0;
+    impl_->clock.reset();
 }
 
 bool Tracker::seedFace(const cv::Mat& frame, cv::Rect faceRect) {

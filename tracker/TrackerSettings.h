@@ -17,7 +17,8 @@ struct TrackerSettings {
     std::string faceCascadePath;
     /// Width, pixels, of the reduced frame the face detector scans (only to start or restart).
     int detectorWidth = 160;
-    /// Frames between two face-detector attempts while the face is lost (>= 1).
+    /// Frames between two face-detector attempts while the face is lost (>= 1). Nominal frames of
+    /// 1/30 s, counted from the frames' timestamps (TrackerTuning::nominalFrameRateHz).
     int detectorRetryFrames = 15;
 
     /// Side of the sampling grid every search window is resampled to (cells). The per-frame cost
@@ -43,15 +44,17 @@ struct TrackerSettings {
     float skinThreshold = 0.12f;
     /// Fraction of the new face histogram blended into the skin model per adaptation step, 0..1.
     float skinAdaptRate = 0.02f;
-    /// Frames between two skin-model adaptations (from the tracked face).
+    /// Frames between two skin-model adaptations (from the tracked face); nominal frames of 1/30 s.
     int skinAdaptFrames = 10;
 
-    /// Hand-shape decision: frames in a row the other template must win before the shape flips.
+    /// Hand-shape decision: tracked frames (votes) in a row the other template must win before the
+    /// shape flips.
     int shapeHysteresisFrames = 3;
     /// Margin by which the other template must be closer (histogram distance units, 0..1).
     float shapeMargin = 0.02f;
 
-    /// Frames a part may stay occluded (predicted) before it is declared lost.
+    /// Frames a part may stay occluded (predicted) before it is declared lost; nominal frames of
+    /// 1/30 s (1.5 s by default), counted from the frames' timestamps.
     int maxOccludedFrames = 45;
 };
 

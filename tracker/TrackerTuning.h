@@ -5,10 +5,12 @@
 //
 // Units in the names: Px = frame pixels; Cells = cells of a sampling grid (a search window's grid,
 // or the reduced frame the acquisition scans, `reducedFrameWidthCells` wide); R1 = the hand's
-// radius; FaceR = the face's radius; R2 = a support ring's radius; Deg = degrees; Frames = frames
-// (at 30 fps one frame is 1/30 s: the counts below were measured at 30 fps and mean what they
-// say at that rate; at another rate they last longer or shorter in seconds). A bare fraction
-// (a weight, a gain, a blend) has no unit. Velocities are pixels per frame.
+// radius; FaceR = the face's radius; R2 = a support ring's radius; Deg = degrees; Frames = nominal
+// frames of 1 / nominalFrameRateHz seconds (1/30 s), counted from the frames' timestamps
+// (FrameClock): at 30 fps one per frame, at 15 fps two per frame, a dropped frame counts too.
+// A bare fraction (a weight, a gain, a blend) has no unit. Velocities are pixels per nominal
+// frame; per-frame dampings act once per nominal frame. Counts of samples (the calibration
+// frames) and of votes (TrackerSettings::shapeHysteresisFrames) count tracked frames.
 // A blend written as `old * keep + new * gain` keeps both numbers: 1 - gain is not always the
 // float `keep` (0.85f != 1 - 0.15f), and the figures are kept to the digit.
 
@@ -17,6 +19,11 @@
 namespace hd {
 
 struct TrackerTuning {
+    // ---- Time (FrameClock) ------------------------------------------------------------------
+    /// The frame rate the counts in frames and the per-frame gains were measured at, frames per
+    /// second.
+    double nominalFrameRateHz = 30.0;
+
     // ---- Search windows (SearchWindow) ------------------------------------------------------
     /// Smallest half-side of a search window, pixels.
     float minWindowHalfPx = 2.0f;
@@ -166,8 +173,8 @@ struct TrackerTuning {
     float minRollElongation = 1.08f;
     /// Roll smoothing: roll += gain x (measured - roll).
     float rollGain = 0.6f;
-    /// Tracked frames that calibrate a part's radius (z = R1 / calibrated R1). Frames: 1/3 s at
-    /// 30 fps.
+    /// Tracked frames (samples, not nominal frames) that calibrate a part's radius
+    /// (z = R1 / calibrated R1): 1/3 s at 30 fps.
     int calibrationFrames = 10;
     /// Calibrated radius smoothing during calibration: rCal x keep + r x gain.
     float calibrationKeep = 0.8f;
@@ -225,8 +232,8 @@ struct TrackerTuning {
     int handTrackIterations = 3;
     /// Smallest own skin area of a seen hand, in disks of R1 (pi R1^2).
     float minHandAreaDisks = 0.2f;
-    /// Frames of overlap after which the velocity of an overlapping hand decays (Frames: 2/3 s at
-    /// 30 fps), and the velocity kept per frame then, while not seen / while seen.
+    /// Frames of overlap after which the velocity of an overlapping hand decays (2/3 s), and the
+    /// velocity kept per frame then, while not seen / while seen.
     int overlapDecayFrames = 20;
     float missVelocityKeep = 0.7f;
     float overlapVelocityKeep = 0.9f;
@@ -238,13 +245,13 @@ struct TrackerTuning {
     float handOverFaceConfidence = 0.4f;
     /// An unseen hand near one of the other arm's rings (within R1 + this many R2) is hidden by it.
     float occluderRingR2 = 1.5f;
-    /// Frames an unseen hand with nothing in front of it stays before it is lost (Frames: 0.13 s at
-    /// 30 fps). Behind something, TrackerSettings::maxOccludedFrames.
+    /// Frames an unseen hand with nothing in front of it stays before it is lost (0.13 s). Behind
+    /// something, TrackerSettings::maxOccludedFrames.
     int unseenToLostFrames = 4;
     /// Skin fill of the disk above which a hand near the face is ambiguous.
     float ambiguousFaceFill = 0.85f;
     /// Frames of overlap that are pure prediction (crossing hands pass through each other within
-    /// them; Frames: 0.4 s at 30 fps), and the pull of the measurement after them.
+    /// them; 0.4 s), and the pull of the measurement after them.
     int pureOverlapFrames = 12;
     float overlapPull = 0.7f;
     /// Over the face: the position is pred x keep + measured x gain.
@@ -324,7 +331,7 @@ struct TrackerTuning {
     // ---- Identities (HandIdentity) ----------------------------------------------------------
     /// Hands closer than this many times (R1 + other R1) are merged (identities ambiguous).
     float mergedHandsScale = 1.2f;
-    /// Frames apart after a merge before the hands count as separated (Frames: 0.1 s at 30 fps).
+    /// Frames apart after a merge before the hands count as separated (0.1 s).
     int separatedFrames = 3;
 
     // ---- Input and manual pick (Tracker) ----------------------------------------------------

@@ -1,5 +1,6 @@
 add_executable(tracker_tests
   MotionCsvTest.cpp
+  FrameClockTest.cpp
   TrackerMathTest.cpp
   TrackerDrawnTest.cpp
   TrackerInputTest.cpp

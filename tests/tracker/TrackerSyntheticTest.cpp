@@ -15,8 +15,22 @@
 namespace hd {
 namespace {
 
+// Frames of the 30 fps clip the tracker sees: all, every other one (a 15 fps camera), or all but
+// one in four (dropped frames). Indices and timestamps are kept; skipped frames are not scored.
+enum class Frames { All, EveryOther, DropOneInFour };
+
+bool seen(Frames frames, std::int64_t index) {
+    switch (frames) {
+    case Frames::All: return true;
+    case Frames::EveryOther: return index % 2 == 0;
+    case Frames::DropOneInFour: return index % 4 != 3;
+    }
+    return true;
+}
+
 synth::AccuracyReport runScenario(const std::string& scenario, int width, int height, std::uint64_t seed = 1,
-                                  synth::Background background = synth::Background::Plain) {
+                                  synth::Background background = synth::Background::Plain,
+                                  Frames frames = Frames::All) {
     synth::SynthConfig cfg;
     cfg.seed = seed;
     cfg.background = background;
@@ -31,6 +45,7 @@ synth::AccuracyReport runScenario(const std::string& scenario, int width, int he
     cv::Mat frame;
     MotionFrame t;
     while (driver.next(frame, t)) {
+        if (!seen(frames, t.frameIndex)) continue;
         truth.push_back(t);
         tracked.push_back(tracker.track(frame, t.frameIndex, t.timeS));
     }
@@ -122,6 +137,38 @@ TEST(TrackerSynthetic, Fig7HandsOnArmsAndOverFace) {
     EXPECT_EQ(f.identitySwaps, 0);
     EXPECT_GT(f.occlusions, 0);
     for (double t : f.recoveryS) EXPECT_LT(t, 1.0);  // every occlusion by the hand recovered within 1 s
+}
+
+// A 15 fps camera (every other frame of the 30 fps clips, timestamps kept): the tracker's
+// dynamics count nominal frames from the timestamps (FrameClock), so its prediction, occlusion
+// and overlap times stay what they are at 30 fps. Measured at 320x240 (median % / lost
+// hand-frames): steering 1.07 / 0, cross_hands 1.65 / 0, cross_arms 0.76 / 0, hands_on_arms
+// 1.33 / 0, hands_over_face 1.04 / 0, drive 0.84 / 0; hands_on_arms has one swap (as with frame
+// counts), so swaps are not guarded here.
+TEST(TrackerSynthetic, FifteenFramesPerSecondStillTracked) {
+    for (const char* s : {"steering", "cross_hands", "cross_arms", "hands_on_arms", "hands_over_face", "drive"}) {
+        const auto r = runScenario(s, 320, 240, 1, synth::Background::Plain, Frames::EveryOther);
+        EXPECT_GT(r.handSamples, 0) << s;
+        EXPECT_LT(r.medianErrorPct, 2.0) << s;
+        EXPECT_EQ(r.handFramesLost, 0) << s;
+    }
+    // Crossed forearms: the hand over the other arm is still carried to the right side.
+    const auto a = runScenario("cross_arms", 320, 240, 1, synth::Background::Plain, Frames::EveryOther);
+    EXPECT_EQ(a.identitySwaps, 0);
+    EXPECT_LT(a.p95ErrorPct, 4.0);
+}
+
+// One frame in four dropped (timestamps kept): the frame after a gap is predicted two nominal
+// frames ahead. Measured at 320x240: steering 1.09 %, drive 0.80 %, cross_arms 0.71 %, no hand
+// lost. (cross_hands, the two hands passing through each other, is on a knife edge there: one
+// swap, median 2.02 %; with frame counts instead of timestamps it had none, see TRACKER.md.)
+TEST(TrackerSynthetic, DroppedFramesStillTracked) {
+    for (const char* s : {"steering", "drive", "cross_arms"}) {
+        const auto r = runScenario(s, 320, 240, 1, synth::Background::Plain, Frames::DropOneInFour);
+        EXPECT_LT(r.medianErrorPct, 2.0) << s;
+        EXPECT_EQ(r.handFramesLost, 0) << s;
+        EXPECT_EQ(r.identitySwaps, 0) << s;
+    }
 }
 
 }  // namespace
