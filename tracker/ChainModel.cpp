@@ -144,7 +144,8 @@ void fitForearm(const cv::Mat& img, HandTrack& hand, const std::vector<Competito
 
 void updateElbowAnchor(HandTrack& hand, const TrackerTuning& tuning) {
     if (!hand.rings.empty() && hand.chainMass > tuning.elbowMinChainMassR2)
-        hand.elbow = tuning.elbowKeep * hand.elbow + tuning.elbowGain * cv::Point2f{hand.rings.back().x, hand.rings.back().y};
+        hand.elbow =
+            tuning.elbowKeep * hand.elbow + tuning.elbowGain * cv::Point2f{hand.rings.back().x, hand.rings.back().y};
 }
 
 }  // namespace hd

@@ -24,14 +24,13 @@ cv::Mat reducedYCrCb(const cv::Mat& img, int widthCells, const TrackerTuning& tu
 // furniture in a skin-like colour is far more common there than on the face.
 void learnBackground(SkinModel& skin, const cv::Mat& ycc, float sx, float sy, const cv::Rect* faceRect,
                      const HandPair& hands, const TrackerTuning& tuning) {
-    const TrackerTuning& t = tuning;
     const int gw = ycc.cols, gh = ycc.rows;
     cv::Mat bg;
     if (!faceRect) {
         bg = cv::Mat::zeros(ycc.size(), CV_8UC1);
-        const int band = std::max(t.bgMinBandCells, gw / t.bgSideBandDivisor);
-        bg(cv::Rect(0, 0, gw, std::max(t.bgMinBandCells, gh / t.bgTopBandDivisor))).setTo(255);
-        const int sideH = std::max(t.bgMinBandCells, gh * t.bgSideBandHeightTenths / 10);
+        const int band = std::max(tuning.bgMinBandCells, gw / tuning.bgSideBandDivisor);
+        bg(cv::Rect(0, 0, gw, std::max(tuning.bgMinBandCells, gh / tuning.bgTopBandDivisor))).setTo(255);
+        const int sideH = std::max(tuning.bgMinBandCells, gh * tuning.bgSideBandHeightTenths / 10);
         bg(cv::Rect(0, 0, band, sideH)).setTo(255);
         bg(cv::Rect(gw - band, 0, band, sideH)).setTo(255);
     } else {
@@ -40,33 +39,32 @@ void learnBackground(SkinModel& skin, const cv::Mat& ycc, float sx, float sy, co
         const float fw = static_cast<float>(faceRect->width), fh = static_cast<float>(faceRect->height);
         const cv::Point c(static_cast<int>((fx + 0.5f * fw) / sx), static_cast<int>((fy + 0.5f * fh) / sy));
         cv::ellipse(bg, c,
-                    cv::Size(static_cast<int>(t.bgFaceMaskScale * fw / sx) + 1,
-                             static_cast<int>(t.bgFaceMaskScale * fh / sy) + 1),
+                    cv::Size(static_cast<int>(tuning.bgFaceMaskScale * fw / sx) + 1,
+                             static_cast<int>(tuning.bgFaceMaskScale * fh / sy) + 1),
                     0, 0, 360, 0, cv::FILLED);
         // The neck, below the face.
-        cv::rectangle(bg, cv::Point(static_cast<int>((fx + t.bgNeckLeft * fw) / sx), c.y),
-                      cv::Point(static_cast<int>((fx + t.bgNeckRight * fw) / sx),
-                                static_cast<int>((fy + t.bgNeckBottom * fh) / sy)),
+        cv::rectangle(bg, cv::Point(static_cast<int>((fx + tuning.bgNeckLeft * fw) / sx), c.y),
+                      cv::Point(static_cast<int>((fx + tuning.bgNeckRight * fw) / sx),
+                                static_cast<int>((fy + tuning.bgNeckBottom * fh) / sy)),
                       0, cv::FILLED);
     }
     for (const HandTrack& h : hands)
         if (h.active)
             cv::circle(bg, cv::Point(static_cast<int>(h.pos.x / sx), static_cast<int>(h.pos.y / sy)),
-                       static_cast<int>(t.bgHandMaskR1 * h.r / sx) + 1, 0, cv::FILLED);
+                       static_cast<int>(tuning.bgHandMaskR1 * h.r / sx) + 1, 0, cv::FILLED);
     skin.setBackground(ycc, bg);
 }
 
 std::optional<cv::Rect> faceFromSkin(const cv::Mat& img, SkinModel& skin, int skinThreshold, const HandPair& hands,
                                      const TrackerTuning& tuning) {
-    const TrackerTuning& t = tuning;
-    const int gw = t.reducedFrameWidthCells;
-    cv::Mat ycc = reducedYCrCb(img, gw, t), prob, mask;
+    const int gw = tuning.reducedFrameWidthCells;
+    cv::Mat ycc = reducedYCrCb(img, gw, tuning), prob, mask;
     const int gh = ycc.rows;
     if (!skin.learned())
         learnBackground(skin, ycc, static_cast<float>(img.cols) / static_cast<float>(gw),
-                        static_cast<float>(img.rows) / static_cast<float>(gh), nullptr, hands, t);
+                        static_cast<float>(img.rows) / static_cast<float>(gh), nullptr, hands, tuning);
     skin.backProject(ycc, prob);
-    cv::threshold(prob, mask, skinThreshold * t.faceSkinThresholdScale, 255, cv::THRESH_BINARY);
+    cv::threshold(prob, mask, skinThreshold * tuning.faceSkinThresholdScale, 255, cv::THRESH_BINARY);
     cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::Mat());
     cv::Mat labels, stats, cents;
     const int n = cv::connectedComponentsWithStats(mask, labels, stats, cents, 8, CV_32S);
@@ -74,11 +72,11 @@ std::optional<cv::Rect> faceFromSkin(const cv::Mat& img, SkinModel& skin, int sk
     for (int k = 1; k < n; ++k) {
         const int area = stats.at<int>(k, cv::CC_STAT_AREA);
         const int w = stats.at<int>(k, cv::CC_STAT_WIDTH);
-        if (area < gw * gh / t.minFaceBlobAreaDivisor || w < t.minFaceBlobWidthCells) continue;
+        if (area < gw * gh / tuning.minFaceBlobAreaDivisor || w < tuning.minFaceBlobWidthCells) continue;
         // A face is a small part of a driver's frame: a blob as wide as half the frame or
         // covering a sixth of it is the wall or the furniture, not a face.
-        if (w > gw / t.maxFaceBlobWidthDivisor || area > gw * gh / t.maxFaceBlobAreaDivisor ||
-            stats.at<int>(k, cv::CC_STAT_HEIGHT) > gh * t.maxFaceBlobHeightThirds / 3)
+        if (w > gw / tuning.maxFaceBlobWidthDivisor || area > gw * gh / tuning.maxFaceBlobAreaDivisor ||
+            stats.at<int>(k, cv::CC_STAT_HEIGHT) > gh * tuning.maxFaceBlobHeightThirds / 3)
             continue;
         if (best < 0 || stats.at<int>(k, cv::CC_STAT_TOP) < stats.at<int>(best, cv::CC_STAT_TOP)) best = k;
     }
@@ -86,7 +84,7 @@ std::optional<cv::Rect> faceFromSkin(const cv::Mat& img, SkinModel& skin, int sk
     // Width of the blob's top part (the face; the neck below is narrower).
     const int top = stats.at<int>(best, cv::CC_STAT_TOP);
     int maxW = 0, sumX = 0, cnt = 0;
-    for (int y = top; y < std::min(gh, top + gh / t.faceTopRowsDivisor); ++y) {
+    for (int y = top; y < std::min(gh, top + gh / tuning.faceTopRowsDivisor); ++y) {
         int minX = gw, maxX = -1;
         for (int x = 0; x < gw; ++x)
             if (labels.at<int>(y, x) == best) {
@@ -97,11 +95,11 @@ std::optional<cv::Rect> faceFromSkin(const cv::Mat& img, SkinModel& skin, int sk
             }
         if (maxX >= minX) maxW = std::max(maxW, maxX - minX + 1);
     }
-    if (cnt == 0 || maxW < t.minFaceTopWidthCells) return std::nullopt;
+    if (cnt == 0 || maxW < tuning.minFaceTopWidthCells) return std::nullopt;
     const double sx = static_cast<double>(img.cols) / gw, sy = static_cast<double>(img.rows) / gh;
     const double halfW = 0.5 * maxW * sx;
     const double cx = (static_cast<double>(sumX) / cnt + 0.5) * sx;
-    const double h = t.faceHeightPerWidth * halfW;
+    const double h = tuning.faceHeightPerWidth * halfW;
     return cv::Rect(static_cast<int>(cx - halfW), static_cast<int>(top * sy), static_cast<int>(2 * halfW),
                     static_cast<int>(h)) &
            cv::Rect(0, 0, img.cols, img.rows);

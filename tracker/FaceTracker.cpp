@@ -77,76 +77,78 @@ void FaceTracker::start(cv::Point2f centre, float radius) {
 
 bool FaceTracker::acquire(const cv::Mat& img, const FrameClock& clock, std::int64_t framesSeen, SkinModel& skin,
                           const HandPair& hands) {
-    const TrackerTuning& t = tuning_;
+    const TrackerTuning& tune = tuning_;
     if (clock.now() - lastDetectorFrame_ < settings_.detectorRetryFrames && framesSeen > 1) return false;
     lastDetectorFrame_ = clock.now();
     std::optional<cv::Rect> rect = detector_.detect(img);
     bool fromHaar = rect.has_value();
-    if (!rect) rect = faceFromSkin(img, skin, skinLevel(settings_.skinThreshold), hands, t);
-    if (!rect || rect->width < t.minFaceSidePx || rect->height < t.minFaceSidePx) return false;
+    if (!rect) rect = faceFromSkin(img, skin, skinLevel(settings_.skinThreshold), hands, tune);
+    if (!rect || rect->width < tune.minFaceSidePx || rect->height < tune.minFaceSidePx) return false;
     // The skin model comes from the inner face (cheeks, forehead, nose): the central part of
     // the detected rectangle, away from hair and background.
     const cv::Rect inner(rect->x + rect->width / 4,
-                         rect->y + rect->height / 4 + (fromHaar ? 0 : rect->height / t.fallbackSkinOffsetDivisor),
+                         rect->y + rect->height / 4 + (fromHaar ? 0 : rect->height / tune.fallbackSkinOffsetDivisor),
                          rect->width / 2, rect->height / 2);
     if (!skin.learn(img, inner)) return false;
     {
-        const int gw = t.reducedFrameWidthCells;
-        const cv::Mat ycc = reducedYCrCb(img, gw, t);
+        const int gw = tune.reducedFrameWidthCells;
+        const cv::Mat ycc = reducedYCrCb(img, gw, tune);
         learnBackground(skin, ycc, static_cast<float>(img.cols) / static_cast<float>(gw),
-                        static_cast<float>(img.rows) / static_cast<float>(ycc.rows), &*rect, hands, t);
+                        static_cast<float>(img.rows) / static_cast<float>(ycc.rows), &*rect, hands, tune);
     }
-    const float r = 0.5f * static_cast<float>(std::sqrt(
-                               rect->width * (fromHaar ? rect->width * t.haarRadiusAspect : rect->height * t.fallbackRadiusAspect)));
+    const float r =
+        0.5f * static_cast<float>(std::sqrt(rect->width * (fromHaar ? rect->width * tune.haarRadiusAspect
+                                                                    : rect->height * tune.fallbackRadiusAspect)));
     start({static_cast<float>(rect->x) + 0.5f * static_cast<float>(rect->width),
            static_cast<float>(rect->y) +
-               0.5f * static_cast<float>(rect->height) * (fromHaar ? 1.0f : t.fallbackCentreHalfHeights)},
-          std::max(t.minFaceRadiusPx, r));
+               0.5f * static_cast<float>(rect->height) * (fromHaar ? 1.0f : tune.fallbackCentreHalfHeights)},
+          std::max(tune.minFaceRadiusPx, r));
     // Settle on the skin blob before the hands are searched for.
-    for (int k = 0; k < t.faceSettlePasses; ++k) track(img, true, clock, skin, hands);
+    for (int k = 0; k < tune.faceSettlePasses; ++k) track(img, true, clock, skin, hands);
     return face_.active;
 }
 
 void FaceTracker::appendCompetitors(std::vector<Competitor>& c) const {
     if (!face_.active) return;
-    const TrackerTuning& t = tuning_;
+    const TrackerTuning& tune = tuning_;
     c.push_back({face_.pos, face_.r});
     // The neck runs down the face's axis, so it turns with the roll.
     const float a = face_.roll * static_cast<float>(CV_PI) / 180.0f;
     const cv::Point2f down(-std::sin(a), std::cos(a));
-    c.push_back({face_.pos + down * (t.neckTopFaceR * face_.r), t.neckRadiusFaceR * face_.r,
-                 face_.pos + down * (t.neckBottomFaceR * face_.r)});
+    c.push_back({face_.pos + down * (tune.neckTopFaceR * face_.r), tune.neckRadiusFaceR * face_.r,
+                 face_.pos + down * (tune.neckBottomFaceR * face_.r)});
 }
 
 void FaceTracker::track(const cv::Mat& img, bool acquiring, const FrameClock& clock, SkinModel& skin,
                         const HandPair& hands) {
     if (!face_.active) return;
-    const TrackerTuning& t = tuning_;
+    const TrackerTuning& tune = tuning_;
     FaceTrack& face = face_;
     const int step = clock.step();  // nominal frames since the last frame
     const float stepF = static_cast<float>(step);
     const cv::Point2f pred = face.pos + face.vel * stepF;
     SearchWindow& w = window_;
-    sampleWindow(w, img, skin, pred, settings_.faceWindowScale * face.r, settings_.gridSize, skinLevel(settings_.skinThreshold),
-                 Edges::None, t);
+    sampleWindow(w, img, skin, pred, settings_.faceWindowScale * face.r, settings_.gridSize,
+                 skinLevel(settings_.skinThreshold), Edges::None, tune);
     std::vector<Competitor> others;
     bool handOver = false;
     for (const HandTrack& h : hands)
         if (h.active) {
             others.push_back({h.pos, h.r});
-            if (dist(h.pos, pred) < face.r + t.handOverFaceR1 * h.r) handOver = true;
+            if (dist(h.pos, pred) < face.r + tune.handOverFaceR1 * h.r) handOver = true;
         }
-    const Measurement m = measurePart(w, pred, face.r, t.faceMeasureFaceR, others, t.faceColorWeight, t.faceEdgeWeight,
-                                      acquiring ? t.faceAcquireIterations : t.faceTrackIterations, false, t);
-    if (!m.valid || m.area < t.minFaceAreaDisks * static_cast<float>(CV_PI) * face.r * face.r) {
-        face.vel = decayed(face.vel, t.faceMissVelocityKeep, step);
+    const Measurement m =
+        measurePart(w, pred, face.r, tune.faceMeasureFaceR, others, tune.faceColorWeight, tune.faceEdgeWeight,
+                    acquiring ? tune.faceAcquireIterations : tune.faceTrackIterations, false, tune);
+    if (!m.valid || m.area < tune.minFaceAreaDisks * static_cast<float>(CV_PI) * face.r * face.r) {
+        face.vel = decayed(face.vel, tune.faceMissVelocityKeep, step);
         face.missFrames += step;
         if (face.missFrames > settings_.maxOccludedFrames || acquiring) {
             face = FaceTrack{};
             return;
         }
         face.state = TrackState::Occluded;
-        face.conf = t.faceOccludedConfidence;
+        face.conf = tune.faceOccludedConfidence;
         return;
     }
     face.missFrames = 0;
@@ -155,41 +157,43 @@ void FaceTracker::track(const cv::Mat& img, bool acquiring, const FrameClock& cl
         // the hand's skin drag it; keep the roll.
         face.vel = {0, 0};
         face.state = TrackState::Occluded;
-        face.conf = t.faceHandOverConfidence;
+        face.conf = tune.faceHandOverConfidence;
         return;
     }
     const cv::Point2f prev = face.pos;
     face.pos = m.p;
     face.vel = acquiring ? cv::Point2f{0, 0}
-                         : t.faceVelocityKeep * face.vel + t.faceVelocityGain * ((face.pos - prev) / stepF) * t.faceVelocityScale;
+                         : tune.faceVelocityKeep * face.vel +
+                               tune.faceVelocityGain * ((face.pos - prev) / stepF) * tune.faceVelocityScale;
     // Equivalent radius from the second moments (robust to the holes of eyes and mouth): a uniform
     // ellipse with semi-axes a, b has variances a^2/4, b^2/4, so sqrt(ab) = 2 (l1 l2)^(1/4).
     const double det = std::max(0.0, m.mu20 * m.mu02 - m.mu11 * m.mu11);
     const float rMeas = static_cast<float>(2.0 * std::pow(det, 0.25));
-    if (rMeas > t.minFaceRadiusMeasurePx && std::isfinite(rMeas))
-        face.r = acquiring ? rMeas : t.faceRadiusKeep * face.r + t.faceRadiusGain * rMeas;
+    if (rMeas > tune.minFaceRadiusMeasurePx && std::isfinite(rMeas))
+        face.r = acquiring ? rMeas : tune.faceRadiusKeep * face.r + tune.faceRadiusGain * rMeas;
     // Bounded by the detection and by the frame: skin chroma leaking into the background must not
     // grow the face without end.
-    face.r = std::clamp(face.r, t.faceRadiusMinStart * face.rStart,
-                        std::min(t.faceRadiusMaxStart * face.rStart,
-                                 t.faceRadiusMaxFrameSide * static_cast<float>(std::min(img.cols, img.rows))));
+    face.r = std::clamp(face.r, tune.faceRadiusMinStart * face.rStart,
+                        std::min(tune.faceRadiusMaxStart * face.rStart,
+                                 tune.faceRadiusMaxFrameSide * static_cast<float>(std::min(img.cols, img.rows))));
     // Roll: the eye line when both eyes are seen, else the blob's major axis.
-    std::optional<float> roll = eyeLineRoll(w, face.pos, face.r, face.roll, t);
-    if (roll && std::abs(angleDiffDeg(*roll, face.roll)) > t.maxRollJumpDeg && !acquiring) roll.reset();
-    if (!roll && elongation(m.mu20, m.mu02, m.mu11) > t.minRollElongation) roll = uprightRollDeg(m.mu20, m.mu02, m.mu11);
-    if (roll) face.roll = acquiring ? *roll : face.roll + t.rollGain * angleDiffDeg(*roll, face.roll);
-    if (face.calFrames < t.calibrationFrames && !acquiring) {
-        face.rCal = face.calFrames == 0 ? face.r : t.calibrationKeep * face.rCal + t.calibrationGain * face.r;
+    std::optional<float> roll = eyeLineRoll(w, face.pos, face.r, face.roll, tune);
+    if (roll && std::abs(angleDiffDeg(*roll, face.roll)) > tune.maxRollJumpDeg && !acquiring) roll.reset();
+    if (!roll && elongation(m.mu20, m.mu02, m.mu11) > tune.minRollElongation)
+        roll = uprightRollDeg(m.mu20, m.mu02, m.mu11);
+    if (roll) face.roll = acquiring ? *roll : face.roll + tune.rollGain * angleDiffDeg(*roll, face.roll);
+    if (face.calFrames < tune.calibrationFrames && !acquiring) {
+        face.rCal = face.calFrames == 0 ? face.r : tune.calibrationKeep * face.rCal + tune.calibrationGain * face.r;
         ++face.calFrames;
     }
     face.state = TrackState::Tracking;
-    face.conf = std::clamp(m.ownFill * t.faceFillConfidence, 0.0f, 1.0f);
+    face.conf = std::clamp(m.ownFill * tune.faceFillConfidence, 0.0f, 1.0f);
     // Slow adaptation of the skin model to lighting, from the inner face only.
     if (!acquiring && settings_.skinAdaptRate > 0 && clock.reached(settings_.skinAdaptFrames) && w.valid()) {
         cv::Mat inner = cv::Mat::zeros(w.ycc.size(), CV_8UC1);
         const cv::Point c(static_cast<int>((face.pos.x - static_cast<float>(w.roi.x)) / w.cellX),
                           static_cast<int>((face.pos.y - static_cast<float>(w.roi.y)) / w.cellY));
-        cv::circle(inner, c, std::max(1, static_cast<int>(t.skinAdaptFaceR * face.r / w.cellX)), 255, cv::FILLED);
+        cv::circle(inner, c, std::max(1, static_cast<int>(tune.skinAdaptFaceR * face.r / w.cellX)), 255, cv::FILLED);
         skin.adaptFromYCrCb(w.ycc, inner, settings_.skinAdaptRate);
     }
 }

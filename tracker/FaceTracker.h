@@ -27,14 +27,14 @@ namespace hd {
 struct FaceTrack {
     bool active = false;
     TrackState state = TrackState::Lost;
-    cv::Point2f pos;   ///< centre, pixels
-    cv::Point2f vel;   ///< pixels per frame
-    float r = 0;       ///< radius, pixels
-    float rCal = 0;    ///< radius at calibration, pixels (0 = not calibrated)
-    float rStart = 0;  ///< radius from the detection that started the track (bounds r)
-    int calFrames = 0; ///< frames that went into rCal
-    float roll = 0;    ///< degrees, + = counter-clockwise in the image
-    float conf = 0;    ///< confidence 0..1
+    cv::Point2f pos;     ///< centre, pixels
+    cv::Point2f vel;     ///< pixels per frame
+    float r = 0;         ///< radius, pixels
+    float rCal = 0;      ///< radius at calibration, pixels (0 = not calibrated)
+    float rStart = 0;    ///< radius from the detection that started the track (bounds r)
+    int calFrames = 0;   ///< frames that went into rCal
+    float roll = 0;      ///< degrees, + = counter-clockwise in the image
+    float conf = 0;      ///< confidence 0..1
     int missFrames = 0;  ///< frames in a row without the face's skin
 };
 

@@ -15,44 +15,45 @@ float newHandRadius(const HandPair& hands, const FaceTrack& face, const TrackerT
 }
 
 std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrack& face, const HandPair& hands,
-                                              const SkinModel& skin, int skinThreshold, bool mirrored,
-                                              float handRadius, const TrackerTuning& tuning) {
-    const TrackerTuning& t = tuning;
+                                              const SkinModel& skin, int skinThreshold, bool mirrored, float handRadius,
+                                              const TrackerTuning& tuning) {
     const float rGuess = handRadius;
-    const int gw = t.reducedFrameWidthCells;
-    cv::Mat ycc = reducedYCrCb(img, gw, t), prob, mask;
+    const int gw = tuning.reducedFrameWidthCells;
+    cv::Mat ycc = reducedYCrCb(img, gw, tuning), prob, mask;
     const int gh = ycc.rows;
-    const float sx = static_cast<float>(img.cols) / static_cast<float>(gw), sy = static_cast<float>(img.rows) / static_cast<float>(gh);
+    const float sx = static_cast<float>(img.cols) / static_cast<float>(gw),
+                sy = static_cast<float>(img.rows) / static_cast<float>(gh);
     skin.backProject(ycc, prob);
     cv::threshold(prob, mask, skinThreshold, 255, cv::THRESH_BINARY);
     // Remove what is already explained: the face with its neck, the tracked hand and its arm.
     auto toCell = [&](cv::Point2f p) { return cv::Point(static_cast<int>(p.x / sx), static_cast<int>(p.y / sy)); };
     cv::ellipse(mask, toCell(face.pos),
-                cv::Size(static_cast<int>(t.acquireFaceMaskWidthFaceR * face.r / sx),
-                         static_cast<int>(t.acquireFaceMaskHeightFaceR * face.r / sy)),
+                cv::Size(static_cast<int>(tuning.acquireFaceMaskWidthFaceR * face.r / sx),
+                         static_cast<int>(tuning.acquireFaceMaskHeightFaceR * face.r / sy)),
                 face.roll * -1.0, 0, 360, 0, cv::FILLED);
-    cv::rectangle(mask, toCell(face.pos + cv::Point2f(-t.acquireNeckHalfWidthFaceR * face.r, 0)),
-                  toCell(face.pos + cv::Point2f(t.acquireNeckHalfWidthFaceR * face.r, t.acquireNeckDepthFaceR * face.r)),
+    cv::rectangle(mask, toCell(face.pos + cv::Point2f(-tuning.acquireNeckHalfWidthFaceR * face.r, 0)),
+                  toCell(face.pos +
+                         cv::Point2f(tuning.acquireNeckHalfWidthFaceR * face.r, tuning.acquireNeckDepthFaceR * face.r)),
                   0, cv::FILLED);
     for (const HandTrack& h : hands) {
         if (!h.active) continue;
-        cv::circle(mask, toCell(h.pos), static_cast<int>(t.acquireHandMaskR1 * h.r / sx) + 1, 0, cv::FILLED);
+        cv::circle(mask, toCell(h.pos), static_cast<int>(tuning.acquireHandMaskR1 * h.r / sx) + 1, 0, cv::FILLED);
         for (const SupportRing& ring : h.rings)
-            cv::circle(mask, toCell({ring.x, ring.y}), static_cast<int>(t.acquireRingMaskR2 * ring.radius / sx) + 1, 0,
-                       cv::FILLED);
+            cv::circle(mask, toCell({ring.x, ring.y}),
+                       static_cast<int>(tuning.acquireRingMaskR2 * ring.radius / sx) + 1, 0, cv::FILLED);
         if (!h.rings.empty()) {
             // The forearm goes on past the last ring to the elbow: not a new hand either.
             const SupportRing& last = h.rings.back();
             const cv::Point2f dir = unit(cv::Point2f{last.x, last.y} - h.pos);
-            const cv::Point2f end = cv::Point2f{last.x, last.y} + dir * (t.acquireForearmLengthR2 * last.radius);
+            const cv::Point2f end = cv::Point2f{last.x, last.y} + dir * (tuning.acquireForearmLengthR2 * last.radius);
             cv::line(mask, toCell({last.x, last.y}), toCell(end), 0,
-                     std::max(1, static_cast<int>(t.acquireForearmThicknessR2 * last.radius / sx)));
+                     std::max(1, static_cast<int>(tuning.acquireForearmThicknessR2 * last.radius / sx)));
         }
     }
     cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::Mat());
     cv::Mat labels, stats, cents;
     const int n = cv::connectedComponentsWithStats(mask, labels, stats, cents, 8, CV_32S);
-    const float minArea = t.minHandBlobDisks * static_cast<float>(CV_PI) * rGuess * rGuess / (sx * sy);
+    const float minArea = tuning.minHandBlobDisks * static_cast<float>(CV_PI) * rGuess * rGuess / (sx * sy);
     std::vector<HandCandidate> cands;
     for (int k = 1; k < n; ++k) {
         const float area = static_cast<float>(stats.at<int>(k, cv::CC_STAT_AREA));
@@ -91,7 +92,7 @@ std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrac
                     eMax = p;
                 }
             }
-        const cv::Point2f lap = face.pos + cv::Point2f(0, t.lapBelowFaceR * face.r);
+        const cv::Point2f lap = face.pos + cv::Point2f(0, tuning.lapBelowFaceR * face.r);
         const cv::Point2f far = dist(eMin, lap) < dist(eMax, lap) ? eMin : eMax;
         const cv::Point2f inward = unit(cen - far);
         const float blobLen = dist(far, cen);
@@ -100,13 +101,14 @@ std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrac
         // otherwise (a sleeve over it) the anatomical default, down and out to the side.
         const int side = cen.x < face.pos.x ? (mirrored ? 1 : 0) : (mirrored ? 0 : 1);
         const cv::Point2f towards =
-            blobLen > t.forearmSeenR1 * rGuess
+            blobLen > tuning.forearmSeenR1 * rGuess
                 ? cen + inward * rGuess
-                : palm + unit(cv::Point2f(t.defaultForearmSideways * imageSideSign(side, mirrored), 1.0f)) *
-                             (t.defaultForearmReachR1 * rGuess);
+                : palm + unit(cv::Point2f(tuning.defaultForearmSideways * imageSideSign(side, mirrored), 1.0f)) *
+                             (tuning.defaultForearmReachR1 * rGuess);
         cands.push_back({palm, towards, area, cen.x - face.pos.x});
     }
-    std::sort(cands.begin(), cands.end(), [](const HandCandidate& a, const HandCandidate& b) { return a.area > b.area; });
+    std::sort(cands.begin(), cands.end(),
+              [](const HandCandidate& a, const HandCandidate& b) { return a.area > b.area; });
     return cands;
 }
 

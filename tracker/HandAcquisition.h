@@ -30,7 +30,7 @@ float newHandRadius(const HandPair& hands, const FaceTrack& face, const TrackerT
 /// The candidates of `img` (8UC3), largest first. `handRadius`: newHandRadius(); `skinThreshold`:
 /// 0..255; `mirrored`: TrackerSettings::mirrored.
 std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrack& face, const HandPair& hands,
-                                              const SkinModel& skin, int skinThreshold, bool mirrored,
-                                              float handRadius, const TrackerTuning& tuning);
+                                              const SkinModel& skin, int skinThreshold, bool mirrored, float handRadius,
+                                              const TrackerTuning& tuning);
 
 }  // namespace hd

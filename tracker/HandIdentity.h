@@ -22,9 +22,6 @@ public:
     /// (FrameClock) after the last.
     void update(HandPair& hands, int step);
 
-    /// Frames the two hands have overlapped (0 once they have been apart long enough).
-    int mergedFrames() const { return mergedFrames_; }
-
 private:
     // Before any overlap: "separated long ago".
     static constexpr int kSeparatedLongAgo = 1000;

@@ -17,17 +17,17 @@ namespace hd {
 struct HandTrack {
     bool active = false;
     TrackState state = TrackState::Lost;
-    cv::Point2f pos;          ///< palm centre, pixels
-    cv::Point2f vel;          ///< pixels per frame
-    float r = 0;              ///< R1, pixels
-    float rCal = 0;           ///< R1 at calibration, pixels (0 = not calibrated)
-    int calFrames = 0;        ///< frames that went into rCal
-    float conf = 0;           ///< confidence 0..1
-    int missFrames = 0;       ///< frames in a row without own skin
-    int overlapFrames = 0;    ///< frames in a row this hand has overlapped the other one
-    float chainMass = 0;      ///< forearm skin the rings saw this frame (ring areas)
+    cv::Point2f pos;        ///< palm centre, pixels
+    cv::Point2f vel;        ///< pixels per frame
+    float r = 0;            ///< R1, pixels
+    float rCal = 0;         ///< R1 at calibration, pixels (0 = not calibrated)
+    int calFrames = 0;      ///< frames that went into rCal
+    float conf = 0;         ///< confidence 0..1
+    int missFrames = 0;     ///< frames in a row without own skin
+    int overlapFrames = 0;  ///< frames in a row this hand has overlapped the other one
+    float chainMass = 0;    ///< forearm skin the rings saw this frame (ring areas)
     std::vector<SupportRing> rings;
-    cv::Point2f elbow;        ///< far end of the chain when last seen clear of the other hand
+    cv::Point2f elbow;  ///< far end of the chain when last seen clear of the other hand
     HandShapeClassifier shape;
     ShapeHistogram lastHist{};
     bool histValid = false;

@@ -54,15 +54,14 @@ void HandTracker::start(int h, cv::Point2f palm, cv::Point2f forearmTowards, flo
     t.elbow = t.rings.empty() ? forearmTowards : cv::Point2f{t.rings.back().x, t.rings.back().y};
 }
 
-void HandTracker::acquire(const cv::Mat& img, const FaceTracker& face, const SkinModel& skin,
-                          std::int64_t framesSeen, int step, std::vector<ShapeEvent>& events) {
+void HandTracker::acquire(const cv::Mat& img, const FaceTracker& face, const SkinModel& skin, std::int64_t framesSeen,
+                          int step, std::vector<ShapeEvent>& events) {
     if (!face.active()) return;
     const bool needR = !hands_[0].active, needL = !hands_[1].active;
     if (!needR && !needL) return;
     const float rGuess = newHandRadius(hands_, face.face(), tuning_);
-    const std::vector<HandCandidate> cands =
-        findHandCandidates(img, face.face(), hands_, skin, hd::skinLevel(settings_.skinThreshold), settings_.mirrored,
-                           rGuess, tuning_);
+    const std::vector<HandCandidate> cands = findHandCandidates(
+        img, face.face(), hands_, skin, hd::skinLevel(settings_.skinThreshold), settings_.mirrored, rGuess, tuning_);
     std::array<bool, 2> used{false, false};
     std::vector<bool> taken(cands.size(), false);
     // First by side (right hand on the image's left when unmirrored), then anything left.
@@ -90,35 +89,34 @@ void HandTracker::acquire(const cv::Mat& img, const FaceTracker& face, const Ski
 // ---------------------------------------------------------------------------------------------
 
 void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTracker& faceTracker,
-                        const SkinModel& skin, std::int64_t framesSeen, int step,
-                        std::vector<ShapeEvent>& events) {
-    const TrackerTuning& k = tuning_;
+                        const SkinModel& skin, std::int64_t framesSeen, int step, std::vector<ShapeEvent>& events) {
+    const TrackerTuning& tune = tuning_;
     HandTrack& t = hands_[static_cast<std::size_t>(h)];
     if (!t.active) return;
     const HandTrack& o = hands_[static_cast<std::size_t>(1 - h)];
     const FaceTrack& face = faceTracker.face();
     const float stepF = static_cast<float>(step);  // nominal frames since the last frame
     cv::Point2f pred = t.pos + t.vel * stepF;
-    const bool touchingOther = o.active && dist(pred, o.pos) < k.handsOverlapScale * (t.r + o.r);
+    const bool touchingOther = o.active && dist(pred, o.pos) < tune.handsOverlapScale * (t.r + o.r);
     // Over the other forearm (Fig. 7, 1-b) the skin under the hand is that arm's too: its rings
     // claim it as soon as the estimate lags the hand by about R1, and the skin centroid then
     // settles on one of the forearms. There the hand's own motion (handMotion) predicts it and
     // the skin measurement only nudges it (overArmSkinPull).
     const bool onOtherArm =
-        o.active && !touchingOther && !acquiring && nearRings(t.pos, o.rings, k.onOtherArmR1 * t.r);
+        o.active && !touchingOther && !acquiring && nearRings(t.pos, o.rings, tune.onOtherArmR1 * t.r);
     bool moving = false;  // predicted by handMotion
     if (onOtherArm) {
-        if (const auto moved = handMotion(img, t, k)) {
+        if (const auto moved = handMotion(img, t, tune)) {
             pred = t.pos + *moved;
             moving = true;
         }
     }
-    const bool nearOther = o.active && dist(pred, o.pos) < k.handsOverlapScale * (t.r + o.r);
-    const bool nearFace = face.active && dist(pred, face.pos) < face.r + k.nearFaceR1 * t.r;
+    const bool nearOther = o.active && dist(pred, o.pos) < tune.handsOverlapScale * (t.r + o.r);
+    const bool nearFace = face.active && dist(pred, face.pos) < face.r + tune.nearFaceR1 * t.r;
     SearchWindow& w = handWindow_;
     sampleWindow(w, img, skin, pred, settings_.handWindowScale * t.r, settings_.gridSize,
                  hd::skinLevel(settings_.skinThreshold), nearFace || nearOther ? Edges::ContourAndLuma : Edges::Contour,
-                 k, true);
+                 tune, true);
     // Two hands on top of each other (Fig. 7, 1-a): the cells cannot be split between them, and
     // letting them compete deadlocks each estimate on the other's path. Both then read the
     // merged blob and lean on their motion prediction; identities are checked when they part.
@@ -133,26 +131,26 @@ void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTra
         appendForearm(others, u);
     }
     faceTracker.appendCompetitors(others);
-    Measurement m = measurePart(w, pred, t.r, k.handMeasureR1, others, settings_.colorWeight, settings_.edgeWeight,
-                                acquiring ? k.handAcquireIterations : k.handTrackIterations, true, k,
+    Measurement m = measurePart(w, pred, t.r, tune.handMeasureR1, others, settings_.colorWeight, settings_.edgeWeight,
+                                acquiring ? tune.handAcquireIterations : tune.handTrackIterations, true, tune,
                                 settings_.palmWeight);
     const float diskArea = static_cast<float>(CV_PI) * t.r * t.r;
-    if (!m.valid || m.area < k.minHandAreaDisks * diskArea) {
+    if (!m.valid || m.area < tune.minHandAreaDisks * diskArea) {
         // No own skin: predicted (occluded) for a while, then lost and searched for again.
         t.pos = pred;
         t.vel = decayed(t.vel,
-                        nearOther && t.overlapFrames < k.overlapDecayFrames ? k.missOverlapVelocityKeep
-                                                                           : k.missVelocityKeep,
+                        nearOther && t.overlapFrames < tune.overlapDecayFrames ? tune.missOverlapVelocityKeep
+                                                                               : tune.missVelocityKeep,
                         step);
-        t.conf = k.handMissConfidence;
+        t.conf = tune.handMissConfidence;
         t.state = TrackState::Occluded;
         t.shape.updateUnknown();
         t.histValid = false;
         // Hidden behind something that can hide a hand (the other hand or arm, the face):
         // occluded, predicted, for up to maxOccludedFrames. Gone with nothing in front of it
         // (out of the picture, dropped to the lap): lost after a few frames, and searched for.
-        const bool occluder = nearOther || nearFace || (o.active && nearRings(pred, o.rings, t.r, k.occluderRingR2));
-        const int limit = occluder ? settings_.maxOccludedFrames : k.unseenToLostFrames;
+        const bool occluder = nearOther || nearFace || (o.active && nearRings(pred, o.rings, t.r, tune.occluderRingR2));
+        const int limit = occluder ? settings_.maxOccludedFrames : tune.unseenToLostFrames;
         t.missFrames += step;
         if (t.missFrames > limit || acquiring) {
             t.active = false;
@@ -163,7 +161,7 @@ void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTra
     }
     t.missFrames = 0;
     const cv::Point2f prev = t.pos;
-    const bool ambiguous = nearOther || (nearFace && m.fill > k.ambiguousFaceFill);
+    const bool ambiguous = nearOther || (nearFace && m.fill > tune.ambiguousFaceFill);
     if (ambiguous && !acquiring) {
         // Two skin parts overlap: the split of the cells between them is uncertain, so the
         // motion prediction weighs as much as the measurement and the velocity is kept.
@@ -171,29 +169,29 @@ void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTra
             // Crossing hands pass through each other within a few frames: pure prediction then.
             // A hand that stays on the other one (resting on its arm) is measured again,
             // gently, so that the estimate does not drift away on a dying velocity.
-            const float pull = t.overlapFrames < k.pureOverlapFrames ? 0.0f : k.overlapPull;
+            const float pull = t.overlapFrames < tune.pureOverlapFrames ? 0.0f : tune.overlapPull;
             t.pos = pred + pull * (m.p - pred);
-            if (t.overlapFrames >= k.overlapDecayFrames) t.vel = decayed(t.vel, k.overlapVelocityKeep, step);
+            if (t.overlapFrames >= tune.overlapDecayFrames) t.vel = decayed(t.vel, tune.overlapVelocityKeep, step);
             t.state = TrackState::Occluded;
-            t.conf = k.handOverlapConfidence;
+            t.conf = tune.handOverlapConfidence;
         } else {
-            t.pos = k.overFacePredictionWeight * pred + k.overFaceMeasureWeight * m.p;
+            t.pos = tune.overFacePredictionWeight * pred + tune.overFaceMeasureWeight * m.p;
             t.state = TrackState::Tracking;
-            t.conf = k.handOverFaceConfidence;
+            t.conf = tune.handOverFaceConfidence;
         }
     } else {
-        t.pos = moving ? pred + k.overArmSkinPull * (m.p - pred) : m.p;
+        t.pos = moving ? pred + tune.overArmSkinPull * (m.p - pred) : m.p;
         t.vel = acquiring ? cv::Point2f{0, 0}
-                          : k.handVelocityKeep * t.vel + k.handVelocityGain * ((t.pos - prev) / stepF);
+                          : tune.handVelocityKeep * t.vel + tune.handVelocityGain * ((t.pos - prev) / stepF);
         t.state = TrackState::Tracking;
-        t.conf = std::clamp(m.ownFill * k.handFillConfidence, 0.0f, 1.0f);
+        t.conf = std::clamp(m.ownFill * tune.handFillConfidence, 0.0f, 1.0f);
         // R1 follows the part's size: equivalent radius of its own skin (palm + finger bases).
         const float rMeas = std::sqrt(m.area / static_cast<float>(CV_PI));
-        float rNew = acquiring ? rMeas : k.handRadiusKeep * t.r + k.handRadiusGain * rMeas;
-        if (t.rCal > 0) rNew = std::clamp(rNew, k.handRadiusMinCal * t.rCal, k.handRadiusMaxCal * t.rCal);
-        t.r = std::max(k.minHandRadiusPx, rNew);
-        if (!acquiring && t.calFrames < k.calibrationFrames) {
-            t.rCal = t.calFrames == 0 ? t.r : k.calibrationKeep * t.rCal + k.calibrationGain * t.r;
+        float rNew = acquiring ? rMeas : tune.handRadiusKeep * t.r + tune.handRadiusGain * rMeas;
+        if (t.rCal > 0) rNew = std::clamp(rNew, tune.handRadiusMinCal * t.rCal, tune.handRadiusMaxCal * t.rCal);
+        t.r = std::max(tune.minHandRadiusPx, rNew);
+        if (!acquiring && t.calFrames < tune.calibrationFrames) {
+            t.rCal = t.calFrames == 0 ? t.r : tune.calibrationKeep * t.rCal + tune.calibrationGain * t.r;
             ++t.calFrames;
         }
     }
@@ -231,20 +229,20 @@ void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTra
 // too) or run out of the frame or the search.
 void HandTracker::followArmToItsEnd(const cv::Mat& img, HandTrack& t, const HandTrack& o, const FaceTrack& face,
                                     const SkinModel& skin) const {
-    const TrackerTuning& k = tuning_;
+    const TrackerTuning& tune = tuning_;
     if (t.rings.empty()) return;
     const cv::Point2f u = unit(t.pos - cv::Point2f{t.rings[0].x, t.rings[0].y});
     if (!(std::abs(u.x) + std::abs(u.y) > 0.0f)) return;
     const cv::Point2f n(-u.y, u.x);
-    const float step = k.armEndStepR1 * t.r;
-    const int steps = static_cast<int>(k.armEndSearchR1 / k.armEndStepR1);
+    const float step = tune.armEndStepR1 * t.r;
+    const int steps = static_cast<int>(tune.armEndSearchR1 / tune.armEndStepR1);
     cv::Mat samples(1, 3 * steps, CV_8UC3, cv::Scalar(0, 0, 0));
     std::vector<bool> usable(static_cast<std::size_t>(steps), false);
     for (int s = 0; s < steps; ++s) {
         const cv::Point2f q = t.pos + u * (step * static_cast<float>(s + 1));
         bool ok = true;
         for (int a = -1; a <= 1; ++a) {
-            const cv::Point2f p = q + n * (k.armEndAcrossR1 * t.r * static_cast<float>(a));
+            const cv::Point2f p = q + n * (tune.armEndAcrossR1 * t.r * static_cast<float>(a));
             const int x = cvRound(p.x), y = cvRound(p.y);
             if (x < 0 || y < 0 || x >= img.cols || y >= img.rows) {
                 ok = false;
@@ -252,11 +250,11 @@ void HandTracker::followArmToItsEnd(const cv::Mat& img, HandTrack& t, const Hand
             }
             samples.at<cv::Vec3b>(0, 3 * s + a + 1) = img.at<cv::Vec3b>(y, x);
         }
-        if (face.active && (dist(q, face.pos) < k.armEndFaceStopFaceR * face.r ||
-                            (std::abs(q.x - face.pos.x) < k.armEndNeckHalfWidthFaceR * face.r && q.y > face.pos.y &&
-                             q.y < face.pos.y + k.armEndNeckDepthFaceR * face.r)))
+        if (face.active && (dist(q, face.pos) < tune.armEndFaceStopFaceR * face.r ||
+                            (std::abs(q.x - face.pos.x) < tune.armEndNeckHalfWidthFaceR * face.r && q.y > face.pos.y &&
+                             q.y < face.pos.y + tune.armEndNeckDepthFaceR * face.r)))
             ok = false;
-        if (o.active && dist(q, o.pos) < k.armEndOtherHandStopR1 * o.r) ok = false;
+        if (o.active && dist(q, o.pos) < tune.armEndOtherHandStopR1 * o.r) ok = false;
         usable[static_cast<std::size_t>(s)] = ok;
     }
     cv::Mat ycc;
@@ -270,12 +268,12 @@ void HandTracker::followArmToItsEnd(const cv::Mat& img, HandTrack& t, const Hand
             const cv::Vec3b c = ycc.at<cv::Vec3b>(0, 3 * s + a);
             skinCount += skin.probability(c[0], c[1], c[2]) > level;
         }
-        if (skinCount < k.armEndMinSkinSamples) break;
+        if (skinCount < tune.armEndMinSkinSamples) break;
         run = s + 1;
     }
     if (run == steps) return;  // runs on out of the search: not a clear end
     const float reach = step * static_cast<float>(run);
-    if (reach < k.armEndRunR1 * t.r) return;
+    if (reach < tune.armEndRunR1 * t.r) return;
     // The run ends at the finger tips or the knuckles: the palm is about one R1 back.
     t.pos += u * (reach - t.r);
     t.vel = {0, 0};

@@ -38,8 +38,8 @@ public:
 
     /// Looks for the hands not tracked (none without a face), starts them on skin blobs (by image
     /// side when both are lost) and settles them within this frame.
-    void acquire(const cv::Mat& img, const FaceTracker& face, const SkinModel& skin, std::int64_t framesSeen,
-                 int step, std::vector<ShapeEvent>& events);
+    void acquire(const cv::Mat& img, const FaceTracker& face, const SkinModel& skin, std::int64_t framesSeen, int step,
+                 std::vector<ShapeEvent>& events);
     /// One frame of hand `h` (0 right, 1 left), `step` nominal frames (FrameClock) after the last;
     /// `acquiring`: settling a new track. Shape flips go to `events`, stamped `framesSeen`.
     void track(const cv::Mat& img, int h, bool acquiring, const FaceTracker& face, const SkinModel& skin,

@@ -21,7 +21,8 @@ Measurement measurePart(const SearchWindow& w, cv::Point2f start, float r, float
     if (!w.valid() || !(r > tuning.minPartRadiusPx)) return m;
     // The centre moves less than r/2 over the iterations; the shape mask looks further out, to the
     // finger tips.
-    const float reach = std::max(maxD + tuning.measureReachMarginR, wantMask ? shapeReach + tuning.measureReachMarginR : 0.0f) * r;
+    const float reach =
+        std::max(maxD + tuning.measureReachMarginR, wantMask ? shapeReach + tuning.measureReachMarginR : 0.0f) * r;
     const cv::Rect2f box(start.x - reach, start.y - reach, 2 * reach, 2 * reach);
     std::vector<Competitor> near;
     for (const Competitor& c : others) {
@@ -29,13 +30,16 @@ Measurement measurePart(const SearchWindow& w, cv::Point2f start, float r, float
         const cv::Point2f q(std::clamp(c.p.x, box.x, box.x + box.width), std::clamp(c.p.y, box.y, box.y + box.height));
         float d2 = c.dist2(q);
         if (c.capsule()) {
-            const cv::Point2f q2(std::clamp(c.b.x, box.x, box.x + box.width), std::clamp(c.b.y, box.y, box.y + box.height));
+            const cv::Point2f q2(std::clamp(c.b.x, box.x, box.x + box.width),
+                                 std::clamp(c.b.y, box.y, box.y + box.height));
             d2 = std::min(d2, c.dist2(q2));
             const cv::Point2f mid = 0.5f * (c.p + c.b);
-            const cv::Point2f q3(std::clamp(mid.x, box.x, box.x + box.width), std::clamp(mid.y, box.y, box.y + box.height));
+            const cv::Point2f q3(std::clamp(mid.x, box.x, box.x + box.width),
+                                 std::clamp(mid.y, box.y, box.y + box.height));
             d2 = std::min(d2, c.dist2(q3));
         }
-        if (d2 < (maxD * tuning.competitorCullScale * c.r) * (maxD * tuning.competitorCullScale * c.r)) near.push_back(c);
+        if (d2 < (maxD * tuning.competitorCullScale * c.r) * (maxD * tuning.competitorCullScale * c.r))
+            near.push_back(c);
     }
     // limit2[cell]: squared normalised distance of the nearest competitor (cells out of reach: -1).
     const int cols = w.skin.cols, rows = w.skin.rows;
@@ -91,7 +95,8 @@ Measurement measurePart(const SearchWindow& w, cv::Point2f start, float r, float
                 const float d2 = dd / r2;
                 if (lim[i] < d2) continue;
                 if (d2 > max2) {
-                    if (last && wantMask && sk[i] && d2 <= shapeReach * shapeReach) m.ownMask.at<std::uint8_t>(j, i) = 255;
+                    if (last && wantMask && sk[i] && d2 <= shapeReach * shapeReach)
+                        m.ownMask.at<std::uint8_t>(j, i) = 255;
                     continue;
                 }
                 if (co[i]) {

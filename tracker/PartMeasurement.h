@@ -19,8 +19,8 @@ namespace hd {
 /// A part competing for cells: a disk (centre p, radius r) or a capsule (a forearm segment from p
 /// to b, radius r, between two consecutive support rings).
 struct Competitor {
-    cv::Point2f p;   ///< centre, or one end of the segment, pixels
-    float r;         ///< radius, pixels
+    cv::Point2f p;                       ///< centre, or one end of the segment, pixels
+    float r;                             ///< radius, pixels
     cv::Point2f b{std::nanf(""), 0.0f};  ///< other end of the segment; NaN for a disk
     bool capsule() const { return !std::isnan(b.x); }
     /// Squared distance, pixels^2, from q to the centre (disk) or the segment (capsule).
@@ -40,14 +40,14 @@ struct Competitor {
 /// What measurePart found.
 struct Measurement {
     bool valid = false;
-    cv::Point2f p;          ///< Eq. 3 centre, pixels
-    float area = 0;         ///< own skin area, frame px^2
-    float fill = 0;         ///< fraction of the disk of radius R that is skin (any owner)
-    float ownFill = 0;      ///< fraction of the disk of radius R that is own skin
-    cv::Mat ownMask;        ///< own skin cells within maxD (for the shape descriptor)
-    cv::Mat coreMask;       ///< own palm cells (fingers opened away)
-    float palmRadiusCells = 0;  ///< radius of the largest disk inside the palm cells (grid cells)
-    cv::Point2f palmCentre;     ///< its centre, frame px (valid when palmRadiusCells > 0)
+    cv::Point2f p;                        ///< Eq. 3 centre, pixels
+    float area = 0;                       ///< own skin area, frame px^2
+    float fill = 0;                       ///< fraction of the disk of radius R that is skin (any owner)
+    float ownFill = 0;                    ///< fraction of the disk of radius R that is own skin
+    cv::Mat ownMask;                      ///< own skin cells within maxD (for the shape descriptor)
+    cv::Mat coreMask;                     ///< own palm cells (fingers opened away)
+    float palmRadiusCells = 0;            ///< radius of the largest disk inside the palm cells (grid cells)
+    cv::Point2f palmCentre;               ///< its centre, frame px (valid when palmRadiusCells > 0)
     double mu20 = 0, mu02 = 0, mu11 = 0;  ///< second central moments of own skin, frame px^2
 };
 

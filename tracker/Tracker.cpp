@@ -59,7 +59,7 @@ struct Tracker::Impl {
     std::string inputMsg;
     std::int64_t framesSeen = 0;
     FrameClock clock{tuning.nominalFrameRateHz};  ///< nominal frames, from the frames' timestamps
-    cv::Mat bgr;  ///< the converted frame when the input is not 8UC3
+    cv::Mat bgr;                                  ///< the converted frame when the input is not 8UC3
     cv::Size frameSize;
 
     explicit Impl(const TrackerSettings& st)
@@ -142,8 +142,10 @@ struct Tracker::Impl {
             frameSize = img.size();
         }
         try {
-            if (!face.active()) face.acquire(img, clock, framesSeen, skin, hands.hands());
-            else face.track(img, false, clock, skin, hands.hands());
+            if (!face.active())
+                face.acquire(img, clock, framesSeen, skin, hands.hands());
+            else
+                face.track(img, false, clock, skin, hands.hands());
             for (int h = 0; h < 2; ++h) hands.track(img, h, false, face, skin, framesSeen, step, events);
             for (int h = 0; h < 2; ++h) hands.trackChain(img, h, face, skin);
             identity.update(hands.hands(), step);

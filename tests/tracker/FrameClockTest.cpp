@@ -33,13 +33,13 @@ TEST(FrameClock, FifteenFpsIsTwoStepsAndADroppedFrameCounts) {
 TEST(FrameClock, NoUsableTimestampIsOneStep) {
     FrameClock clock(30.0);
     EXPECT_EQ(clock.advance(std::numeric_limits<double>::quiet_NaN()), 1);
-    EXPECT_EQ(clock.advance(1.0), 1);                // first finite timestamp
-    EXPECT_EQ(clock.advance(1.0), 1);                // time did not advance
-    EXPECT_EQ(clock.advance(0.5), 1);                // went back (a clip restarted)
-    EXPECT_EQ(clock.advance(0.5 + 1.0 / 30.0), 1);   // and goes on from there
+    EXPECT_EQ(clock.advance(1.0), 1);               // first finite timestamp
+    EXPECT_EQ(clock.advance(1.0), 1);               // time did not advance
+    EXPECT_EQ(clock.advance(0.5), 1);               // went back (a clip restarted)
+    EXPECT_EQ(clock.advance(0.5 + 1.0 / 30.0), 1);  // and goes on from there
     EXPECT_EQ(clock.advance(std::numeric_limits<double>::infinity()), 1);
-    EXPECT_EQ(clock.advance(0.5 + 3.0 / 30.0), 2);   // the infinite one was not kept
-    EXPECT_EQ(clock.advance(0.5 + 3.2 / 30.0), 1);   // under half a frame still counts as one
+    EXPECT_EQ(clock.advance(0.5 + 3.0 / 30.0), 2);  // the infinite one was not kept
+    EXPECT_EQ(clock.advance(0.5 + 3.2 / 30.0), 1);  // under half a frame still counts as one
     EXPECT_EQ(clock.advance(1.0e9), FrameClock::kMaxStep);
 }
 
