@@ -2,4 +2,5 @@
 add_subdirectory(sim)
 add_subdirectory(tracker)
 add_subdirectory(render)
+add_subdirectory(app)
 add_subdirectory(synth)

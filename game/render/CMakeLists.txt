@@ -15,8 +15,10 @@ add_library(handdrive_render
   ImageIo.cpp
   MeshBuilder.cpp
   ModelData.cpp
+  PictureInPicture.cpp
   Renderer.cpp
   Shader.cpp
+  VirtualPerson.cpp
 )
 target_include_directories(handdrive_render PUBLIC ${CMAKE_SOURCE_DIR}/game)
 target_link_libraries(handdrive_render

@@ -40,6 +40,7 @@ std::expected<std::unique_ptr<GameScene>, std::string> GameScene::create(const G
     auto car = GpuModel::upload(*carData);
     if (!car) return std::unexpected(car.error());
     scene->car_ = std::move(*car);
+    if (glm::vec3 lo, hi; carData->bounds(lo, hi)) scene->groundBelowOriginM_ = std::max(0.0f, -lo.y);
     scene->poser_ = std::make_unique<CarPoser>(*scene->car_);
     if (!scene->poser_->complete())
         scene->warnings_.push_back(carPath.string() + ": no wheel_fl/fr/rl/rr or steering_wheel nodes; they will not move");
@@ -58,6 +59,13 @@ std::expected<std::unique_ptr<GameScene>, std::string> GameScene::create(const G
     auto world = GpuModel::upload(worldData);
     if (!world) return std::unexpected(world.error());
     scene->world_ = std::move(*world);
+
+    auto pip = PictureInPicture::create(s.dataDir / "shaders");
+    if (!pip) return std::unexpected(pip.error());
+    scene->pip_ = std::move(*pip);
+    auto avatar = VirtualPerson::create();
+    if (!avatar) return std::unexpected(avatar.error());
+    scene->avatar_ = std::move(*avatar);
 
     if (s.hud) {
         auto hud = Hud::create(s.window);
@@ -91,15 +99,28 @@ CameraView GameScene::currentView(const CarState& car) const {
     return chase_.view();
 }
 
-HudAction GameScene::render(const CarState& car, glm::ivec2 size, std::uint32_t target, const HudData* hud, float dtS) {
+glm::mat4 GameScene::avatarRoot(const CarState& car, const CameraView& view) const {
+    const VirtualPersonSettings& s = avatar_->settings();
+    return hd::avatarRoot(car.position, car.yawRad, mode_ == CameraMode::Cockpit ? s.aheadOfCockpitM : s.besideCarM,
+                          groundBelowOriginM_, view.eye);
+}
+
+HudAction GameScene::render(const CarState& car, glm::ivec2 size, std::uint32_t target, const HudData* hud, float dtS,
+                            const SceneOverlays* overlays) {
     poser_->pose(car, locals_);
-    const DrawItem items[2] = {{car_.get(), poser_->root(car), &locals_, true}, {world_.get(), glm::mat4(1.0f), nullptr, true}};
     const CameraView view = currentView(car);
-    renderer_->render(view, items, size, target, car.position);
+    items_.clear();
+    items_.push_back({car_.get(), poser_->root(car), &locals_, true});
+    items_.push_back({world_.get(), glm::mat4(1.0f), nullptr, true});
+    if (overlays && overlays->avatar) avatar_->appendItems(*overlays->avatar, avatarRoot(car, view), items_);
+    renderer_->render(view, items_, size, target, car.position);
     if (!debug_.empty()) {
         renderer_->renderLines(view, debug_, size, target);
         debug_.clear();
     }
+    // Under the HUD, so that a pause menu stays on top; below its top-right panel when it is shown.
+    if (overlays && overlays->pip)
+        pip_->draw(*overlays->pip, size, target, hud && hud_ ? hudTopRightPanelBottomPx(size) : 0.0f);
     if (hud && hud_) return hud_->draw(*hud, size, dtS);
     return HudAction::None;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // GameScene: the driving scene as the player sees it — car model posed from a CarState, the circuit
-// model (or a plain ground when there is none), the active camera rig and the HUD. One object used by
+// model (or a plain ground when there is none), the active camera rig, the HUD and, on request, the
+// tracking checks (SceneOverlays: the camera picture-in-picture and the virtual person). One object used by
 // the window game, headless drives, tests and the frame-time benchmark, so they all see the same frame.
 
 #include <expected>
@@ -12,7 +13,10 @@
 #include "render/CarPose.h"
 #include "render/GpuModel.h"
 #include "render/Hud.h"
+#include "render/PictureInPicture.h"
 #include "render/Renderer.h"
+#include "render/SceneOverlays.h"
+#include "render/VirtualPerson.h"
 
 struct GLFWwindow;
 
@@ -40,9 +44,14 @@ public:
     void snapCamera(const CarState& car);
     /// Advances the camera rigs by dtS (render time) following `car` (already interpolated).
     void updateCamera(float dtS, const CarState& car);
-    /// Draws car + world + (optionally) HUD into framebuffer `target` of `size` pixels.
-    /// Returns the HUD's pause-menu action.
-    HudAction render(const CarState& car, glm::ivec2 size, std::uint32_t target, const HudData* hud, float dtS);
+    /// Draws car + world + (optionally) HUD into framebuffer `target` of `size` pixels, and the
+    /// `overlays` that are set (null = none): the virtual person in the scene, the camera picture in
+    /// the top-right corner below the HUD's FPS panel. Returns the HUD's pause-menu action.
+    HudAction render(const CarState& car, glm::ivec2 size, std::uint32_t target, const HudData* hud, float dtS,
+                     const SceneOverlays* overlays = nullptr);
+    /// Figure-to-world transform of the virtual person for `car` seen from `view` (beside the car on
+    /// its right for the chase and orbit cameras, ahead on the right in the cockpit).
+    glm::mat4 avatarRoot(const CarState& car, const CameraView& view) const;
 
     CameraView currentView(const CarState& car) const;
     /// Lines to draw over the next frame (fill with Simulation::drawDebug); cleared after each render.
@@ -57,6 +66,10 @@ private:
     std::unique_ptr<GpuModel> car_, world_;
     std::unique_ptr<CarPoser> poser_;
     std::unique_ptr<Hud> hud_;
+    std::unique_ptr<PictureInPicture> pip_;
+    std::unique_ptr<VirtualPerson> avatar_;
+    float groundBelowOriginM_ = 0.0f;  ///< car origin above the bottom of its tyres, metres
+    std::vector<DrawItem> items_;
     ChaseCamera chase_;
     OrbitCamera orbit_;
     CameraMode mode_ = CameraMode::Chase;

@@ -1,5 +1,6 @@
 #include "render/Hud.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -25,6 +26,18 @@ std::string formatLapTime(double s) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%lld:%02lld.%03lld", ms / 60000, (ms / 1000) % 60, ms % 1000);
     return buf;
+}
+
+namespace {
+// Font and panel scale: the HUD is laid out for 720 rows and never shrinks below 60 %.
+float hudScale(float rows) { return std::max(0.6f, rows / 720.0f); }
+constexpr float kPadPx = 12.0f;  // gap to the frame's edges at scale 1
+}  // namespace
+
+float hudTopRightPanelBottomPx(glm::ivec2 size) {
+    // One text line (ImGui's default 13 px font, scaled) inside the default 8 px window padding.
+    const float scale = hudScale(static_cast<float>(size.y));
+    return kPadPx * scale + 13.0f * scale + 2.0f * 8.0f;
 }
 
 std::expected<std::unique_ptr<Hud>, std::string> Hud::create(GLFWwindow* window) {
@@ -104,7 +117,7 @@ HudAction Hud::layout(const HudData& d, glm::ivec2 size, float dtS) {
         io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
     }
     io.DeltaTime = std::isfinite(dtS) && dtS > 0.0f ? dtS : 1.0f / 60.0f;
-    const float scale = std::max(0.6f, static_cast<float>(size.y) / 720.0f);
+    const float scale = hudScale(static_cast<float>(size.y));
     io.FontGlobalScale = scale;
     ImGui::NewFrame();
     HudAction action = HudAction::None;
@@ -112,7 +125,7 @@ HudAction Hud::layout(const HudData& d, glm::ivec2 size, float dtS) {
     const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
                                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
                                    ImGuiWindowFlags_NoNav | ImGuiWindowFlags_AlwaysAutoResize;
-    const float W = io.DisplaySize.x, H = io.DisplaySize.y, pad = 12.0f * scale;
+    const float W = io.DisplaySize.x, H = io.DisplaySize.y, pad = kPadPx * scale;
 
     // --- Top left: lap, times, checkpoints.
     ImGui::SetNextWindowPos(ImVec2(pad, pad));

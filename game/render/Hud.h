@@ -40,6 +40,9 @@ enum class HudAction { None, Resume, Reset, Quit };
 PedalZone displayedZone(const Controls& controls);
 /// "1:23.456" (minutes:seconds.millis); "--:--.---" for negative or non-finite values.
 std::string formatLapTime(double seconds);
+/// Frame rows (pixels from the top) the HUD's top-right panel (FPS, camera) covers in a frame of
+/// `size` pixels, so that other corner overlays (the picture-in-picture) can sit below it.
+float hudTopRightPanelBottomPx(glm::ivec2 size);
 
 class Hud {
 public:

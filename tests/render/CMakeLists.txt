@@ -11,6 +11,7 @@ add_executable(render_unit_tests
   MeshBuilderTest.cpp
   ShaderLogTest.cpp
   TrackMeshTest.cpp
+  VirtualPersonTest.cpp
 )
 target_link_libraries(render_unit_tests PRIVATE handdrive_render handdrive_input handdrive_trackmesh GTest::gtest_main handdrive_warnings)
 target_compile_definitions(render_unit_tests PRIVATE HANDDRIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -18,6 +19,7 @@ gtest_discover_tests(render_unit_tests)
 
 add_executable(render_headless_tests
   HeadlessRenderTest.cpp
+  HeadlessOverlayTest.cpp
 )
 target_link_libraries(render_headless_tests PRIVATE handdrive_render PkgConfig::EPOXY GTest::gtest_main handdrive_warnings)
 target_compile_definitions(render_headless_tests PRIVATE HANDDRIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

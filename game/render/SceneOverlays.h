@@ -1,0 +1,15 @@
+#pragma once
+// SceneOverlays: the optional extras GameScene::render draws over the driving scene, for checking what
+// the tracker sees. Each null pointer = that extra is not drawn. Plain, borrowed data.
+
+#include "render/AvatarPose.h"
+#include "render/ImageView.h"
+
+namespace hd {
+
+struct SceneOverlays {
+    const ImageView* pip = nullptr;      ///< camera picture with the gesture overlay, top-right corner
+    const AvatarPose* avatar = nullptr;  ///< the virtual person beside the road (cockpit: ahead, right)
+};
+
+}  // namespace hd
