@@ -77,6 +77,8 @@ int main(int argc, char** argv) {
         bool hud;
         bool empty;
         float scale = 1.0f;
+        bool pip = false;     ///< + picture-in-picture, a new 640x480 picture every frame
+        bool avatar = false;  ///< + the virtual person
     };
     const Config configs[] = {
         {"empty frame (baseline)", 4, 0, false, true},
@@ -85,7 +87,15 @@ int main(int argc, char** argv) {
         {"no MSAA, no shadows", 0, 0, true, false},
         {"no MSAA, no HUD", 0, 2048, false, false},
         {"window default on llvmpipe: scene at 0.6 scale", 0, 2048, true, false, 0.6f},
+        {"default + picture-in-picture (new picture each frame)", -1, 2048, true, false, 1.0f, true, false},
+        {"default + virtual person", -1, 2048, true, false, 1.0f, false, true},
     };
+    // The tracking views' inputs: a camera-sized picture (a gradient) and a pose with both hands up.
+    std::vector<std::uint8_t> picture(640 * 480 * 3);
+    for (std::size_t i = 0; i < picture.size(); ++i) picture[i] = static_cast<std::uint8_t>((i / 3 % 640) * 255 / 639);
+    AvatarPose pose;
+    pose.right = {-3.0f, 3.0f, true, false};
+    pose.left = {3.0f, 1.0f, true, true};
     std::printf("render_frame_bench: %dx%d, %d frames per row, GL renderer: %s\n\n", width, height, frames,
                 (*ctx)->rendererName().c_str());
     std::printf("| configuration | median ms | p95 ms | x baseline | simulation | rendering | readback |\n");
@@ -132,8 +142,10 @@ int main(int argc, char** argv) {
                 hud.gear = sim.car().gear;
                 hud.fps = 60.0f;
                 hud.checkpointCount = 3;
+                const ImageView view{640, 480, picture.data(), PixelOrder::Bgr, f};
+                const SceneOverlays overlays{configs[c].pip ? &view : nullptr, configs[c].avatar ? &pose : nullptr};
                 scenes[c]->render(sim.car(), (*ctx)->framebufferSize(), (*ctx)->targetFramebuffer(), configs[c].hud ? &hud : nullptr,
-                                  1.0f / 60.0f);
+                                  1.0f / 60.0f, &overlays);
             }
             glFinish();
             const auto t2 = Clock::now();
