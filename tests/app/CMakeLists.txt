@@ -1,3 +1,10 @@
+# Application tests: the gesture pipeline end to end (synthetic driver -> tracker -> gestures ->
+# simulation), headless, no camera.
+add_executable(app_tests GestureLapTest.cpp)
+target_link_libraries(app_tests PRIVATE handdrive_app GTest::gtest_main handdrive_warnings)
+target_compile_definitions(app_tests PRIVATE HANDDRIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(app_tests PROPERTIES LABELS e2e DISCOVERY_TIMEOUT 30)
+
 # Application-side drawing: the gesture overlay on the camera picture (OpenCV, no GL), and the whole
 # tracking view (that picture in the scene's corner plus the virtual person) rendered headless.
 add_executable(app_overlay_tests GestureOverlayTest.cpp)
