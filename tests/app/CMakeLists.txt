@@ -6,13 +6,13 @@ target_compile_definitions(app_tests PRIVATE HANDDRIVE_SOURCE_DIR="${CMAKE_SOURC
 gtest_discover_tests(app_tests PROPERTIES LABELS e2e DISCOVERY_TIMEOUT 30)
 
 # Application-side drawing: the gesture overlay on the camera picture (OpenCV, no GL), and the whole
-# tracking view (that picture in the scene's corner plus the virtual person) rendered headless.
+# tracking view (that picture in the scene's corner plus the virtual person) rendered headless, from
+# a drawn picture and from the demo driver through the tracker and the gestures.
 add_executable(app_overlay_tests GestureOverlayTest.cpp)
 target_link_libraries(app_overlay_tests PRIVATE handdrive_app_overlay opencv_imgproc GTest::gtest_main handdrive_warnings)
 gtest_discover_tests(app_overlay_tests)
 
 add_executable(app_tracking_view_tests TrackingViewTest.cpp)
-target_link_libraries(app_tracking_view_tests PRIVATE handdrive_app_overlay handdrive_render opencv_imgproc GTest::gtest_main
-                      handdrive_warnings)
+target_link_libraries(app_tracking_view_tests PRIVATE handdrive_app GTest::gtest_main handdrive_warnings)
 target_compile_definitions(app_tracking_view_tests PRIVATE HANDDRIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(app_tracking_view_tests PROPERTIES LABELS headless)

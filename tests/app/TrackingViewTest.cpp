@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
+#include "app/DriveSession.h"
+#include "app/GestureDrive.h"
 #include "app/GestureOverlay.h"
 #include "render/EglContext.h"
 #include "render/GameScene.h"
@@ -69,22 +71,24 @@ DrawnDriver drawnDriver() {
     return d;
 }
 
-/// The lead's conversion, done by hand here: image pixels about the body reference, in face radii.
-AvatarPose poseOf(const DrawnDriver& d) {
-    const float r = d.view.faceRadiusPx;
+/// The conversion the app will make, done by hand here: image pixels about the body reference
+/// (the gesture module's smoothed face centre), in its face radii.
+AvatarPose poseOf(const MotionFrame& motion, const GestureView& view) {
+    const float r = view.faceRadiusPx > 0.0f ? view.faceRadiusPx : 1.0f;
     auto hand = [&](PartId id) {
-        const PartEstimate& e = d.motion[id];
-        return AvatarHand{(e.x - d.view.faceX) / r, (e.y - d.view.faceY) / r, e.state != TrackState::Lost, e.shape == HandShape::Fist};
+        const PartEstimate& e = motion[id];
+        return AvatarHand{(e.x - view.faceX) / r, (e.y - view.faceY) / r, e.state != TrackState::Lost, e.shape == HandShape::Fist};
     };
     AvatarPose p;
-    const PartEstimate& f = d.motion[PartId::Face];
-    p.faceX = (f.x - d.view.faceX) / r;
-    p.faceY = (f.y - d.view.faceY) / r;
+    const PartEstimate& f = motion[PartId::Face];
+    p.faceX = (f.x - view.faceX) / r;
+    p.faceY = (f.y - view.faceY) / r;
     p.faceRollRad = f.rollDeg * 3.14159265f / 180.0f;
     p.right = hand(PartId::RightHand);
     p.left = hand(PartId::LeftHand);
     return p;
 }
+AvatarPose poseOf(const DrawnDriver& d) { return poseOf(d.motion, d.view); }
 
 TEST(TrackingView, PictureInPictureAndVirtualPersonInOneFrame) {
     constexpr int kW = 960, kH = 540;
@@ -136,6 +140,59 @@ TEST(TrackingView, PictureInPictureAndVirtualPersonInOneFrame) {
         EXPECT_GT(glm::length(meanColor(bare, x0, y0, x1, y1) - meanColor(img, x0, y0, x1, y1)), 0.1f) << toString(mode);
         EXPECT_LT(glm::length(meanColor(bare, 0.0f, 0.0f, 0.33f, 0.6f) - meanColor(img, 0.0f, 0.0f, 0.33f, 0.6f)), 0.002f) << toString(mode);
     }
+}
+
+TEST(TrackingView, DemoDriverThroughTheTrackerAndTheGestures) {
+    // The real pipeline: the synthetic person (demo input) drives for 4 s on the default circuit;
+    // the last frame, what the tracker saw in it and what the gestures made of it are drawn.
+    DriveOptions o;
+    o.dataDir = kSource;
+    o.durationS = 10.0;
+    auto session = DriveSession::create(o);
+    ASSERT_TRUE(session) << session.error();
+    GestureSourceSettings gs;
+    gs.demo.durationS = 10.0;
+    auto source = GestureSource::open(InputSpec{}, (*session)->simulation(), gs);
+    ASSERT_TRUE(source) << source.error();
+    GestureDrive hands(std::move(*source), GestureDriveSettings{});
+    while ((*session)->simulation().time() < 4.0) {
+        const auto c = hands.controlsFor((*session)->simulation());
+        ASSERT_TRUE(c) << hands.endMessage();
+        (*session)->step(*c);
+    }
+    ASSERT_NE(hands.lastFrame(), nullptr);
+    TrackedFrame frame = *hands.lastFrame();
+    const GestureView& view = hands.gestures().view();
+    ASSERT_TRUE(view.hasBody);
+    drawGestureOverlay(frame.image, frame.motion, view);
+    const AvatarPose pose = poseOf(frame.motion, view);
+    EXPECT_TRUE(pose.right.visible && pose.left.visible);
+
+    constexpr int kW = 960, kH = 540;
+    auto ctx = EglContext::create(kW, kH);
+    ASSERT_TRUE(ctx) << ctx.error();
+    GameSceneSettings s;
+    s.dataDir = kSource;
+    s.trackModel = kSource / "assets/models/track_default.glb";
+    auto scene = GameScene::create(s);
+    ASSERT_TRUE(scene) << scene.error();
+    const ImageView picture{frame.image.cols, frame.image.rows, frame.image.data, PixelOrder::Bgr, frame.motion.frameIndex};
+    const SceneOverlays overlays{&picture, &pose};
+    const CarState car = (*session)->simulation().car();
+    HudData hud;
+    hud.speedKmh = car.speedMps * 3.6f;
+    hud.zone = view.zone;
+    hud.steer = view.steer;
+    (*scene)->snapCamera(car);
+    (*scene)->render(car, {kW, kH}, (*ctx)->targetFramebuffer(), &hud, 1.0f / 30.0f, &overlays);
+    const ImageData img = (*ctx)->readPixels();
+    if (const char* out = std::getenv("HANDDRIVE_TEST_OUT")) (void)writePng(img, std::filesystem::path(out) / "tracking_view_demo.png");
+    const PixelRect r = pictureInPictureRect({kW, kH}, frame.image.cols, frame.image.rows, hudTopRightPanelBottomPx({kW, kH}));
+    const cv::Scalar m = cv::mean(frame.image);
+    const glm::vec3 shown = meanColor(img, static_cast<float>(r.x) / kW, static_cast<float>(r.y) / kH,
+                                      static_cast<float>(r.x + r.width) / kW, static_cast<float>(r.y + r.height) / kH);
+    EXPECT_NEAR(shown.r, m[2] / 255.0, 0.03);
+    EXPECT_NEAR(shown.b, m[0] / 255.0, 0.03);
 }
 
 }  // namespace
