@@ -5,9 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <initializer_list>
-#include <string>
-
 #include <opencv2/imgproc.hpp>
+#include <string>
 
 #include "tracker/TrackerOverlay.h"
 
@@ -34,7 +33,8 @@ void blendRect(cv::Mat& bgr, cv::Rect rect, const cv::Scalar& color, double alph
 void label(cv::Mat& bgr, const std::string& text, cv::Point origin, double font, const cv::Scalar& color, int thick) {
     int base = 0;
     const cv::Size ts = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, font, thick, &base);
-    blendRect(bgr, cv::Rect(origin.x - 3, origin.y - ts.height - 3, ts.width + 6, ts.height + base + 6), cv::Scalar(0, 0, 0), 0.6);
+    blendRect(bgr, cv::Rect(origin.x - 3, origin.y - ts.height - 3, ts.width + 6, ts.height + base + 6),
+              cv::Scalar(0, 0, 0), 0.6);
     cv::putText(bgr, text, origin, cv::FONT_HERSHEY_SIMPLEX, font, color, thick, cv::LINE_AA);
 }
 
@@ -45,9 +45,9 @@ struct ZoneStyle {
     cv::Scalar color;
 };
 const std::array<ZoneStyle, 4> kZones = {{{PedalZone::Forward, "F", {70, 200, 40}},
-                                              {PedalZone::Neutral, "N", {40, 200, 230}},
-                                              {PedalZone::Brake, "B", {40, 60, 230}},
-                                              {PedalZone::Reverse, "R", {240, 130, 70}}}};
+                                          {PedalZone::Neutral, "N", {40, 200, 230}},
+                                          {PedalZone::Brake, "B", {40, 60, 230}},
+                                          {PedalZone::Reverse, "R", {240, 130, 70}}}};
 
 void drawZoneBands(cv::Mat& bgr, const GestureView& v, int thick, double font) {
     const auto& b = v.zoneBorderYPx;
@@ -82,7 +82,8 @@ void drawWheel(cv::Mat& bgr, const GestureView& v, int thick, double font) {
     // half of the rim (y down) and shrink on the left half.
     const float sense = std::cos(v.restAngleRad) >= 0.0f ? 1.0f : -1.0f;
     const float rest = v.restAngleRad, now = v.restAngleRad + sense * v.wheelAngleRad;
-    cv::line(bgr, hub, pt(v.hubX + std::cos(rest) * r, v.hubY + std::sin(rest) * r), cv::Scalar(150, 150, 150), 1, cv::LINE_AA);
+    cv::line(bgr, hub, pt(v.hubX + std::cos(rest) * r, v.hubY + std::sin(rest) * r), cv::Scalar(150, 150, 150), 1,
+             cv::LINE_AA);
     const cv::Point tip = pt(v.hubX + std::cos(now) * r, v.hubY + std::sin(now) * r);
     const cv::Scalar spoke(0, 200, 255);
     cv::line(bgr, hub, tip, spoke, thick + 1, cv::LINE_AA);
@@ -90,8 +91,8 @@ void drawWheel(cv::Mat& bgr, const GestureView& v, int thick, double font) {
     cv::circle(bgr, hub, std::max(3, static_cast<int>(std::lround(0.08f * r))), spoke, cv::FILLED, cv::LINE_AA);
     char text[32];
     std::snprintf(text, sizeof text, "steer %+.2f", static_cast<double>(std::isfinite(v.steer) ? v.steer : 0.0f));
-    cv::putText(bgr, text, pt(v.hubX - r, v.hubY + r + 14.0f * static_cast<float>(font)), cv::FONT_HERSHEY_SIMPLEX, font,
-                spoke, thick, cv::LINE_AA);
+    cv::putText(bgr, text, pt(v.hubX - r, v.hubY + r + 14.0f * static_cast<float>(font)), cv::FONT_HERSHEY_SIMPLEX,
+                font, spoke, thick, cv::LINE_AA);
 }
 
 }  // namespace

@@ -13,11 +13,11 @@ struct AvatarHand {
 };
 
 struct AvatarPose {
-    float faceX = 0.0f;       ///< current face centre relative to the body reference, face radii (a lean)
+    float faceX = 0.0f;  ///< current face centre relative to the body reference, face radii (a lean)
     float faceY = 0.0f;
-    float faceRollRad = 0.0f; ///< in-plane head rotation, + = counter-clockwise in the image
-    AvatarHand right;         ///< the person's own right hand
-    AvatarHand left;          ///< the person's own left hand
+    float faceRollRad = 0.0f;  ///< in-plane head rotation, + = counter-clockwise in the image
+    AvatarHand right;          ///< the person's own right hand
+    AvatarHand left;           ///< the person's own left hand
     /// The camera image is mirrored (selfie view): the person's right side is on the image's right.
     /// Default false, as the tracker's default: the right shoulder is on the image's left. Only
     /// decides which shoulder each arm hangs from; the hands go where x, y say either way.

@@ -14,8 +14,8 @@ enum class PixelOrder : std::uint8_t {
 };
 
 struct ImageView {
-    int width = 0;                     ///< pixels
-    int height = 0;                    ///< pixels
+    int width = 0;                         ///< pixels
+    int height = 0;                        ///< pixels
     const std::uint8_t* pixels = nullptr;  ///< width * height * 3 bytes, rows top to bottom, tightly packed
     PixelOrder order = PixelOrder::Bgr;
     /// Identifies the picture (e.g. the camera frame index): the texture is uploaded again only when

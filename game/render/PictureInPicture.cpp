@@ -1,9 +1,9 @@
 #include "render/PictureInPicture.h"
 
+#include <epoxy/gl.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <epoxy/gl.h>
 
 namespace hd {
 
@@ -12,7 +12,8 @@ PixelRect pictureInPictureRect(glm::ivec2 frame, int imageWidth, int imageHeight
     if (frame.x < 1 || frame.y < 1 || imageWidth < 1 || imageHeight < 1) return {};
     const float share = std::isfinite(s.widthShare) ? std::clamp(s.widthShare, 0.05f, 1.0f) : 0.28f;
     const float marginShare = std::isfinite(s.marginShare) ? std::clamp(s.marginShare, 0.0f, 0.2f) : 0.0f;
-    const float top = std::isfinite(topReservedPx) ? std::clamp(topReservedPx, 0.0f, 0.5f * static_cast<float>(frame.y)) : 0.0f;
+    const float top =
+        std::isfinite(topReservedPx) ? std::clamp(topReservedPx, 0.0f, 0.5f * static_cast<float>(frame.y)) : 0.0f;
     const float W = static_cast<float>(frame.x), H = static_cast<float>(frame.y);
     const float margin = std::round(marginShare * W) + static_cast<float>(pictureInPictureBorderPx(frame));
     const float aspect = static_cast<float>(imageHeight) / static_cast<float>(imageWidth);
@@ -34,8 +35,8 @@ PixelRect pictureInPictureRect(glm::ivec2 frame, int imageWidth, int imageHeight
 
 int pictureInPictureBorderPx(glm::ivec2 frame) { return std::max(1, frame.y / 360); }
 
-std::expected<std::unique_ptr<PictureInPicture>, std::string> PictureInPicture::create(const std::filesystem::path& shaderDir,
-                                                                                      const PictureInPictureSettings& settings) {
+std::expected<std::unique_ptr<PictureInPicture>, std::string> PictureInPicture::create(
+    const std::filesystem::path& shaderDir, const PictureInPictureSettings& settings) {
     std::unique_ptr<PictureInPicture> p(new PictureInPicture());
     p->settings_ = settings;
     auto shader = Shader::load(shaderDir, "pip");
@@ -81,7 +82,8 @@ PixelRect PictureInPicture::draw(const ImageView& image, glm::ivec2 size, std::u
     if (!image.valid()) return {};
     const PixelRect r = pictureInPictureRect(size, image.width, image.height, topReservedPx, settings_);
     if (r.empty()) return {};
-    if (image.serial < 0 || image.serial != serial_ || image.width != texWidth_ || image.height != texHeight_) upload(image);
+    if (image.serial < 0 || image.serial != serial_ || image.width != texWidth_ || image.height != texHeight_)
+        upload(image);
 
     glBindFramebuffer(GL_FRAMEBUFFER, target);
     glDisable(GL_DEPTH_TEST);

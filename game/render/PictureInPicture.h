@@ -7,11 +7,10 @@
 #include <cstdint>
 #include <expected>
 #include <filesystem>
-#include <memory>
-#include <string>
-
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <memory>
+#include <string>
 
 #include "render/ImageView.h"
 #include "render/Shader.h"
@@ -19,8 +18,8 @@
 namespace hd {
 
 struct PictureInPictureSettings {
-    float widthShare = 0.28f;    ///< picture width as a share of the frame width (0.05..1)
-    float marginShare = 0.012f;  ///< gap to the frame's edges, share of the frame width
+    float widthShare = 0.28f;                    ///< picture width as a share of the frame width (0.05..1)
+    float marginShare = 0.012f;                  ///< gap to the frame's edges, share of the frame width
     glm::vec3 borderColor{0.92f, 0.92f, 0.92f};  ///< display colour (0..1)
 };
 
@@ -42,8 +41,8 @@ int pictureInPictureBorderPx(glm::ivec2 frame);
 class PictureInPicture {
 public:
     /// Loads shaders/pip.vert|frag from `shaderDir`. Needs the GL context current.
-    static std::expected<std::unique_ptr<PictureInPicture>, std::string> create(const std::filesystem::path& shaderDir,
-                                                                                const PictureInPictureSettings& settings = {});
+    static std::expected<std::unique_ptr<PictureInPicture>, std::string> create(
+        const std::filesystem::path& shaderDir, const PictureInPictureSettings& settings = {});
     ~PictureInPicture();
     PictureInPicture(const PictureInPicture&) = delete;
     PictureInPicture& operator=(const PictureInPicture&) = delete;

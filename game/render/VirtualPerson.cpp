@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -43,9 +42,9 @@ void poseArm(AvatarSkeleton::Arm& arm, const AvatarHand& hand, float side, float
     arm.fist = hand.fist;
     const float reach = B::kUpperArm + B::kForearm;
     if (arm.visible) {
-        arm.hand = glm::vec3(std::clamp(hand.x, -B::kMaxOffsetFaceRadii, B::kMaxOffsetFaceRadii) * metres,
-                             B::kHeadCentreY - std::clamp(hand.y, -B::kMaxOffsetFaceRadii, B::kMaxOffsetFaceRadii) * metres,
-                             0.0f);
+        arm.hand = glm::vec3(
+            std::clamp(hand.x, -B::kMaxOffsetFaceRadii, B::kMaxOffsetFaceRadii) * metres,
+            B::kHeadCentreY - std::clamp(hand.y, -B::kMaxOffsetFaceRadii, B::kMaxOffsetFaceRadii) * metres, 0.0f);
         // The picture has no depth: a hand that looks close to its shoulder is in front of the body
         // (on the wheel), so bring it forward as far as 90 % of the arm's reach allows.
         const float inPlane = glm::length(glm::vec2(arm.hand - arm.shoulder));
@@ -65,8 +64,8 @@ AvatarSkeleton avatarSkeleton(const AvatarPose& pose, const VirtualPersonSetting
                              : VirtualPersonSettings{}.metresPerFaceRadius;
     AvatarSkeleton k;
     // A lean of more than a few face radii is a tracking error, not a posture.
-    k.head = glm::vec3(clampedOrZero(pose.faceX, 4.0f) * metres, AvatarBody::kHeadCentreY - clampedOrZero(pose.faceY, 4.0f) * metres,
-                       0.0f);
+    k.head = glm::vec3(clampedOrZero(pose.faceX, 4.0f) * metres,
+                       AvatarBody::kHeadCentreY - clampedOrZero(pose.faceY, 4.0f) * metres, 0.0f);
     k.headRollRad = std::isfinite(pose.faceRollRad) ? std::remainder(pose.faceRollRad, glm::two_pi<float>()) : 0.0f;
     // Unmirrored camera: the person faces it, so their right shoulder is on the image's left (-X).
     const float rightSide = pose.mirrored ? 1.0f : -1.0f;
@@ -75,7 +74,8 @@ AvatarSkeleton avatarSkeleton(const AvatarPose& pose, const VirtualPersonSetting
     return k;
 }
 
-glm::mat4 avatarRoot(glm::vec3 carPosition, float carYawRad, glm::vec3 placementInCar, float groundBelowOriginM, glm::vec3 eye) {
+glm::mat4 avatarRoot(glm::vec3 carPosition, float carYawRad, glm::vec3 placementInCar, float groundBelowOriginM,
+                     glm::vec3 eye) {
     const glm::quat yaw = glm::angleAxis(std::isfinite(carYawRad) ? carYawRad : 0.0f, glm::vec3(0.0f, 1.0f, 0.0f));
     glm::vec3 pos = carPosition + yaw * glm::vec3(placementInCar.x, 0.0f, placementInCar.z);
     pos.y += placementInCar.y - groundBelowOriginM;
@@ -117,8 +117,8 @@ glm::mat4 rodBetween(glm::vec3 a, glm::vec3 b, float r) {
     return m;
 }
 
-std::expected<std::unique_ptr<GpuModel>, std::string> uploadShape(const char* name, glm::vec3 colour, glm::vec3 emissive,
-                                                                  void (*build)(MeshPrimitive&)) {
+std::expected<std::unique_ptr<GpuModel>, std::string> uploadShape(const char* name, glm::vec3 colour,
+                                                                  glm::vec3 emissive, void (*build)(MeshPrimitive&)) {
     ModelData m;
     MeshPrimitive p;
     p.material = addMaterial(m, name, glm::vec4(colour, 1.0f), 0.0f, 0.6f, emissive);
@@ -154,8 +154,8 @@ std::expected<std::unique_ptr<GpuModel>, std::string> uploadHead(glm::vec3 skin)
         cap.emplace_back(1.08f * std::cos(a), 1.08f * std::sin(a));
     }
     std::reverse(cap.begin(), cap.end());  // x increasing: faces outwards
-    const glm::mat4 upBack = glm::rotate(glm::rotate(glm::mat4(1.0f), -0.45f, glm::vec3(1, 0, 0)), glm::half_pi<float>(),
-                                         glm::vec3(0, 0, 1));
+    const glm::mat4 upBack = glm::rotate(glm::rotate(glm::mat4(1.0f), -0.45f, glm::vec3(1, 0, 0)),
+                                         glm::half_pi<float>(), glm::vec3(0, 0, 1));
     addLathe(hair, upBack, cap, 24);
     Mesh mesh;
     mesh.name = "head";
@@ -170,7 +170,8 @@ std::expected<std::unique_ptr<GpuModel>, std::string> uploadHead(glm::vec3 skin)
 // ---------------------------------------------------------------------------------------------
 // VirtualPerson
 // ---------------------------------------------------------------------------------------------
-std::expected<std::unique_ptr<VirtualPerson>, std::string> VirtualPerson::create(const VirtualPersonSettings& settings) {
+std::expected<std::unique_ptr<VirtualPerson>, std::string> VirtualPerson::create(
+    const VirtualPersonSettings& settings) {
     std::unique_ptr<VirtualPerson> v(new VirtualPerson());
     v->settings_ = settings;
     // Linear colours (the scene shader applies gamma): warm skin, a yellow shirt that stands out on
@@ -209,7 +210,9 @@ VirtualPerson::~VirtualPerson() = default;
 
 void VirtualPerson::appendItems(const AvatarPose& pose, const glm::mat4& root, std::vector<DrawItem>& items) const {
     const AvatarSkeleton k = avatarSkeleton(pose, settings_);
-    auto add = [&](const GpuModel* model, const glm::mat4& local) { items.push_back({model, root * local, nullptr, true}); };
+    auto add = [&](const GpuModel* model, const glm::mat4& local) {
+        items.push_back({model, root * local, nullptr, true});
+    };
     using B = AvatarBody;
     // Legs, shoes, torso: fixed.
     for (float side : {-1.0f, 1.0f}) {
@@ -220,7 +223,8 @@ void VirtualPerson::appendItems(const AvatarPose& pose, const glm::mat4& root, s
     add(shirtBlock_.get(), ball({0.0f, 0.5f * (torsoTop + 0.9f), 0.0f}, {0.19f, 0.5f * (torsoTop - 0.9f), 0.11f}));
     // Neck from the torso to the head, wherever the head leans.
     add(skinRod_.get(), rodBetween({0.0f, torsoTop - 0.04f, 0.0f}, k.head - glm::vec3(0.0f, 0.08f, 0.0f), 0.05f));
-    const glm::mat4 head = glm::rotate(glm::translate(glm::mat4(1.0f), k.head), k.headRollRad, glm::vec3(0.0f, 0.0f, 1.0f));
+    const glm::mat4 head =
+        glm::rotate(glm::translate(glm::mat4(1.0f), k.head), k.headRollRad, glm::vec3(0.0f, 0.0f, 1.0f));
     add(head_.get(), glm::scale(head, {0.095f, 0.12f, 0.105f}));
     for (const AvatarSkeleton::Arm* arm : {&k.right, &k.left}) {
         add(shirtBall_.get(), ball(arm->shoulder, glm::vec3(0.075f)));

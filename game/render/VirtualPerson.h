@@ -12,12 +12,11 @@
 // unit shapes (sphere, rod, block) uploaded once and placed per part as Renderer draw items.
 
 #include <expected>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <glm/mat4x4.hpp>
-#include <glm/vec3.hpp>
 
 #include "render/AvatarPose.h"
 #include "render/GpuModel.h"
@@ -44,19 +43,19 @@ struct AvatarSkeleton {
         bool visible = false;
         bool fist = false;
     };
-    glm::vec3 head{0.0f};     ///< centre of the head
-    float headRollRad = 0.0f; ///< about +Z: + = counter-clockwise as the viewer sees it
-    Arm right, left;          ///< the person's right and left arms
+    glm::vec3 head{0.0f};      ///< centre of the head
+    float headRollRad = 0.0f;  ///< about +Z: + = counter-clockwise as the viewer sees it
+    Arm right, left;           ///< the person's right and left arms
 };
 
 /// Fixed proportions of the 1.8 m figure, metres (its frame as in AvatarSkeleton).
 struct AvatarBody {
-    static constexpr float kHeadCentreY = 1.64f;    ///< where the body reference (face centre) sits
+    static constexpr float kHeadCentreY = 1.64f;  ///< where the body reference (face centre) sits
     static constexpr float kShoulderY = 1.43f;
     static constexpr float kShoulderHalfWidth = 0.21f;
     static constexpr float kUpperArm = 0.30f;
     static constexpr float kForearm = 0.28f;
-    static constexpr float kMaxHandForward = 0.3f;  ///< hands come forward (towards the viewer) up to this
+    static constexpr float kMaxHandForward = 0.3f;       ///< hands come forward (towards the viewer) up to this
     static constexpr float kMaxOffsetFaceRadii = 12.0f;  ///< pose positions are clamped to +-this
 };
 
@@ -74,7 +73,8 @@ glm::mat4 avatarRoot(glm::vec3 carPosition, float carYawRad, glm::vec3 placement
 class VirtualPerson {
 public:
     /// Uploads the shapes. Needs the GL context current; one line on failure.
-    static std::expected<std::unique_ptr<VirtualPerson>, std::string> create(const VirtualPersonSettings& settings = {});
+    static std::expected<std::unique_ptr<VirtualPerson>, std::string> create(
+        const VirtualPersonSettings& settings = {});
     ~VirtualPerson();
     VirtualPerson(const VirtualPerson&) = delete;
     VirtualPerson& operator=(const VirtualPerson&) = delete;

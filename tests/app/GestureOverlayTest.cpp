@@ -1,9 +1,9 @@
 // drawGestureOverlay on a blank picture: the wheel and the lit pedal band are drawn where the
 // GestureView says, and nothing is drawn elsewhere.
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <opencv2/core.hpp>
 
 #include "app/GestureOverlay.h"
@@ -48,7 +48,8 @@ TEST(GestureOverlay, RimAndHubWhereTheViewPutsThem) {
     cv::Mat img(480, 640, CV_8UC3, cv::Scalar(0, 0, 0));
     drawGestureOverlay(img, MotionFrame{}, view());
     for (float a : {0.0f, 0.8f, 1.57f, 2.5f, -1.57f, -0.6f})
-        EXPECT_GT(brightness(img, kHubX + kRimR * std::cos(a), kHubY + kRimR * std::sin(a)), 400) << "rim at angle " << a;
+        EXPECT_GT(brightness(img, kHubX + kRimR * std::cos(a), kHubY + kRimR * std::sin(a)), 400)
+            << "rim at angle " << a;
     const cv::Vec3b hub = img.at<cv::Vec3b>(static_cast<int>(kHubY), static_cast<int>(kHubX));
     EXPECT_GT(hub[2], 200);  // the spoke's yellow: red and green high, blue low
     EXPECT_GT(hub[1], 150);
@@ -84,7 +85,8 @@ TEST(GestureOverlay, CurrentZoneBandIsLitOthersDim) {
     const cv::Vec3b brake = img.at<cv::Vec3b>(290, 520), reverse = img.at<cv::Vec3b>(340, 520);
     EXPECT_GT(brake[2], 100) << "lit brake band: strong red";
     EXPECT_GT(brake[2], 2 * brake[1]);
-    for (const cv::Vec3b& dim : {forward, neutral, reverse}) EXPECT_LT(dim[0] + dim[1] + dim[2], 100) << "unlit bands stay dim";
+    for (const cv::Vec3b& dim : {forward, neutral, reverse})
+        EXPECT_LT(dim[0] + dim[1] + dim[2], 100) << "unlit bands stay dim";
     EXPECT_GT(neutral[1] + neutral[2], 20) << "but are drawn";
     // Left and right of the bands, and above/below the outer bands: nothing.
     EXPECT_EQ(brightness(img, 440.0f, 290.0f), 0);
@@ -103,7 +105,8 @@ TEST(GestureOverlay, CurrentZoneBandIsLitOthersDim) {
 TEST(GestureOverlay, MissingHandsAreLabelledAndTrackedPartsDrawn) {
     GestureView v = view();
     MotionFrame m;
-    m[PartId::RightHand] = {PartId::RightHand, TrackState::Tracking, 130.0f, 300.0f, 25.0f, 1.0f, 0.9f, HandShape::Open, 0.0f};
+    m[PartId::RightHand] = {
+        PartId::RightHand, TrackState::Tracking, 130.0f, 300.0f, 25.0f, 1.0f, 0.9f, HandShape::Open, 0.0f};
     cv::Mat plain(480, 640, CV_8UC3, cv::Scalar(0, 0, 0));
     drawGestureOverlay(plain, m, v);
     EXPECT_GT(brightness(plain, 130.0f + 25.0f, 300.0f), 100) << "the tracker's circle around the right hand";

@@ -2,13 +2,13 @@
 // shown as the picture-in-picture, and the virtual person posed from the same motion frame, in the
 // chase and the cockpit camera. Writes tracking_view_*.png to $HANDDRIVE_TEST_OUT for a look.
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdlib>
-#include <string>
-
 #include <glm/gtc/quaternion.hpp>
-#include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
+#include <string>
 
 #include "app/DriveSession.h"
 #include "app/GestureDrive.h"
@@ -45,9 +45,12 @@ DrawnDriver drawnDriver() {
     cv::ellipse(d.bgr, face, cv::Size(44, 57), -8.0, 0, 360, skin, cv::FILLED);
 
     d.motion.frameIndex = 42;
-    d.motion[PartId::Face] = {PartId::Face, TrackState::Tracking, 320.0f, 140.0f, 50.0f, 1.0f, 0.9f, HandShape::Unknown, 8.0f};
-    d.motion[PartId::RightHand] = {PartId::RightHand, TrackState::Tracking, 204.0f, 327.0f, 28.0f, 1.0f, 0.9f, HandShape::Open, 0.0f};
-    d.motion[PartId::LeftHand] = {PartId::LeftHand, TrackState::Tracking, 470.0f, 205.0f, 24.0f, 1.0f, 0.9f, HandShape::Fist, 0.0f};
+    d.motion[PartId::Face] = {PartId::Face, TrackState::Tracking, 320.0f, 140.0f, 50.0f, 1.0f,
+                              0.9f,         HandShape::Unknown,   8.0f};
+    d.motion[PartId::RightHand] = {
+        PartId::RightHand, TrackState::Tracking, 204.0f, 327.0f, 28.0f, 1.0f, 0.9f, HandShape::Open, 0.0f};
+    d.motion[PartId::LeftHand] = {
+        PartId::LeftHand, TrackState::Tracking, 470.0f, 205.0f, 24.0f, 1.0f, 0.9f, HandShape::Fist, 0.0f};
     d.motion.chains[0] = {{190.0f, 350.0f, 16.0f}, {178.0f, 372.0f, 16.0f}};
     d.motion.chains[1] = {{462.0f, 255.0f, 15.0f}, {457.0f, 300.0f, 15.0f}};
 
@@ -77,7 +80,8 @@ AvatarPose poseOf(const MotionFrame& motion, const GestureView& view) {
     const float r = view.faceRadiusPx > 0.0f ? view.faceRadiusPx : 1.0f;
     auto hand = [&](PartId id) {
         const PartEstimate& e = motion[id];
-        return AvatarHand{(e.x - view.faceX) / r, (e.y - view.faceY) / r, e.state != TrackState::Lost, e.shape == HandShape::Fist};
+        return AvatarHand{(e.x - view.faceX) / r, (e.y - view.faceY) / r, e.state != TrackState::Lost,
+                          e.shape == HandShape::Fist};
     };
     AvatarPose p;
     const PartEstimate& f = motion[PartId::Face];
@@ -119,12 +123,14 @@ TEST(TrackingView, PictureInPictureAndVirtualPersonInOneFrame) {
         const ImageData bare = (*ctx)->readPixels();
         (*scene)->render(car, {kW, kH}, (*ctx)->targetFramebuffer(), &hud, 1.0f / 30.0f, &overlays);
         const ImageData img = (*ctx)->readPixels();
-        if (out) (void)writePng(img, std::filesystem::path(out) / (std::string("tracking_view_") + toString(mode) + ".png"));
+        if (out)
+            (void)writePng(img, std::filesystem::path(out) / (std::string("tracking_view_") + toString(mode) + ".png"));
         // The picture sits in the top-right corner: its mean colour there is the drawn picture's.
         const PixelRect r = pictureInPictureRect({kW, kH}, 640, 480, hudTopRightPanelBottomPx({kW, kH}));
         const cv::Scalar m = cv::mean(d.bgr);
-        const glm::vec3 shown = meanColor(img, static_cast<float>(r.x) / kW, static_cast<float>(r.y) / kH,
-                                          static_cast<float>(r.x + r.width) / kW, static_cast<float>(r.y + r.height) / kH);
+        const glm::vec3 shown =
+            meanColor(img, static_cast<float>(r.x) / kW, static_cast<float>(r.y) / kH,
+                      static_cast<float>(r.x + r.width) / kW, static_cast<float>(r.y + r.height) / kH);
         EXPECT_NEAR(shown.r, m[2] / 255.0, 0.03) << toString(mode);
         EXPECT_NEAR(shown.g, m[1] / 255.0, 0.03) << toString(mode);
         EXPECT_NEAR(shown.b, m[0] / 255.0, 0.03) << toString(mode);
@@ -135,10 +141,14 @@ TEST(TrackingView, PictureInPictureAndVirtualPersonInOneFrame) {
                             ((*scene)->avatarRoot(car, view) * glm::vec4(0.0f, 1.2f, 0.0f, 1.0f));
         const glm::vec2 chest((c.x / c.w * 0.5f + 0.5f) * kW, (0.5f - c.y / c.w * 0.5f) * kH);
         EXPECT_GT(chest.x, 0.5f * kW) << toString(mode);
-        EXPECT_FALSE(chest.x >= static_cast<float>(r.x) && chest.y <= static_cast<float>(r.y + r.height)) << "hidden by the picture";
+        EXPECT_FALSE(chest.x >= static_cast<float>(r.x) && chest.y <= static_cast<float>(r.y + r.height))
+            << "hidden by the picture";
         const float x0 = (chest.x - 2) / kW, y0 = (chest.y - 2) / kH, x1 = (chest.x + 2) / kW, y1 = (chest.y + 2) / kH;
-        EXPECT_GT(glm::length(meanColor(bare, x0, y0, x1, y1) - meanColor(img, x0, y0, x1, y1)), 0.1f) << toString(mode);
-        EXPECT_LT(glm::length(meanColor(bare, 0.0f, 0.0f, 0.33f, 0.6f) - meanColor(img, 0.0f, 0.0f, 0.33f, 0.6f)), 0.002f) << toString(mode);
+        EXPECT_GT(glm::length(meanColor(bare, x0, y0, x1, y1) - meanColor(img, x0, y0, x1, y1)), 0.1f)
+            << toString(mode);
+        EXPECT_LT(glm::length(meanColor(bare, 0.0f, 0.0f, 0.33f, 0.6f) - meanColor(img, 0.0f, 0.0f, 0.33f, 0.6f)),
+                  0.002f)
+            << toString(mode);
     }
 }
 
@@ -176,7 +186,8 @@ TEST(TrackingView, DemoDriverThroughTheTrackerAndTheGestures) {
     s.trackModel = kSource / "assets/models/track_default.glb";
     auto scene = GameScene::create(s);
     ASSERT_TRUE(scene) << scene.error();
-    const ImageView picture{frame.image.cols, frame.image.rows, frame.image.data, PixelOrder::Bgr, frame.motion.frameIndex};
+    const ImageView picture{frame.image.cols, frame.image.rows, frame.image.data, PixelOrder::Bgr,
+                            frame.motion.frameIndex};
     const SceneOverlays overlays{&picture, &pose};
     const CarState car = (*session)->simulation().car();
     HudData hud;
@@ -186,8 +197,10 @@ TEST(TrackingView, DemoDriverThroughTheTrackerAndTheGestures) {
     (*scene)->snapCamera(car);
     (*scene)->render(car, {kW, kH}, (*ctx)->targetFramebuffer(), &hud, 1.0f / 30.0f, &overlays);
     const ImageData img = (*ctx)->readPixels();
-    if (const char* out = std::getenv("HANDDRIVE_TEST_OUT")) (void)writePng(img, std::filesystem::path(out) / "tracking_view_demo.png");
-    const PixelRect r = pictureInPictureRect({kW, kH}, frame.image.cols, frame.image.rows, hudTopRightPanelBottomPx({kW, kH}));
+    if (const char* out = std::getenv("HANDDRIVE_TEST_OUT"))
+        (void)writePng(img, std::filesystem::path(out) / "tracking_view_demo.png");
+    const PixelRect r =
+        pictureInPictureRect({kW, kH}, frame.image.cols, frame.image.rows, hudTopRightPanelBottomPx({kW, kH}));
     const cv::Scalar m = cv::mean(frame.image);
     const glm::vec3 shown = meanColor(img, static_cast<float>(r.x) / kW, static_cast<float>(r.y) / kH,
                                       static_cast<float>(r.x + r.width) / kW, static_cast<float>(r.y + r.height) / kH);

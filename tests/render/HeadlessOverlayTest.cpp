@@ -2,13 +2,13 @@
 // corner and nowhere else, the right way up and in the right colours; the virtual person stands in
 // view and mirrors a raised hand on the screen side it was raised on.
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdlib>
+#include <glm/gtc/quaternion.hpp>
 #include <memory>
 #include <vector>
-
-#include <glm/gtc/quaternion.hpp>
-#include <gtest/gtest.h>
 
 #include "render/EglContext.h"
 #include "render/GameScene.h"
@@ -23,7 +23,8 @@ const std::filesystem::path kSource = HANDDRIVE_SOURCE_DIR;
 constexpr int kW = 480, kH = 270;
 
 const std::uint8_t* px(const ImageData& img, int x, int y) {
-    return &img.rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) + static_cast<std::size_t>(x)) * 4];
+    return &img.rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) + static_cast<std::size_t>(x)) *
+                     4];
 }
 bool isOrange(const std::uint8_t* p) { return p[0] > 200 && p[1] > 95 && p[1] < 165 && p[2] < 70; }
 bool isGreen(const std::uint8_t* p) { return p[1] > 200 && p[0] < 60 && p[2] < 60; }
@@ -35,7 +36,7 @@ std::vector<std::uint8_t> testCard() {
         for (int x = 0; x < 160; ++x) {
             std::uint8_t* p = &bgr[static_cast<std::size_t>(y * 160 + x) * 3];
             const bool marker = x < 40 && y < 30;
-            p[0] = 0;                                           // blue
+            p[0] = 0;                                               // blue
             p[1] = marker ? std::uint8_t{255} : std::uint8_t{128};  // green
             p[2] = marker ? std::uint8_t{0} : std::uint8_t{255};    // red
         }
@@ -44,7 +45,8 @@ std::vector<std::uint8_t> testCard() {
 
 /// Screen position (pixels, y down) of world point `p` seen from `view` in a `size` frame.
 glm::vec2 project(const CameraView& view, glm::vec3 p, glm::ivec2 size) {
-    const glm::vec4 c = view.projection(static_cast<float>(size.x) / static_cast<float>(size.y)) * view.view() * glm::vec4(p, 1.0f);
+    const glm::vec4 c =
+        view.projection(static_cast<float>(size.x) / static_cast<float>(size.y)) * view.view() * glm::vec4(p, 1.0f);
     const glm::vec2 ndc = glm::vec2(c) / c.w;
     return {(ndc.x * 0.5f + 0.5f) * static_cast<float>(size.x), (0.5f - ndc.y * 0.5f) * static_cast<float>(size.y)};
 }
@@ -121,7 +123,8 @@ TEST_F(HeadlessOverlay, PictureInPictureFillsTheTopRightCornerOnly) {
         }
     EXPECT_GT(static_cast<float>(orangeIn) / static_cast<float>(allIn), 0.98f);
     EXPECT_GT(static_cast<float>(greenCorner) / static_cast<float>(allCorner), 0.95f);
-    EXPECT_LT(static_cast<float>(orangeOut) / static_cast<float>(allOut), 0.002f) << "the picture leaks outside its corner";
+    EXPECT_LT(static_cast<float>(orangeOut) / static_cast<float>(allOut), 0.002f)
+        << "the picture leaks outside its corner";
     // Thin light border just outside the picture.
     const std::uint8_t* border = px(img, r.x - 1, r.y + r.height / 2);
     EXPECT_GT(border[0], 200);
@@ -194,7 +197,8 @@ TEST_F(HeadlessOverlay, VirtualPersonMirrorsARaisedHandOnItsScreenSide) {
     auto around = [&](const ImageData& img, glm::vec2 c, float half) {
         return meanColor(img, (c.x - half) / kW, (c.y - half) / kH, (c.x + half) / kW, (c.y + half) / kH);
     };
-    EXPECT_GT(glm::length(around(bare, head, 2.0f) - around(down, head, 2.0f)), 0.1f) << "the head is drawn where the skeleton says";
+    EXPECT_GT(glm::length(around(bare, head, 2.0f) - around(down, head, 2.0f)), 0.1f)
+        << "the head is drawn where the skeleton says";
     EXPECT_GT(hand.x, head.x) << "the raised hand is on the screen's right of the head";
     EXPECT_LT(hand.y, head.y) << "and above it";
 
@@ -213,7 +217,8 @@ TEST_F(HeadlessOverlay, VirtualPersonMirrorsARaisedHandOnItsScreenSide) {
     ASSERT_GT(changed, 20) << "raising a hand changes the picture";
     const float cx = static_cast<float>(sx / changed), cy = static_cast<float>(sy / changed);
     EXPECT_GT(cx, head.x) << "the change is on the screen's right of the head";
-    const float pxPerMetre = std::abs(project(view, glm::vec3(root * glm::vec4(k.head + glm::vec3(0, 1, 0), 1.0f)), {kW, kH}).y - head.y);
+    const float pxPerMetre =
+        std::abs(project(view, glm::vec3(root * glm::vec4(k.head + glm::vec3(0, 1, 0), 1.0f)), {kW, kH}).y - head.y);
     EXPECT_LT(std::abs(cx - head.x), 1.0f * pxPerMetre) << "and near the figure";
     EXPECT_LT(std::abs(cy - head.y), 1.0f * pxPerMetre);
     // The raised hand's own pixels are the left hand's colour (blue); at the mirror spot left of the
@@ -221,7 +226,8 @@ TEST_F(HeadlessOverlay, VirtualPersonMirrorsARaisedHandOnItsScreenSide) {
     const glm::vec3 atHand = around(up, hand, 2.0f);
     EXPECT_GT(atHand.b, atHand.r + 0.2f) << "left hand drawn blue where it was raised";
     const glm::vec2 mirrorSpot(2.0f * head.x - hand.x, hand.y);
-    EXPECT_LT(glm::length(around(down, mirrorSpot, 3.0f) - around(up, mirrorSpot, 3.0f)), 0.02f) << "nothing rose on the other side";
+    EXPECT_LT(glm::length(around(down, mirrorSpot, 3.0f) - around(up, mirrorSpot, 3.0f)), 0.02f)
+        << "nothing rose on the other side";
 }
 
 TEST_F(HeadlessOverlay, VirtualPersonIsInViewFromTheCockpit) {

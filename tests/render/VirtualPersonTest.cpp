@@ -1,10 +1,10 @@
 // The virtual person's pose maths and the picture-in-picture placement: pure, no GL.
 
-#include <cmath>
+#include <gtest/gtest.h>
 
+#include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
-#include <gtest/gtest.h>
 
 #include "render/PictureInPicture.h"
 #include "render/VirtualPerson.h"
@@ -99,7 +99,8 @@ TEST(AvatarRoot, StandsToTheCarsRightFacingTheEye) {
     const glm::vec3 right(root * glm::vec4(1, 0, 0, 0));
     EXPECT_LT(right.x, -0.9f);
     // Turned with the car: heading +X (yaw +90 deg), the car's right is world +Z.
-    const glm::mat4 turned = avatarRoot({0.0f, 0.55f, 0.0f}, 1.5707963f, {-2.4f, 0.0f, 0.0f}, 0.55f, {-6.0f, 2.8f, 0.0f});
+    const glm::mat4 turned =
+        avatarRoot({0.0f, 0.55f, 0.0f}, 1.5707963f, {-2.4f, 0.0f, 0.0f}, 0.55f, {-6.0f, 2.8f, 0.0f});
     const glm::vec3 p(turned * glm::vec4(0, 0, 0, 1));
     EXPECT_NEAR(p.x, 0.0f, 1e-4f);
     EXPECT_NEAR(p.z, 2.4f, 1e-4f);
