@@ -68,12 +68,12 @@ bool fitCircle(const std::vector<BodyPoint>& pts, BodyPoint& centre, float& radi
 const std::vector<CalibrationPrompt>& calibrationSequence() {
     static const std::vector<CalibrationPrompt> kSteps = {
         {CalibrationStep::Rest, 0.0, 2.5, "hold the wheel at rest, the left hand at rest"},
-        {CalibrationStep::FullLeft, 2.5, 5.0, "turn the wheel to full left and hold it"},
-        {CalibrationStep::FullRight, 5.0, 7.5, "turn the wheel to full right and hold it"},
-        {CalibrationStep::Raise, 7.5, 9.5, "wheel at rest; raise the left hand high (full throttle)"},
-        {CalibrationStep::Neutral, 9.5, 11.5, "left hand back at rest (hold speed)"},
-        {CalibrationStep::Brake, 11.5, 13.5, "left hand lower (brake)"},
-        {CalibrationStep::Lower, 13.5, 15.5, "left hand lowest (reverse)"},
+        {CalibrationStep::FullLeft, 2.5, 5.5, "turn the wheel to full left and hold it"},
+        {CalibrationStep::FullRight, 5.5, 8.5, "turn the wheel to full right and hold it"},
+        {CalibrationStep::Raise, 8.5, 10.5, "wheel at rest; raise the left hand high (full throttle)"},
+        {CalibrationStep::Neutral, 10.5, 12.5, "left hand back at rest (hold speed)"},
+        {CalibrationStep::Brake, 12.5, 14.5, "left hand lower (brake)"},
+        {CalibrationStep::Lower, 14.5, 16.5, "left hand lowest (reverse)"},
     };
     return kSteps;
 }
@@ -120,16 +120,21 @@ std::expected<GestureProfile, std::string> Calibration::finish() const {
     if (rest.size() < 5) return std::unexpected(std::string("calibration: rest: the right hand was not seen"));
     p.wheel.restAngleRad = median(rest);
     // Full lock: follow the angle continuously from rest, as the wheel itself does.
-    std::vector<float> left, right;
+    // A hand lost during a fast swing can make consecutive samples more than half a turn apart,
+    // and the continuous angle then lands on the wrong side; the plain angle (right for locks
+    // under half a turn) is used in that case.
+    std::vector<float> left, right, leftRaw, rightRaw;
     float unwrapped = 0.0f;
     for (const Sample& s : samples_) {
         if (s.t >= promptOf(CalibrationStep::FullRight).endS || !measured(s.right)) continue;
         const float raw = wrapAngleRad(handAngleRad(p.wheel.hub, body.toBody(s.right.x, s.right.y)) - p.wheel.restAngleRad);
         unwrapped = unwrapAngleRad(unwrapped, raw);
-        if (settled(s, CalibrationStep::FullLeft)) left.push_back(unwrapped);
-        if (settled(s, CalibrationStep::FullRight)) right.push_back(unwrapped);
+        if (settled(s, CalibrationStep::FullLeft)) left.push_back(unwrapped), leftRaw.push_back(raw);
+        if (settled(s, CalibrationStep::FullRight)) right.push_back(unwrapped), rightRaw.push_back(raw);
     }
-    const float l = -median(left), r = median(right);
+    float l = -median(left), r = median(right);
+    if (!(l > 0.0f)) l = -median(leftRaw);
+    if (!(r > 0.0f)) r = median(rightRaw);
     char buf[160];
     if (!(l >= kMinLockRad)) {
         std::snprintf(buf, sizeof buf, "calibration: full left: the wheel turned %.0f degrees left, expected at least %.0f",
