@@ -14,9 +14,11 @@ add_library(handdrive_render
   ImageIo.cpp
   MeshBuilder.cpp
   ModelData.cpp
+  PictureInPicture.cpp
   Renderer.cpp
   Shader.cpp
   TrackMesh.cpp
+  VirtualPerson.cpp
 )
 target_include_directories(handdrive_render PUBLIC ${CMAKE_SOURCE_DIR}/game)
 # glfw stays PRIVATE here for one reason only: Hud.cpp starts Dear ImGui's GLFW backend
