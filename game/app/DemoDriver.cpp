@@ -62,7 +62,7 @@ std::expected<std::unique_ptr<DemoDriver>, std::string> DemoDriver::create(const
     return d;
 }
 
-void DemoDriver::decide(const Simulation& sim, double t) {
+void DemoDriver::decide(const CarState& car, const TrackProjection& where, double t) {
     const double dt = lastT_ < 0.0 ? 0.0 : t - lastT_;
     lastT_ = t;
     const double start = settings_.getReadyS + (settings_.calibrateFirst ? calibrationDurationS() : 0.0);
@@ -76,8 +76,8 @@ void DemoDriver::decide(const Simulation& sim, double t) {
         intended_ = Controls{};
         intent_ = calibrationPose(prompt->step, settings_.gestures);
     } else {
-        intended_ = pilot_->drive(sim.car(), sim.trackStatus().projection);
-        intent_ = mind_->update(intended_, sim.car().speedMps, dt);
+        intended_ = pilot_->drive(car, where);
+        intent_ = mind_->update(intended_, car.speedMps, dt);
     }
     const double targetY = synth::pedalHandY(body_, zoneIndex(intent_.zone), intent_.depth);
     const double targetWheelDeg = static_cast<double>(intent_.wheelAngleRad) / static_cast<double>(kDegToRad);
@@ -92,7 +92,11 @@ void DemoDriver::decide(const Simulation& sim, double t) {
 }
 
 bool DemoDriver::frame(const Simulation& sim, std::int64_t index, cv::Mat& image, MotionFrame& truth) {
-    decide(sim, static_cast<double>(index) / settings_.fps);
+    return frame(sim.car(), sim.trackStatus().projection, index, image, truth);
+}
+
+bool DemoDriver::frame(const CarState& car, const TrackProjection& where, std::int64_t index, cv::Mat& image, MotionFrame& truth) {
+    decide(car, where, static_cast<double>(index) / settings_.fps);
     return person_->render(index, image, truth);
 }
 

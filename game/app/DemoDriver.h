@@ -52,6 +52,9 @@ public:
     /// The person looks at the car as it is now and shows frame `index` (taken at index / fps):
     /// the image (8-bit BGR) and the generator's ground truth.
     bool frame(const Simulation& sim, std::int64_t index, cv::Mat& image, MotionFrame& truth);
+    /// The same from a copy of the car's state (the live pipeline's threads never touch a running
+    /// Simulation).
+    bool frame(const CarState& car, const TrackProjection& where, std::int64_t index, cv::Mat& image, MotionFrame& truth);
 
     /// What the person wanted in the last frame (the autopilot's controls; zero while calibrating).
     const Controls& intended() const { return intended_; }
@@ -66,7 +69,7 @@ public:
 
 private:
     DemoDriver() = default;
-    void decide(const Simulation& sim, double t);
+    void decide(const CarState& car, const TrackProjection& where, double t);
 
     DemoDriverSettings settings_;
     std::unique_ptr<Autopilot> pilot_;

@@ -65,17 +65,24 @@ std::optional<double> GestureSource::nextFrameTimeS() const {
     return std::nullopt;
 }
 
-std::optional<TrackedFrame> GestureSource::next(const Simulation& sim) {
-    TrackedFrame out;
-    double timeS = 0.0;
-    std::int64_t index = index_;
+std::optional<TrackedFrame> GestureSource::next(const Simulation& sim) { return next(sim.car(), sim.trackStatus().projection); }
+
+std::optional<TrackedFrame> GestureSource::next(const CarState& car, const TrackProjection& where) {
+    auto f = capture(car, where);
+    if (!f) return std::nullopt;
+    return track(std::move(*f));
+}
+
+std::optional<CapturedFrame> GestureSource::capture(const CarState& car, const TrackProjection& where) {
+    CapturedFrame out;
+    out.index = index_;
     if (demo_) {
         MotionFrame truth;
-        if (!demo_->frame(sim, index_, out.image, truth)) {
+        if (!demo_->frame(car, where, index_, out.image, truth)) {
             endMessage_ = "demo driver: the clip ended after " + std::to_string(index_) + " frames";
             return std::nullopt;
         }
-        timeS = static_cast<double>(index_) / demo_->settings().fps;
+        out.timeS = static_cast<double>(index_) / demo_->settings().fps;
     } else {
         auto f = frames_->next();
         if (!f) {
@@ -85,14 +92,20 @@ std::optional<TrackedFrame> GestureSource::next(const Simulation& sim) {
             return std::nullopt;
         }
         out.image = std::move(f->image);
-        index = f->index;
+        out.index = f->index;
         // Files are timed by their frame rate (deterministic); cameras by their capture clock.
-        timeS = spec_.kind == InputSpec::Kind::File ? static_cast<double>(f->index) / frames_->fps() : f->timeS;
+        out.timeS = spec_.kind == InputSpec::Kind::File ? static_cast<double>(f->index) / frames_->fps() : f->timeS;
     }
-    const auto t0 = std::chrono::steady_clock::now();
-    out.motion = tracker_->track(out.image, index, timeS);
-    out.trackMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     ++index_;
+    return out;
+}
+
+TrackedFrame GestureSource::track(CapturedFrame frame) {
+    TrackedFrame out;
+    const auto t0 = std::chrono::steady_clock::now();
+    out.motion = tracker_->track(frame.image, frame.index, frame.timeS);
+    out.trackMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    out.image = std::move(frame.image);
     return out;
 }
 

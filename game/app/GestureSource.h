@@ -39,6 +39,13 @@ struct GestureSourceSettings {
     DemoDriverSettings demo;       ///< for `demo`
 };
 
+/// One frame as taken, before tracking.
+struct CapturedFrame {
+    cv::Mat image;           ///< 8-bit BGR
+    std::int64_t index = 0;  ///< from 0
+    double timeS = 0.0;      ///< the frame's timestamp, s
+};
+
 /// One tracked frame.
 struct TrackedFrame {
     cv::Mat image;          ///< 8-bit BGR, as captured
@@ -58,6 +65,13 @@ public:
     /// Takes and tracks the next frame. std::nullopt when the input has ended; `endMessage()` then
     /// says why in one line ("the video ended after N frames", a read error, a camera that went away).
     std::optional<TrackedFrame> next(const Simulation& sim);
+    /// The same from a copy of the car's state (for threads that do not own the simulation).
+    std::optional<TrackedFrame> next(const CarState& car, const TrackProjection& where);
+    /// next() in two halves, for a capture thread and a tracking thread: take a frame (the source
+    /// and the demo are only touched here) ...
+    std::optional<CapturedFrame> capture(const CarState& car, const TrackProjection& where);
+    /// ... and track it (the tracker is only touched here).
+    TrackedFrame track(CapturedFrame frame);
     const std::string& endMessage() const { return endMessage_; }
     const InputSpec& spec() const { return spec_; }
     /// Frames per second of the source.
