@@ -1,6 +1,6 @@
 # handdrive_synth: the synthetic driver, videos of a person driving with exact per-frame ground truth
 # (MotionFrame). A top-level library, not a tool, because besides the tests and benchmarks the game
-# is to use it at run time (a demo driver). OpenCV and handdrive_motion only: no tracker, no GL.
+# uses it at run time (game/app/DemoDriver, `--input demo`). OpenCV and handdrive_motion only: no tracker, no GL.
 add_library(handdrive_synth
   BodyModel.cpp
   Palette.cpp
