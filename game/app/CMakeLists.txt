@@ -18,6 +18,10 @@ add_library(handdrive_app STATIC
   GestureSource.cpp
   GestureDrive.cpp
   CalibrateCommand.cpp
+  LivePipeline.cpp
+  LiveGame.cpp
+  TrackingViews.cpp
+  GestureSetup.cpp
 )
 target_include_directories(handdrive_app PUBLIC ${CMAKE_SOURCE_DIR}/game ${CMAKE_SOURCE_DIR})
 target_link_libraries(handdrive_app

@@ -11,8 +11,7 @@
 
 #include "app/DriveSession.h"
 #include "app/GameLoop.h"
-#include "app/GestureDrive.h"
-#include "gesture/GestureProfile.h"
+#include "app/GestureSetup.h"
 #include "input/InputConfig.h"
 
 #ifndef HANDDRIVE_DATA_DIR
@@ -34,27 +33,8 @@ struct RenderArgs {
     bool debugDraw = false;
 };
 
-// Gesture options: who drives when the hands do.
-struct GestureArgs {
-    std::string input;     // "demo", "camera", "camera:N" or a video file; empty = script/autopilot
-    std::string size;      // resize camera/file frames
-    bool mirrored = false;
-    double delayS = kDefaultPipelineDelayS;
-    std::string controls;  // controls file (hand buttons, gesture settings)
-    std::string profile;   // gesture profile; empty = the calibrated one if any (not for the demo)
-};
-
-/// Runs a drive whose controls come from the hands in `args.input`.
+/// Runs a drive whose controls come from the hands in `a.input`.
 int runGestureDrive(const DriveOptions& options, bool headless, const GameOptions& g, const GestureArgs& a) {
-    auto spec = InputSpec::parse(a.input);
-    if (!spec) {
-        std::fprintf(stderr, "drive: %s\n", spec.error().c_str());
-        return 2;
-    }
-    if (spec->live()) {
-        std::fputs("drive: --input camera runs in real time: use `handdrive play --input camera` (headless live drives are not built yet)\n", stderr);
-        return 2;
-    }
     InputConfig config;
     if (!a.controls.empty()) {
         auto c = loadInputConfig(a.controls);
@@ -64,77 +44,26 @@ int runGestureDrive(const DriveOptions& options, bool headless, const GameOption
         }
         config = *c;
     }
+    auto setup = prepareGestures(a, config);
+    if (!setup) {
+        std::fprintf(stderr, "drive: %s\n", setup.error().c_str());
+        return 2;
+    }
     DriveOptions o = options;
     // A demo drive is one lap unless told otherwise; a video drives until it ends.
-    if (spec->kind == InputSpec::Kind::Demo && !o.durationS && !o.laps) o.laps = 1;
+    if (setup->spec.kind == InputSpec::Kind::Demo && !o.durationS && !o.laps) o.laps = 1;
+    if (setup->spec.live() && !o.durationS && !o.laps) o.durationS = 600.0;
+    if (setup->spec.live() && (!g.screenshots.empty() || g.video)) {
+        std::fputs("drive: recording a live camera drive is not supported; record the camera with `handdrive track --overlay`, "
+                   "or drive from a video file\n", stderr);
+        return 2;
+    }
     auto session = DriveSession::create(o);
     if (!session) {
         std::fprintf(stderr, "%s\n", session.error().c_str());
         return 1;
     }
-    DriveSession& s = **session;
-    GestureSourceSettings gs;
-    gs.mirrored = a.mirrored;
-    if (!a.size.empty()) {
-        auto size = parseFrameSize(a.size);
-        if (!size) {
-            std::fprintf(stderr, "drive: --size: %s\n", size.error().c_str());
-            return 2;
-        }
-        gs.size = *size;
-    }
-    GestureDriveSettings ds;
-    ds.pipelineDelayS = a.delayS;
-    ds.gestures = gestureSettingsFrom(config, spec->kind == InputSpec::Kind::Demo ? false : a.mirrored);
-    // The demo person performs the defaults; the player's own calibration is for the player.
-    gs.demo.gestures = ds.gestures;
-    if (!a.profile.empty() || spec->kind != InputSpec::Kind::Demo) {
-        const ProfileLoad p = loadProfileOrDefaults(a.profile.empty() ? defaultProfilePath() : std::filesystem::path(a.profile));
-        if (!p.message.empty()) std::fprintf(stderr, "drive: %s\n", p.message.c_str());
-        else if (!a.profile.empty() && !p.profile) {
-            std::fprintf(stderr, "drive: --profile %s: no such file (expected a profile from `handdrive calibrate`)\n", a.profile.c_str());
-            return 2;
-        }
-        if (p.profile) ds.gestures = p.profile->applyTo(ds.gestures);
-    }
-    gs.demo.durationS = std::min(s.durationS(), 3600.0);
-    auto source = GestureSource::open(*spec, s.simulation(), gs);
-    if (!source) {
-        std::fprintf(stderr, "drive: %s\n", source.error().c_str());
-        return 2;
-    }
-    GestureDrive hands(std::move(*source), ds);
-    bool ended = false;
-    const auto planner = [&](const Simulation& sim) {
-        auto c = hands.controlsFor(sim);
-        if (!c) {
-            ended = true;
-            Controls stop;
-            stop.zone = PedalZone::Brake;
-            return stop;
-        }
-        for (const HandButtonEvent& e : hands.events())
-            if (e.action == GameAction::Reset) s.simulation().resetToTrack();
-        return *c;
-    };
-    const auto tick = [&s, &ended](const Controls& c) {
-        if (!ended) s.step(c);
-    };
-    const auto finished = [&s, &ended] { return ended || s.finished(); };
-    const auto start = std::chrono::steady_clock::now();
-    int rc = 0;
-    if (!headless) {
-        rc = runWindowedGame(g, s.simulation(), planner, tick, finished);
-    } else if (!g.screenshots.empty() || g.video) {
-        rc = runRenderedDrive(g, s.simulation(), planner, tick, finished);
-    } else {
-        while (!finished()) tick(planner(s.simulation()));
-    }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (ended) std::printf("drive: %s; the drive ends here\n", hands.endMessage().c_str());
-    std::printf("drive: %lld frames from %s tracked\n", static_cast<long long>(hands.framesTaken()), a.input.c_str());
-    std::fputs(driveSummary(s, wall).c_str(), stdout);
-    return rc;
+    return runHandsDrive("drive", **session, *setup, a, g, !headless);
 }
 
 int runDrive(const DriveOptions& options, bool headless, const RenderArgs& r, const GestureArgs& hands) {
@@ -231,13 +160,7 @@ void addDriveCommand(CLI::App& app) {
     cmd->add_option("--camera", render->camera, "chase, cockpit or orbit")->check(CLI::IsMember({"chase", "cockpit", "orbit"}));
     cmd->add_flag("--debug-draw", render->debugDraw, "Overlay the simulation's debug lines on rendered frames");
     auto hands = std::make_shared<GestureArgs>();
-    cmd->add_option("--input", hands->input, "Drive with the hands: demo (a synthetic driver), a video FILE (camera:N: use play)");
-    cmd->add_option("--size", hands->size, "Resize --input frames to WxH first, e.g. 640x480");
-    cmd->add_flag("--mirrored", hands->mirrored, "The --input image is mirrored (selfie view)");
-    cmd->add_option("--pipeline-delay", hands->delayS, "Seconds from a frame's timestamp to its controls applied")
-        ->check(CLI::Range(0.0, 1.0))
-        ->capture_default_str();
-    cmd->add_option("--profile", hands->profile, "Gesture profile from `handdrive calibrate` (default: yours, if calibrated; the demo uses the defaults)");
+    addGestureOptions(cmd, *hands);
     cmd->add_option("--controls", hands->controls, "Controls file (hand buttons, gesture settings); default: built in");
 
     cmd->callback([=] {

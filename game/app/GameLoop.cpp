@@ -47,6 +47,8 @@ HudData hudFor(const Simulation& sim, const CarState& car, const Controls& appli
     return h;
 }
 
+}  // namespace
+
 // The world model: the committed .glb for the track if there is one, else built now from the same
 // Track data (a new track file needs no generator run).
 std::expected<std::unique_ptr<GameScene>, std::string> makeScene(const GameOptions& o, const Simulation& sim,
@@ -78,6 +80,22 @@ std::expected<std::unique_ptr<GameScene>, std::string> makeScene(const GameOptio
     return scene;
 }
 
+std::optional<Controls> manualControls(GlfwWindow& window, KeyboardDriver& keyboard, const InputConfig& input, float dtS, float speedMps) {
+    const DriveKeys keys = window.driveKeys();
+    const Controls k = keyboard.update(keys, dtS, speedMps);
+    if (auto pad = window.gamepad()) {
+        const Controls g = mapGamepad(*pad, input.gamepad);
+        // The pad takes over while it is being used; the keyboard otherwise.
+        if (std::fabs(g.steer) > 0.0f || g.throttle > 0.0f || g.brake > 0.0f || g.reverse) return g;
+    }
+    const bool held = keys.left || keys.right || keys.throttle || keys.back || keys.handbrake;
+    // A released steering key still centres the wheel through the keyboard's ramp.
+    if (held || std::fabs(keyboard.steer()) > 0.0f) return k;
+    return std::nullopt;
+}
+
+namespace {
+
 float alphaBetween(const Simulation& sim, double t) {
     const double dt = sim.dt();
     const double prevT = sim.time() - dt;
@@ -104,7 +122,7 @@ ControlPlanner autopilotPlanner(const Simulation& sim) {
 }
 
 int runRenderedDrive(const GameOptions& o, Simulation& sim, const ControlPlanner& planner, const TickFunction& tick,
-                     const FinishedFunction& finished) {
+                     const FinishedFunction& finished, const FrameExtras& extras) {
     auto ctx = EglContext::create(o.width, o.height);
     if (!ctx) {
         std::fprintf(stderr, "drive: %s\n", ctx.error().c_str());
@@ -137,10 +155,12 @@ int runRenderedDrive(const GameOptions& o, Simulation& sim, const ControlPlanner
     };
     auto renderAt = [&](double t) {
         const CarState car = interpolate(sim.previousCar(), sim.car(), alphaBetween(sim, t));
-        const HudData hud = hudFor(sim, car, sim.appliedControls(), static_cast<float>(o.videoFps), false, (*scene)->camera());
+        HudData hud = hudFor(sim, car, sim.appliedControls(), static_cast<float>(o.videoFps), false, (*scene)->camera());
+        if (extras.message)
+            if (std::string m = extras.message(); !m.empty()) hud.message = m;
         if (o.debugDraw) sim.drawDebug((*scene)->debugLines());
         (*scene)->render(car, ctx->get()->framebufferSize(), ctx->get()->targetFramebuffer(), o.hud ? &hud : nullptr,
-                         static_cast<float>(std::max(t - lastHudT, 1e-3)));
+                         static_cast<float>(std::max(t - lastHudT, 1e-3)), extras.overlays ? extras.overlays() : nullptr);
         lastHudT = t;
         ctx->get()->readPixels(img);
     };
@@ -178,7 +198,7 @@ int runRenderedDrive(const GameOptions& o, Simulation& sim, const ControlPlanner
 }
 
 int runWindowedGame(const GameOptions& o, Simulation& sim, const ControlPlanner& planner, const TickFunction& tick,
-                    const FinishedFunction& finished) {
+                    const FinishedFunction& finished, const FrameExtras& extras) {
     WindowSettings ws;
     ws.width = o.width;
     ws.height = o.height;
@@ -222,6 +242,9 @@ int runWindowedGame(const GameOptions& o, Simulation& sim, const ControlPlanner&
                 case GameKey::Camera: (*scene)->cycleCamera(); break;
                 case GameKey::Fullscreen: window.toggleFullscreen(); break;
                 case GameKey::DebugDraw: debugDraw = !debugDraw; break;
+                case GameKey::PictureInPicture:
+                case GameKey::VirtualPerson:
+                case GameKey::Latency: break;  // the tracking views belong to the gesture game (LiveGame)
             }
         }
         const double now = window.timeS();
@@ -233,12 +256,7 @@ int runWindowedGame(const GameOptions& o, Simulation& sim, const ControlPlanner&
             if (planner) {
                 live = Controls{};
             } else {
-                live = keyboard.update(window.driveKeys(), static_cast<float>(frameDt), sim.car().speedMps);
-                if (auto pad = window.gamepad()) {
-                    const Controls g = mapGamepad(*pad, o.input.gamepad);
-                    // The pad takes over while it is being used; the keyboard otherwise.
-                    if (std::fabs(g.steer) > 0.0f || g.throttle > 0.0f || g.brake > 0.0f || g.reverse) live = g;
-                }
+                live = manualControls(window, keyboard, o.input, static_cast<float>(frameDt), sim.car().speedMps).value_or(Controls{});
             }
             const int ticks = clock.advance(frameDt);
             for (int i = 0; i < ticks; ++i) {
@@ -250,9 +268,12 @@ int runWindowedGame(const GameOptions& o, Simulation& sim, const ControlPlanner&
         const float alpha = static_cast<float>(std::clamp(clock.alpha(), 0.0, 1.0));
         const CarState car = interpolate(sim.previousCar(), sim.car(), alpha);
         (*scene)->updateCamera(paused ? 0.0f : static_cast<float>(frameDt), car);
-        const HudData hud = hudFor(sim, car, sim.appliedControls(), fps, paused, (*scene)->camera());
+        HudData hud = hudFor(sim, car, sim.appliedControls(), fps, paused, (*scene)->camera());
+        if (extras.message)
+            if (std::string m = extras.message(); !m.empty()) hud.message = m;
         if (debugDraw) sim.drawDebug((*scene)->debugLines());
-        const HudAction action = (*scene)->render(car, window.framebufferSize(), 0, &hud, static_cast<float>(frameDt));
+        const HudAction action = (*scene)->render(car, window.framebufferSize(), 0, &hud, static_cast<float>(frameDt),
+                                                  extras.overlays ? extras.overlays() : nullptr);
         switch (action) {
             case HudAction::Resume: paused = false; break;
             case HudAction::Reset: reset(); paused = false; break;

@@ -10,6 +10,7 @@
 #include <expected>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -17,7 +18,10 @@
 
 #include "input/InputConfig.h"
 #include "render/Camera.h"
+#include "render/SceneOverlays.h"
 #include "sim/Simulation.h"
+
+struct GLFWwindow;
 
 namespace hd {
 
@@ -48,17 +52,34 @@ using ControlPlanner = std::function<Controls(const Simulation&)>;
 using TickFunction = std::function<void(const Controls&)>;
 /// True once the drive should end.
 using FinishedFunction = std::function<bool()>;
+/// What a frame shows besides the car: the tracking views (null = none) and a HUD notice (empty =
+/// the game's own), asked for once per rendered frame.
+struct FrameExtras {
+    std::function<const SceneOverlays*()> overlays;
+    std::function<std::string()> message;
+};
 
 /// Windowed game. `planner` null = the player drives (keyboard, gamepad if one is connected); set =
 /// the planner drives and the player watches (cameras, pause still work). Returns a process exit
 /// code; failures (no display, shaders missing) print one line.
 int runWindowedGame(const GameOptions& options, Simulation& sim, const ControlPlanner& planner = {},
-                    const TickFunction& tick = {}, const FinishedFunction& finished = {});
+                    const TickFunction& tick = {}, const FinishedFunction& finished = {}, const FrameExtras& extras = {});
 
 /// Headless drive with rendering. Runs until durationS or `finished`, whichever comes first, writing
 /// screenshots and the video. Returns a process exit code.
 int runRenderedDrive(const GameOptions& options, Simulation& sim, const ControlPlanner& planner,
-                     const TickFunction& tick = {}, const FinishedFunction& finished = {});
+                     const TickFunction& tick = {}, const FinishedFunction& finished = {}, const FrameExtras& extras = {});
+
+class GameScene;
+class GlfwWindow;
+class KeyboardDriver;
+
+/// The scene for a drive on `sim`'s track (the committed .glb, or built from the track data).
+std::expected<std::unique_ptr<GameScene>, std::string> makeScene(const GameOptions& options, const Simulation& sim, GLFWwindow* window);
+
+/// Keyboard or gamepad controls while one of them is in use (a key held, the wheel still centring,
+/// the pad moved); std::nullopt when nobody touches them, so another driver may drive.
+std::optional<Controls> manualControls(GlfwWindow& window, KeyboardDriver& keyboard, const InputConfig& input, float dtS, float speedMps);
 
 /// Parses "T:path" (T in simulated seconds, >= 0) for --screenshot. One-line error.
 std::expected<std::pair<double, std::filesystem::path>, std::string> parseScreenshotSpec(const std::string& spec);

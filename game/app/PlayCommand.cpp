@@ -11,6 +11,7 @@
 
 #include "app/DriveSession.h"
 #include "app/GameLoop.h"
+#include "app/GestureSetup.h"
 
 namespace hd {
 
@@ -27,6 +28,7 @@ struct PlayArgs {
     bool noVsync = false;
     bool noHud = false;
     std::string controls;
+    GestureArgs hands;
 };
 
 int runPlay(PlayArgs& a) {
@@ -59,6 +61,25 @@ int runPlay(PlayArgs& a) {
             o.input = *cfg;
         }
     }
+    const bool headless = a.headless || !o.screenshots.empty() || o.video || !std::getenv("DISPLAY");
+    if (!a.hands.input.empty()) {
+        auto setup = prepareGestures(a.hands, o.input);
+        if (!setup) {
+            std::fprintf(stderr, "play: %s\n", setup.error().c_str());
+            return 2;
+        }
+        DriveOptions d;
+        d.dataDir = o.dataDir;
+        d.track = o.trackName;
+        if (o.durationS > 0.0) d.durationS = o.durationS;
+        else if (headless) d.durationS = 20.0;
+        auto session = DriveSession::create(d);
+        if (!session) {
+            std::fprintf(stderr, "play: %s\n", session.error().c_str());
+            return 1;
+        }
+        return runHandsDrive("play", **session, *setup, a.hands, o, !headless);
+    }
     auto track = Track::load(trackPath(o.dataDir, o.trackName));
     if (!track) {
         std::fprintf(stderr, "play: %s\n", track.error().c_str());
@@ -66,7 +87,6 @@ int runPlay(PlayArgs& a) {
     }
     auto shared = std::make_shared<const Track>(std::move(*track));
     Simulation sim(shared);
-    const bool headless = a.headless || !o.screenshots.empty() || o.video || !std::getenv("DISPLAY");
     if (headless) {
         if (o.durationS <= 0.0) {
             double last = 0.0;
@@ -101,6 +121,7 @@ void addPlayCommand(CLI::App& app) {
     cmd->add_flag("--no-hud", a->noHud, "hide the HUD");
     cmd->add_flag("--debug-draw", a->game.debugDraw, "overlay the simulation's debug lines (wheel rays, velocity; F3 toggles)");
     cmd->add_option("--controls", a->controls, "JSON file with key bindings and steering sensitivity (default assets/config/controls.json)");
+    addGestureOptions(cmd, a->hands);
     cmd->add_option("--max-frames", a->game.maxFrames, "window: quit after this many frames (automated runs)");
     cmd->add_option("--data-dir", a->dataDir, "folder holding shaders/ and assets/");
     cmd->callback([a] {

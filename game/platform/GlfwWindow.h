@@ -30,7 +30,8 @@ struct WindowSettings {
 };
 
 /// One-shot key presses the game reacts to (edge-triggered, collected between polls).
-enum class GameKey { Quit, Pause, Reset, Camera, Fullscreen, DebugDraw };
+/// F3 debug lines, F4 camera picture-in-picture, F5 virtual person, F6 pipeline latency overlay.
+enum class GameKey { Quit, Pause, Reset, Camera, Fullscreen, DebugDraw, PictureInPicture, VirtualPerson, Latency };
 
 class GlfwWindow final : public GlContext {
 public:

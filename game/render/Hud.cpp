@@ -94,7 +94,7 @@ HudAction Hud::draw(const HudData& d, glm::ivec2 size, float dtS) {
     // Auto-sized ImGui windows measure themselves during their first frame and are hidden in it; a
     // headless screenshot may be that frame, so whenever a window appears (first frame, pause menu,
     // a message), lay the frame out once without drawing.
-    const int shape = (d.paused ? 1 : 0) | (d.message.empty() ? 0 : 2) | (d.checkpointCount > 0 ? 4 : 0);
+    const int shape = (d.paused ? 1 : 0) | (d.message.empty() ? 0 : 2) | (d.checkpointCount > 0 ? 4 : 0) | (d.debugText.empty() ? 0 : 8);
     if (!warmedUp_ || shape != lastShape_) {
         warmedUp_ = true;
         lastShape_ = shape;
@@ -199,6 +199,14 @@ HudAction Hud::layout(const HudData& d, glm::ivec2 size, float dtS) {
         ImGui::SetNextWindowBgAlpha(0.5f);
         ImGui::Begin("##msg", nullptr, fixed);
         ImGui::TextUnformatted(d.message.c_str());
+        ImGui::End();
+    }
+
+    if (!d.debugText.empty()) {
+        ImGui::SetNextWindowPos(ImVec2(pad, H - pad), 0, ImVec2(0.0f, 1.0f));
+        ImGui::SetNextWindowBgAlpha(0.6f);
+        ImGui::Begin("##debug", nullptr, fixed);
+        ImGui::TextUnformatted(d.debugText.c_str());
         ImGui::End();
     }
 

@@ -1,0 +1,158 @@
+#include "app/GestureSetup.h"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include "app/DriveSession.h"
+#include "app/TrackingViews.h"
+#include "gesture/GestureProfile.h"
+
+namespace hd {
+
+void addGestureOptions(CLI::App* cmd, GestureArgs& a) {
+    cmd->add_option("--input", a.input, "Drive with your hands: camera, camera:N, a video FILE, or demo (a synthetic driver)");
+    cmd->add_option("--size", a.size, "Resize --input frames to WxH first, e.g. 640x480");
+    cmd->add_flag("--mirrored", a.mirrored, "The --input image is mirrored (selfie view)");
+    cmd->add_option("--pipeline-delay", a.delayS, "Files and the demo: seconds from a frame's timestamp to its controls applied")
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str();
+    cmd->add_option("--profile", a.profile, "Gesture profile from `handdrive calibrate` (default: yours if calibrated; not for the demo)");
+    cmd->add_flag("--no-pip", a.noPictureInPicture, "Hide the camera picture-in-picture (F4 toggles)");
+    cmd->add_flag("--no-avatar", a.noVirtualPerson, "Hide the virtual person (F5 toggles)");
+    cmd->add_flag("--latency", a.latency, "Show each pipeline stage's latency (F6 toggles)");
+}
+
+TrackingToggles GestureSetup::toggles() const {
+    TrackingToggles t;
+    t.pictureInPicture = pictureInPicture;
+    t.virtualPerson = virtualPerson;
+    t.latency = latency;
+    t.mirrored = spec.kind == InputSpec::Kind::Demo ? false : source.mirrored;
+    return t;
+}
+
+std::expected<GestureSetup, std::string> prepareGestures(const GestureArgs& a, const InputConfig& config) {
+    GestureSetup g;
+    auto spec = InputSpec::parse(a.input);
+    if (!spec) return std::unexpected(spec.error());
+    g.spec = *spec;
+    g.source.mirrored = a.mirrored;
+    if (!a.size.empty()) {
+        auto size = parseFrameSize(a.size);
+        if (!size) return std::unexpected("--size: " + size.error());
+        g.source.size = *size;
+    }
+    const bool demo = g.spec.kind == InputSpec::Kind::Demo;
+    g.gestures = gestureSettingsFrom(config, demo ? false : a.mirrored);
+    // The demo person performs the defaults; the player's own calibration is for the player.
+    g.source.demo.gestures = g.gestures;
+    if (!a.profile.empty() || !demo) {
+        const ProfileLoad p = loadProfileOrDefaults(a.profile.empty() ? defaultProfilePath() : std::filesystem::path(a.profile));
+        g.notice = p.message;
+        if (!a.profile.empty() && !p.profile && p.message.empty())
+            return std::unexpected("--profile " + a.profile + ": no such file (expected a profile from `handdrive calibrate`)");
+        if (p.profile) g.gestures = p.profile->applyTo(g.gestures);
+    }
+    g.pictureInPicture = !a.noPictureInPicture;
+    g.virtualPerson = !a.noVirtualPerson;
+    g.latency = a.latency;
+    return g;
+}
+
+namespace {
+
+/// A live (real-time) drive: the pipeline's threads, in a window or headless.
+int runLive(const char* command, DriveSession& s, const GestureSetup& setup, std::unique_ptr<GestureSource> source,
+            const GameOptions& game, bool window) {
+    LivePipelineSettings ls;
+    ls.gestures = setup.gestures;
+    LivePipeline pipeline(std::move(source), s.simulation(), ls, [&s](const Controls& c) { s.step(c); }, [&s] { return s.finished(); });
+    const auto start = std::chrono::steady_clock::now();
+    int rc = 0;
+    if (window) {
+        rc = runLiveGame(game, s.simulation(), pipeline, setup.toggles());
+    } else {
+        // Headless and live: the drive runs in real time until it finishes; the main thread only
+        // reports what happens.
+        pipeline.start();
+        std::string said;
+        while (!pipeline.finished()) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+            if (const std::string m = pipeline.inputMessage(); !m.empty() && said.empty()) {
+                said = m;
+                std::fprintf(stderr, "%s: %s: the failsafe brakes the car; the drive goes on to its end\n", command, m.c_str());
+            }
+        }
+        pipeline.stop();
+        const LiveLatency l = pipeline.latency();
+        std::printf("%s: %lld frames taken, %lld tracked; last capture -> applied %.2f ms\n", command,
+                    static_cast<long long>(l.framesCaptured), static_cast<long long>(l.framesTracked), l.captureToAppliedMs);
+    }
+    std::fputs(driveSummary(s, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()).c_str(), stdout);
+    return rc;
+}
+
+}  // namespace
+
+int runHandsDrive(const char* command, DriveSession& s, const GestureSetup& setup, const GestureArgs& a, const GameOptions& game,
+                  bool window) {
+    if (!setup.notice.empty()) std::fprintf(stderr, "%s: %s\n", command, setup.notice.c_str());
+    GestureSourceSettings gs = setup.source;
+    gs.demo.durationS = std::min(s.durationS(), 3600.0);
+    auto source = GestureSource::open(setup.spec, s.simulation(), gs);
+    if (!source) {
+        std::fprintf(stderr, "%s: %s\n", command, source.error().c_str());
+        return 2;
+    }
+    // Cameras run in real time; so does anything shown in a window (a video at its own frame rate).
+    if (setup.spec.live() || window) return runLive(command, s, setup, std::move(*source), game, window);
+
+    GestureDriveSettings ds;
+    ds.pipelineDelayS = a.delayS;
+    ds.gestures = setup.gestures;
+    GestureDrive hands(std::move(*source), ds);
+    TrackingViews views;
+    const TrackingToggles toggles = setup.toggles();
+    bool ended = false;
+    const auto planner = [&](const Simulation& sim) {
+        auto c = hands.controlsFor(sim);
+        if (!c) {
+            ended = true;
+            Controls stop;
+            stop.zone = PedalZone::Brake;
+            return stop;
+        }
+        for (const HandButtonEvent& e : hands.events())
+            if (e.action == GameAction::Reset) s.simulation().resetToTrack();
+        return *c;
+    };
+    const auto tick = [&s, &ended](const Controls& c) {
+        if (!ended) s.step(c);
+    };
+    const auto finished = [&s, &ended] { return ended || s.finished(); };
+    FrameExtras extras;
+    extras.overlays = [&]() -> const SceneOverlays* {
+        const TrackedFrame* f = hands.lastFrame();
+        if (!f) return nullptr;
+        views.update(f->image, f->motion, hands.gestures().view(), toggles.mirrored);
+        return views.overlays(toggles.pictureInPicture, toggles.virtualPerson);
+    };
+    extras.message = [&] { return hands.gestures().status(); };
+    const auto start = std::chrono::steady_clock::now();
+    int rc = 0;
+    if (!game.screenshots.empty() || game.video) {
+        rc = runRenderedDrive(game, s.simulation(), planner, tick, finished, extras);
+    } else {
+        while (!finished()) tick(planner(s.simulation()));
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (ended) std::printf("%s: %s; the drive ends here\n", command, hands.endMessage().c_str());
+    std::printf("%s: %lld frames from %s tracked\n", command, static_cast<long long>(hands.framesTaken()), a.input.c_str());
+    std::fputs(driveSummary(s, wall).c_str(), stdout);
+    return rc;
+}
+
+}  // namespace hd

@@ -1,0 +1,57 @@
+#pragma once
+// GestureSetup: the `--input` family of options shared by `play` and `drive`, and turning them into
+// a source, gesture settings (the controls file, then the player's calibrated profile) and a
+// drive: deterministic for files and the demo (GestureDrive), real time for cameras (LivePipeline).
+
+#include <expected>
+#include <memory>
+#include <string>
+
+#include "app/GameLoop.h"
+#include "app/GestureDrive.h"
+#include "app/GestureSource.h"
+#include "app/LiveGame.h"
+
+namespace CLI {
+class App;
+}
+
+namespace hd {
+
+class DriveSession;
+
+struct GestureArgs {
+    std::string input;        ///< "demo", "camera", "camera:N" or a video file; empty = not the hands
+    std::string size;         ///< resize camera and file frames to WxH
+    bool mirrored = false;    ///< the image is a selfie view
+    double delayS = kDefaultPipelineDelayS;  ///< deterministic drives: frame timestamp to controls applied
+    std::string controls;     ///< controls file (hand buttons, gesture settings); empty = built in
+    std::string profile;      ///< gesture profile; empty = the player's calibrated one if any (not for the demo)
+    bool noPictureInPicture = false;
+    bool noVirtualPerson = false;
+    bool latency = false;     ///< show the latency overlay from the start (F6)
+};
+
+/// Registers --input, --size, --mirrored, --pipeline-delay, --profile, --no-pip, --no-avatar,
+/// --latency on `cmd` (--controls is the command's own).
+void addGestureOptions(CLI::App* cmd, GestureArgs& args);
+
+struct GestureSetup {
+    InputSpec spec;
+    GestureSourceSettings source;
+    GestureSettings gestures;
+    std::string notice;  ///< one line to print (a bad profile replaced by the defaults), empty = none
+    TrackingToggles toggles() const;
+    bool pictureInPicture = true, virtualPerson = true, latency = false;
+};
+
+/// Parses and loads everything; the error is one line. `config` is the controls file already loaded.
+std::expected<GestureSetup, std::string> prepareGestures(const GestureArgs& args, const InputConfig& config);
+
+/// Drives `session` from the hands until the input ends or the session finishes: a window when
+/// `window`, else headless (rendered to screenshots/video when `game` asks for them). Prints the
+/// summary; returns the exit code. `command` names the caller in messages ("play", "drive").
+int runHandsDrive(const char* command, DriveSession& session, const GestureSetup& setup, const GestureArgs& args,
+                  const GameOptions& game, bool window);
+
+}  // namespace hd

@@ -1,0 +1,158 @@
+#include "app/LiveGame.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "app/TrackingViews.h"
+#include "input/KeyboardDriver.h"
+#include "platform/GlfwWindow.h"
+#include "render/CarPose.h"
+#include "render/GameScene.h"
+
+namespace hd {
+
+namespace {
+
+HudData hudOf(const SimSnapshot& s, const CarState& car, float fps, bool paused, CameraMode cam) {
+    HudData h;
+    h.speedKmh = car.speedMps * 3.6f;
+    h.zone = displayedZone(s.applied);
+    h.steer = car.steerInput;
+    h.gear = car.gear;
+    h.fps = fps;
+    h.paused = paused;
+    h.camera = cam;
+    if (s.hasTrack) {
+        h.lap = std::max(s.lap, 1);
+        h.lapTimeS = s.lapTimeS;
+        h.bestLapS = s.bestLapS;
+        h.checkpoint = s.checkpoint;
+        h.checkpointCount = s.checkpointCount;
+    }
+    return h;
+}
+
+}  // namespace
+
+std::string latencyText(const LiveLatency& l, double fps) {
+    const double frameMs = 1000.0 / std::max(1.0, fps);
+    char buf[400];
+    std::snprintf(buf, sizeof buf,
+                  "pipeline latency (ms, share of a %.0f fps frame)\n"
+                  "  tracker                %6.2f  %.2f\n"
+                  "  capture -> gestures    %6.2f  %.2f\n"
+                  "  gestures -> applied    %6.2f  %.2f\n"
+                  "  capture -> applied     %6.2f  %.2f\n"
+                  "frames taken %lld, tracked %lld",
+                  fps, l.trackMs, l.trackMs / frameMs, l.captureToTrackedMs, l.captureToTrackedMs / frameMs, l.trackedToAppliedMs,
+                  l.trackedToAppliedMs / frameMs, l.captureToAppliedMs, l.captureToAppliedMs / frameMs,
+                  static_cast<long long>(l.framesCaptured), static_cast<long long>(l.framesTracked));
+    return buf;
+}
+
+int runLiveGame(const GameOptions& o, Simulation& sim, LivePipeline& pipeline, TrackingToggles toggles) {
+    WindowSettings ws;
+    ws.width = o.width;
+    ws.height = o.height;
+    ws.vsync = o.vsync;
+    ws.fullscreen = o.fullscreen;
+    ws.title = sim.track() ? "HandDrive - " + sim.track()->name() : "HandDrive";
+    auto win = GlfwWindow::create(ws);
+    if (!win) {
+        std::fprintf(stderr, "play: %s\n", win.error().c_str());
+        return 1;
+    }
+    GlfwWindow& window = **win;
+    auto scene = makeScene(o, sim, window.handle());  // before the simulation thread owns `sim`
+    if (!scene) {
+        std::fprintf(stderr, "play: %s\n", scene.error().c_str());
+        return 1;
+    }
+    window.setKeyBindings(o.input.keys);
+    KeyboardDriver keyboard(o.input.keyboard);
+    TrackingViews views;
+    bool paused = false;
+    double last = window.timeS();
+    float fps = 60.0f;
+    int frames = 0;
+    std::string lostNotice;
+    pipeline.start();
+    while (!window.shouldClose() && !pipeline.finished()) {
+        auto togglePause = [&] {
+            paused = !paused;
+            pipeline.setPaused(paused);
+        };
+        for (GameKey k : window.pollEvents()) {
+            switch (k) {
+                case GameKey::Quit: window.requestClose(); break;
+                case GameKey::Pause: togglePause(); break;
+                case GameKey::Reset: pipeline.requestReset(), keyboard.reset(); break;
+                case GameKey::Camera: (*scene)->cycleCamera(); break;
+                case GameKey::Fullscreen: window.toggleFullscreen(); break;
+                case GameKey::DebugDraw: break;  // the simulation belongs to its thread here
+                case GameKey::PictureInPicture: toggles.pictureInPicture = !toggles.pictureInPicture; break;
+                case GameKey::VirtualPerson: toggles.virtualPerson = !toggles.virtualPerson; break;
+                case GameKey::Latency: toggles.latency = !toggles.latency; break;
+            }
+        }
+        for (const HandButtonEvent& e : pipeline.takeEvents()) {
+            switch (e.action) {
+                case GameAction::Camera: (*scene)->cycleCamera(); break;
+                case GameAction::Reset: pipeline.requestReset(); break;
+                case GameAction::Pause: togglePause(); break;
+                case GameAction::None: break;
+            }
+        }
+        const double now = window.timeS();
+        const double frameDt = std::clamp(now - last, 0.0, 0.25);
+        last = now;
+        if (frameDt > 0.0) fps = fps + (static_cast<float>(1.0 / frameDt) - fps) * 0.05f;
+
+        const SimSnapshot snap = pipeline.snapshot().value_or(SimSnapshot{});
+        pipeline.setManualControls(paused ? std::nullopt
+                                          : manualControls(window, keyboard, o.input, static_cast<float>(frameDt), snap.current.speedMps));
+        // Interpolate between the last two ticks by the wall time since the last one.
+        const double since = std::chrono::duration<double>(LiveClock::now() - snap.tickedAt).count();
+        const float alpha = paused ? 1.0f : static_cast<float>(std::clamp(since / snap.dtS, 0.0, 1.0));
+        const CarState car = interpolate(snap.previous, snap.current, alpha);
+        (*scene)->updateCamera(paused ? 0.0f : static_cast<float>(frameDt), car);
+
+        std::string message;
+        if (auto g = pipeline.latestGesture()) {
+            views.update(g->image, g->motion, g->view, toggles.mirrored);
+            message = g->status;
+        }
+        if (const std::string lost = pipeline.inputMessage(); !lost.empty()) {
+            if (lostNotice.empty()) {
+                lostNotice = lost + ": the keyboard drives (the failsafe brakes until a key is used)";
+                std::fprintf(stderr, "play: %s\n", lostNotice.c_str());
+            }
+            message = lostNotice;
+        }
+        if (snap.manual && message.empty()) message = "keyboard";
+        HudData hud = hudOf(snap, car, fps, paused, (*scene)->camera());
+        hud.message = message;
+        if (toggles.latency) hud.debugText = latencyText(pipeline.latency(), 30.0);
+        const HudAction action = (*scene)->render(car, window.framebufferSize(), 0, &hud, static_cast<float>(frameDt),
+                                                  views.overlays(toggles.pictureInPicture, toggles.virtualPerson));
+        switch (action) {
+            case HudAction::Resume:
+                if (paused) togglePause();
+                break;
+            case HudAction::Reset:
+                pipeline.requestReset();
+                if (paused) togglePause();
+                break;
+            case HudAction::Quit: window.requestClose(); break;
+            case HudAction::None: break;
+        }
+        window.present();
+        if (o.maxFrames > 0 && ++frames >= o.maxFrames) window.requestClose();
+    }
+    pipeline.stop();
+    std::printf("play: %d frames, %.1f simulated s, %.0f fps at the end\n", frames, sim.time(), static_cast<double>(fps));
+    return 0;
+}
+
+}  // namespace hd
