@@ -33,6 +33,15 @@ public:
         std::lock_guard lock(mutex_);
         return serial_;
     }
+    /// The newest value if it is newer than `seen` (a serial), and sets `seen`; std::nullopt
+    /// otherwise. Value and serial are read under one lock, so a value published in between is
+    /// never marked as seen without being returned.
+    std::optional<T> newer(std::uint64_t& seen) const {
+        std::lock_guard lock(mutex_);
+        if (serial_ <= seen) return std::nullopt;
+        seen = serial_;
+        return value_;
+    }
     /// Waits up to `timeout` for a value newer than `seen` (a serial), then returns it and sets
     /// `seen`; std::nullopt on time-out or once closed.
     std::optional<T> waitNewer(std::uint64_t& seen, std::chrono::milliseconds timeout) {

@@ -136,6 +136,7 @@ void LivePipeline::trackingLoop() {
             s.frame = lostIndex++;
             s.motion = nothingSeen(s.frame, lastT < 0.0 ? 0.0 : lastT + interval);
             s.capturedAt = LiveClock::now();
+            s.fromFrame = false;
         } else {
             continue;  // the camera is slow this once
         }
@@ -183,15 +184,20 @@ void LivePipeline::simulationLoop() {
         SimSnapshot snap;
         while (due <= now && ticks < maxTicks) {
             // The newest gestures; the keyboard or pad while one is in use.
-            if (auto g = samples_.latest(); g && samples_.serial() != appliedSerial) {
-                appliedSerial = samples_.serial();
+            // newer() reads sample and serial together: reading them apart could mark a sample
+            // published in between as applied while applying the one before it.
+            if (auto g = samples_.newer(appliedSerial)) {
                 gestureControls = g->controls;
                 const auto appliedAt = LiveClock::now();
-                std::lock_guard lock(mutex_);
-                latency_.trackMs = g->trackMs;
-                latency_.captureToTrackedMs = msBetween(g->capturedAt, g->trackedAt);
-                latency_.trackedToAppliedMs = msBetween(g->trackedAt, appliedAt);
-                latency_.captureToAppliedMs = msBetween(g->capturedAt, appliedAt);
+                {
+                    std::lock_guard lock(mutex_);
+                    latency_.trackMs = g->trackMs;
+                    latency_.captureToTrackedMs = msBetween(g->capturedAt, g->trackedAt);
+                    latency_.trackedToAppliedMs = msBetween(g->trackedAt, appliedAt);
+                    latency_.captureToAppliedMs = msBetween(g->capturedAt, appliedAt);
+                }
+                if (settings_.onApplied)
+                    settings_.onApplied(LatencySample{g->frame, g->fromFrame, g->trackMs, g->capturedAt, g->trackedAt, appliedAt});
             }
             std::optional<Controls> manual;
             {

@@ -50,6 +50,7 @@ struct GestureSample {
     LiveClock::time_point capturedAt{};
     LiveClock::time_point trackedAt{};
     double trackMs = 0.0;
+    bool fromFrame = true;        ///< false: made up after the source ended (nothing seen, for the failsafe)
 };
 
 /// The simulation after one tick, copied out for rendering.
@@ -79,9 +80,26 @@ struct LiveLatency {
     std::int64_t framesTracked = 0;   ///< fewer than captured when frames were dropped
 };
 
+/// One gesture sample at the moment the simulation first applied it (for the latency benchmark
+/// and logs: LiveLatency keeps only the last one).
+struct LatencySample {
+    std::int64_t frame = 0;               ///< the frame's index in its source (counts on after the source ended)
+    bool fromFrame = true;                ///< false: a failsafe sample made up after the source ended
+    double trackMs = 0.0;                 ///< the tracker itself, ms
+    LiveClock::time_point capturedAt{};   ///< the frame was taken (for made-up samples: made up)
+    LiveClock::time_point trackedAt{};    ///< the gestures were read
+    LiveClock::time_point appliedAt{};    ///< the first simulation tick that used them began
+};
+
 struct LivePipelineSettings {
     GestureSettings gestures;
     double maxCatchUpS = 0.1;   ///< the simulation drops backlog beyond this (a stalled machine slows the game)
+    /// Called on the simulation thread, outside the pipeline's lock, once per gesture sample when
+    /// a tick first applies it (at most one call per tick; samples overwritten before any tick took
+    /// them are never reported). It runs inside the tick, so it must be cheap (append to a
+    /// reserved vector, under the observer's own mutex if another thread reads it while the
+    /// pipeline runs). Empty: nothing is recorded.
+    std::function<void(const LatencySample&)> onApplied;
 };
 
 class LivePipeline {

@@ -16,3 +16,10 @@ add_executable(app_tracking_view_tests TrackingViewTest.cpp)
 target_link_libraries(app_tracking_view_tests PRIVATE handdrive_app GTest::gtest_main handdrive_warnings)
 target_compile_definitions(app_tracking_view_tests PRIVATE HANDDRIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(app_tracking_view_tests PROPERTIES LABELS headless)
+
+# The live pipeline's threads from a short synthetic video, in real time: snapshots, the failsafe
+# when the source ends, the keyboard taking over, stop(). Behaviour only, with generous time bounds.
+add_executable(app_live_tests LivePipelineTest.cpp)
+target_link_libraries(app_live_tests PRIVATE handdrive_app GTest::gtest_main handdrive_warnings)
+target_compile_definitions(app_live_tests PRIVATE HANDDRIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(app_live_tests PROPERTIES LABELS live DISCOVERY_TIMEOUT 30)

@@ -23,3 +23,10 @@ target_compile_definitions(render_frame_bench PRIVATE HANDDRIVE_DATA_DIR="${HAND
 # tracker_latency (tracker): the paper's Table 1, beside one full-frame cvtColor of the same frames.
 add_executable(tracker_latency TrackerLatency.cpp)
 target_link_libraries(tracker_latency PRIVATE handdrive_tracker handdrive_synth handdrive_synth_tools CLI11::CLI11 handdrive_warnings)
+
+# gesture_latency (app, issue 8): capture -> applied controls through the real LivePipeline, a
+# 640x480 30 fps synthetic video in real time with the process pinned to one core, beside one
+# full-frame cvtColor measured in the same run.
+add_executable(gesture_latency GestureLatency.cpp)
+target_link_libraries(gesture_latency PRIVATE handdrive_app handdrive_synth handdrive_synth_tools opencv_videoio CLI11::CLI11 handdrive_warnings)
+target_compile_definitions(gesture_latency PRIVATE HANDDRIVE_DATA_DIR="${HANDDRIVE_DATA_DIR}")
