@@ -158,7 +158,20 @@ int main(int argc, char** argv) {
     hd::LivePipeline pipeline(std::move(*source), s.simulation(), ls, [&s](const hd::Controls& c) { s.step(c); });
     const auto start = Clock::now();
     pipeline.start();
-    std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds)));
+    // The main thread does what the window would: looks at the newest gestures now and then (here
+    // to check that the tracker is following both hands, so the timings are of real tracking).
+    const auto end = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+    int looked = 0, bothHands = 0;
+    while (Clock::now() + std::chrono::milliseconds(100) < end) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        const auto g = pipeline.latestGesture();
+        if (!g || !g->fromFrame || ms(start, g->capturedAt) < 1000.0 * warmupS) continue;
+        ++looked;
+        if (g->motion[hd::PartId::RightHand].state == hd::TrackState::Tracking &&
+            g->motion[hd::PartId::LeftHand].state == hd::TrackState::Tracking)
+            ++bothHands;
+    }
+    std::this_thread::sleep_until(end);
     pipeline.stop();
     const double ranS = std::chrono::duration<double>(Clock::now() - start).count();
     const hd::LiveLatency totals = pipeline.latency();
@@ -184,6 +197,7 @@ int main(int argc, char** argv) {
                 static_cast<long long>(totals.framesCaptured), static_cast<long long>(totals.framesTracked),
                 static_cast<long long>(totals.framesCaptured - totals.framesTracked), static_cast<long long>(applied), total.size(),
                 warmupS);
+    std::printf("both hands tracked in %d of %d gesture samples looked at (every 100 ms, after the warm-up)\n", bothHands, looked);
     if (!ended.empty()) std::printf("note: the source ended during the run: %s\n", ended.c_str());
     std::printf("%-34s %10s %10s %14s %14s %14s\n", "stage", "median ms", "p95 ms", "median/frame", "p95/frame", "median/cvtColor");
     const auto row = [&](const char* name, const std::vector<double>& v) {
@@ -199,6 +213,11 @@ int main(int argc, char** argv) {
                 (1000.0 / 240.0) / kFrameMs);
     std::printf("baseline: one cvtColor BGR->YCrCb of a 640x480 frame on the same core: %.4f ms (before %.4f, after %.4f; median of 300 each)\n",
                 cvtMs, cvtBeforeMs, cvtAfterMs);
+    // A video's frame clock and the tick clock are locked (30 fps = 240 Hz / 8), so within one run
+    // (c) sits near one phase of the tick, different from run to run; a camera's clock drifts
+    // against the ticks and spreads (c) over the whole tick. The bound below takes the worst phase.
+    std::printf("capture -> applied with the worst tick phase, (b) p95 + one tick: %.3f ms, %.3f frame\n",
+                percentile(toGestures, 0.95) + 1000.0 / 240.0, (percentile(toGestures, 0.95) + 1000.0 / 240.0) / kFrameMs);
     const double p95 = percentile(total, 0.95);
     const bool ok = !total.empty() && p95 < 0.25 * kFrameMs;
     std::printf("capture -> applied p95 < 0.25 frame (%.2f ms): %.3f frame: %s\n", 0.25 * kFrameMs, p95 / kFrameMs, ok ? "ok" : "MISSED");
