@@ -179,13 +179,14 @@ int main(int argc, char** argv) {
     const double cvtAfterMs = cvtColorMs(sample, 300);
     const double cvtMs = 0.5 * (cvtBeforeMs + cvtAfterMs);
 
-    std::vector<double> trackMs, toGestures, toApplied, total;
+    std::vector<double> trackMs, toGestures, untracked, toApplied, total;
     std::int64_t applied = 0;
     for (const hd::LatencySample& l : samples) {
         ++applied;
         if (ms(start, l.capturedAt) < 1000.0 * warmupS) continue;
         trackMs.push_back(l.trackMs);
         toGestures.push_back(ms(l.capturedAt, l.trackedAt));
+        untracked.push_back(ms(l.capturedAt, l.trackedAt) - l.trackMs);
         toApplied.push_back(ms(l.trackedAt, l.appliedAt));
         total.push_back(ms(l.capturedAt, l.appliedAt));
     }
@@ -207,6 +208,7 @@ int main(int argc, char** argv) {
     };
     row("(a) tracker", trackMs);
     row("(b) capture -> gestures", toGestures);
+    row("    (b) less (a): waiting, gestures", untracked);
     row("(c) gestures -> applied", toApplied);
     row("(d) capture -> applied", total);
     std::printf("(c) includes waiting for the next 240 Hz simulation tick: up to %.2f ms, %.3f frame\n", 1000.0 / 240.0,
