@@ -244,7 +244,8 @@ int runWindowedGame(const GameOptions& o, Simulation& sim, const ControlPlanner&
                 case GameKey::DebugDraw: debugDraw = !debugDraw; break;
                 case GameKey::PictureInPicture:
                 case GameKey::VirtualPerson:
-                case GameKey::Latency: break;  // the tracking views belong to the gesture game (LiveGame)
+                case GameKey::Latency:
+                case GameKey::Calibrate: break;  // the tracking views and calibration belong to the gesture game (LiveGame)
             }
         }
         const double now = window.timeS();

@@ -27,6 +27,9 @@ void addGestureOptions(CLI::App* cmd, GestureArgs& a) {
 
 TrackingToggles GestureSetup::toggles() const {
     TrackingToggles t;
+    t.gestures = gestures;
+    t.profilePath = profilePath;
+    t.offerCalibration = offerCalibration;
     t.pictureInPicture = pictureInPicture;
     t.virtualPerson = virtualPerson;
     t.latency = latency;
@@ -50,8 +53,10 @@ std::expected<GestureSetup, std::string> prepareGestures(const GestureArgs& a, c
     // The demo person performs the defaults; the player's own calibration is for the player.
     g.source.demo.gestures = g.gestures;
     if (!a.profile.empty() || !demo) {
-        const ProfileLoad p = loadProfileOrDefaults(a.profile.empty() ? defaultProfilePath() : std::filesystem::path(a.profile));
+        g.profilePath = a.profile.empty() ? defaultProfilePath() : std::filesystem::path(a.profile);
+        const ProfileLoad p = loadProfileOrDefaults(g.profilePath);
         g.notice = p.message;
+        g.offerCalibration = !p.profile;
         if (!a.profile.empty() && !p.profile && p.message.empty())
             return std::unexpected("--profile " + a.profile + ": no such file (expected a profile from `handdrive calibrate`)");
         if (p.profile) g.gestures = p.profile->applyTo(g.gestures);

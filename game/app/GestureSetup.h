@@ -4,6 +4,7 @@
 // drive: deterministic for files and the demo (GestureDrive), real time for cameras (LivePipeline).
 
 #include <expected>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -43,6 +44,8 @@ struct GestureSetup {
     std::string notice;  ///< one line to print (a bad profile replaced by the defaults), empty = none
     TrackingToggles toggles() const;
     bool pictureInPicture = true, virtualPerson = true, latency = false;
+    std::filesystem::path profilePath;  ///< where calibration stores the profile (empty for the demo)
+    bool offerCalibration = false;      ///< no profile yet: offer the calibration
 };
 
 /// Parses and loads everything; the error is one line. `config` is the controls file already loaded.

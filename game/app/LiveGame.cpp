@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "app/TrackingViews.h"
+#include "gesture/Calibration.h"
 #include "input/KeyboardDriver.h"
 #include "platform/GlfwWindow.h"
 #include "render/CarPose.h"
@@ -77,6 +78,18 @@ int runLiveGame(const GameOptions& o, Simulation& sim, LivePipeline& pipeline, T
     float fps = 60.0f;
     int frames = 0;
     std::string lostNotice;
+    // Guided calibration (F2): prompts on the HUD, every tracked frame goes into the fit.
+    std::optional<Calibration> calibration;
+    std::uint64_t calibrationSerial = 0;
+    std::string notice;
+    double noticeUntil = 0.0;
+    auto say = [&](const std::string& text, double seconds) {
+        notice = text;
+        noticeUntil = window.timeS() + seconds;
+        std::printf("play: %s\n", text.c_str());
+    };
+    if (toggles.offerCalibration)
+        say("first start: press F2 to calibrate your wheel and pedal zones (the defaults drive until then)", 12.0);
     pipeline.start();
     while (!window.shouldClose() && !pipeline.finished()) {
         auto togglePause = [&] {
@@ -94,6 +107,12 @@ int runLiveGame(const GameOptions& o, Simulation& sim, LivePipeline& pipeline, T
                 case GameKey::PictureInPicture: toggles.pictureInPicture = !toggles.pictureInPicture; break;
                 case GameKey::VirtualPerson: toggles.virtualPerson = !toggles.virtualPerson; break;
                 case GameKey::Latency: toggles.latency = !toggles.latency; break;
+                case GameKey::Calibrate:
+                    if (!toggles.profilePath.empty() && !calibration) {
+                        calibration.emplace(toggles.mirrored);
+                        calibrationSerial = pipeline.gestureSerial();
+                    }
+                    break;
             }
         }
         for (const HandButtonEvent& e : pipeline.takeEvents()) {
@@ -131,6 +150,35 @@ int runLiveGame(const GameOptions& o, Simulation& sim, LivePipeline& pipeline, T
             message = lostNotice;
         }
         if (snap.manual && message.empty()) message = "keyboard";
+        if (calibration) {
+            if (auto g = pipeline.latestGesture(); g && pipeline.gestureSerial() != calibrationSerial) {
+                calibrationSerial = pipeline.gestureSerial();
+                calibration->add(g->motion);
+            }
+            if (calibration->complete()) {
+                if (auto p = calibration->finish()) {
+                    pipeline.setGestureSettings(p->applyTo(toggles.gestures));
+                    const auto saved = saveProfile(*p, toggles.profilePath);
+                    say(saved ? "calibrated and saved to " + toggles.profilePath.string() : saved.error(), 8.0);
+                } else {
+                    say(p.error() + " (F2 to try again)", 8.0);
+                }
+                calibration.reset();
+            } else {
+                message = "calibrating: follow the prompts (F2 again restarts)";
+            }
+        }
+        if (calibration && !calibration->complete()) {
+            // The prompt of the step the player is in now, with the seconds left in it.
+            const double t = calibration->elapsedS();
+            if (const CalibrationPrompt* p = calibrationPromptAt(t)) {
+                char buf[200];
+                std::snprintf(buf, sizeof buf, "calibration: %s (%.0f s)", std::string(p->text).c_str(), std::ceil(p->endS - t));
+                message = buf;
+            }
+        } else if (now < noticeUntil) {
+            message = notice;
+        }
         HudData hud = hudOf(snap, car, fps, paused, (*scene)->camera());
         hud.message = message;
         if (toggles.latency) hud.debugText = latencyText(pipeline.latency(), 30.0);

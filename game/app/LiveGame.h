@@ -5,6 +5,7 @@
 // keyboard or a gamepad take over while one is used. Hand-shape buttons (controls.json
 // "hand_buttons") change the camera, reset the car or pause.
 
+#include <filesystem>
 #include <string>
 
 #include "app/GameLoop.h"
@@ -17,6 +18,12 @@ struct TrackingToggles {
     bool virtualPerson = true;     ///< F5
     bool latency = false;          ///< F6: each stage's latency, capture to controls applied
     bool mirrored = false;         ///< the camera image is a selfie view (for the virtual person's arms)
+    /// F2 runs the guided calibration; on success the profile is stored here and used at once.
+    /// Empty = calibration not offered (the demo driver).
+    std::filesystem::path profilePath;
+    /// Say at the start that no calibration exists yet (first start) and how to run it.
+    bool offerCalibration = false;
+    GestureSettings gestures;      ///< what a new profile is applied over
 };
 
 /// Runs the window until it is closed or the drive finishes. `sim` must be the pipeline's

@@ -63,6 +63,11 @@ void LivePipeline::setManualControls(std::optional<Controls> controls) {
     manual_ = controls;
 }
 
+void LivePipeline::setGestureSettings(const GestureSettings& settings) {
+    std::lock_guard lock(mutex_);
+    newGestureSettings_ = settings;
+}
+
 std::vector<HandButtonEvent> LivePipeline::takeEvents() {
     std::lock_guard lock(mutex_);
     return std::exchange(events_, {});
@@ -138,6 +143,10 @@ void LivePipeline::trackingLoop() {
             s.capturedAt = LiveClock::now();
         } else {
             continue;  // the camera is slow this once
+        }
+        {
+            std::lock_guard lock(mutex_);
+            if (newGestureSettings_) gestures_ = GestureControls(*std::exchange(newGestureSettings_, std::nullopt));
         }
         const double dt = lastT < 0.0 ? 0.0 : s.motion.timeS - lastT;
         lastT = s.motion.timeS;

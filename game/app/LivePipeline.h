@@ -100,6 +100,8 @@ public:
     /// Keyboard or pad controls while one is in use; std::nullopt hands back to the gestures.
     void setManualControls(std::optional<Controls> controls);
     void setPaused(bool paused) { paused_ = paused; }
+    /// New gesture settings (a fresh calibration); the tracking thread takes them at its next frame.
+    void setGestureSettings(const GestureSettings& settings);
     void requestReset() { resetRequested_ = true; }
     std::optional<SimSnapshot> snapshot() const { return snapshots_.latest(); }
     std::optional<GestureSample> latestGesture() const { return samples_.latest(); }
@@ -134,6 +136,7 @@ private:
     std::atomic<bool> stop_{false}, paused_{false}, resetRequested_{false}, sourceEnded_{false}, finished_{false};
     mutable std::mutex mutex_;  ///< guards the fields below
     std::optional<Controls> manual_;
+    std::optional<GestureSettings> newGestureSettings_;
     std::vector<HandButtonEvent> events_;
     LiveLatency latency_;
     std::string inputMessage_;

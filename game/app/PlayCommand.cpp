@@ -12,6 +12,7 @@
 #include "app/DriveSession.h"
 #include "app/GameLoop.h"
 #include "app/GestureSetup.h"
+#include "tracker/FrameSource.h"
 
 namespace hd {
 
@@ -130,38 +131,69 @@ void addPlayCommand(CLI::App& app) {
     });
 }
 
+namespace {
+
+/// True when a webcam is plugged in and opens (Linux: a /dev/video* node first, so a machine
+/// without one is not probed at all).
+bool webcamAvailable() {
+    std::error_code ec;
+    bool node = false;
+    for (const auto& e : std::filesystem::directory_iterator("/dev", ec))
+        if (e.path().filename().string().rfind("video", 0) == 0) node = true;
+    if (!node) return false;
+    return InputSpec::parse("camera").has_value() && FrameSource::open("camera:0").has_value();
+}
+
+}  // namespace
+
 int runDefaultGame(const std::filesystem::path& dataDir) {
     if (std::getenv("DISPLAY")) {
         PlayArgs a;
         a.dataDir = dataDir.string();
+        if (webcamAvailable()) {
+            std::printf("handdrive: webcam found: drive with your hands (right hand: the wheel; left hand's height: "
+                        "forward / neutral / brake / reverse). F2 calibrates, the keyboard takes over while used.\n");
+            a.hands.input = "camera";
+        } else {
+            std::printf("handdrive: no webcam found, so the demo driver drives with their hands (tracked live, top right). "
+                        "To drive yourself: plug in a webcam and run tools/run.sh again, or use the keyboard now "
+                        "(arrows or WASD take over while pressed).\n");
+            a.hands.input = "demo";
+        }
+        std::fflush(stdout);
         return runPlay(a);
     }
-    // No display: a short autopilot drive rendered offscreen, with the simulation's telemetry beside
-    // it. 30 simulated seconds at 960x540 keep the demo to about a minute on llvmpipe.
-    DriveOptions d;
-    d.dataDir = dataDir;
-    d.autopilot = true;
-    d.durationS = 30.0;
-    d.telemetry = "out/drive_telemetry.csv";
+    // No display: a headless demo drive, the synthetic driver's hands driving, rendered offscreen
+    // with the tracking views, and the telemetry beside it. 30 simulated seconds at 960x540 keep
+    // it to about a minute on llvmpipe.
     std::error_code ec;
     std::filesystem::create_directories("out", ec);
+    std::printf("handdrive: no display; a 30 s demo drive (a synthetic driver's hands, tracked) -> out/drive.mp4, "
+                "telemetry out/drive_telemetry.csv\n");
+    std::fflush(stdout);
+    DriveOptions d;
+    d.dataDir = dataDir;
+    d.durationS = 30.0;
+    d.telemetry = "out/drive_telemetry.csv";
     auto session = DriveSession::create(d);
     if (!session) {
         std::fprintf(stderr, "handdrive: %s\n", session.error().c_str());
         return 1;
     }
-    std::printf("handdrive: no display; recording a 30 s autopilot drive to out/drive.mp4 (telemetry: out/drive_telemetry.csv)\n");
-    std::fflush(stdout);
+    GestureArgs hands;
+    hands.input = "demo";
+    auto setup = prepareGestures(hands, InputConfig{});
+    if (!setup) {
+        std::fprintf(stderr, "handdrive: %s\n", setup.error().c_str());
+        return 1;
+    }
     GameOptions o;
     o.dataDir = dataDir;
     o.width = 960;
     o.height = 540;
     o.video = "out/drive.mp4";
-    DriveSession& s = **session;
-    const auto start = std::chrono::steady_clock::now();
-    const int rc = runRenderedDrive(o, s.simulation(), [&s](const Simulation&) { return s.plannedControls(); },
-                                    [&s](const Controls& c) { s.step(c); }, [&s] { return s.finished(); });
-    std::fputs(driveSummary(s, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()).c_str(), stdout);
+    const int rc = runHandsDrive("handdrive", **session, *setup, hands, o, false);
+    if (rc == 0) std::printf("handdrive: wrote out/drive.mp4 and out/drive_telemetry.csv\n");
     return rc;
 }
 

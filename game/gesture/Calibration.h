@@ -52,6 +52,8 @@ public:
     void add(const MotionFrame& motion);
     /// True once frames cover the whole sequence.
     bool complete() const;
+    /// Seconds of the sequence covered so far (0 before the first frame).
+    double elapsedS() const { return samples_.empty() ? 0.0 : samples_.back().t; }
     /// Fits the profile. The error is one line naming the step that did not work and why
     /// ("calibration: full left: the wheel turned only 8 degrees, expected at least 20").
     std::expected<GestureProfile, std::string> finish() const;

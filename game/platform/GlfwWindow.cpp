@@ -89,6 +89,7 @@ void GlfwWindow::keyCallback(GLFWwindow* w, int key, int, int action, int) {
     if (contains(c.reset, key)) self->pressed_.push_back(GameKey::Reset);
     if (contains(c.camera, key)) self->pressed_.push_back(GameKey::Camera);
     if (contains(c.fullscreen, key)) self->pressed_.push_back(GameKey::Fullscreen);
+    if (key == GLFW_KEY_F2) self->pressed_.push_back(GameKey::Calibrate);
     if (key == GLFW_KEY_F3) self->pressed_.push_back(GameKey::DebugDraw);
     if (key == GLFW_KEY_F4) self->pressed_.push_back(GameKey::PictureInPicture);
     if (key == GLFW_KEY_F5) self->pressed_.push_back(GameKey::VirtualPerson);

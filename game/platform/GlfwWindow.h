@@ -30,8 +30,9 @@ struct WindowSettings {
 };
 
 /// One-shot key presses the game reacts to (edge-triggered, collected between polls).
-/// F3 debug lines, F4 camera picture-in-picture, F5 virtual person, F6 pipeline latency overlay.
-enum class GameKey { Quit, Pause, Reset, Camera, Fullscreen, DebugDraw, PictureInPicture, VirtualPerson, Latency };
+/// F2 calibration, F3 debug lines, F4 camera picture-in-picture, F5 virtual person, F6 pipeline
+/// latency overlay.
+enum class GameKey { Quit, Pause, Reset, Camera, Fullscreen, DebugDraw, PictureInPicture, VirtualPerson, Latency, Calibrate };
 
 class GlfwWindow final : public GlContext {
 public:

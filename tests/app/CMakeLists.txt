@@ -16,3 +16,26 @@ add_executable(app_tracking_view_tests TrackingViewTest.cpp)
 target_link_libraries(app_tracking_view_tests PRIVATE handdrive_app GTest::gtest_main handdrive_warnings)
 target_compile_definitions(app_tracking_view_tests PRIVATE HANDDRIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(app_tracking_view_tests PROPERTIES LABELS headless)
+
+# The gesture game end to end through the executable.
+set(app_out ${CMAKE_BINARY_DIR}/test_out/app)
+file(MAKE_DIRECTORY ${app_out})
+# Headless: the demo driver's hands drive, recorded with the picture-in-picture and the virtual person.
+add_test(NAME app_drive_demo_recorded
+  COMMAND handdrive drive --headless --input demo --duration 3 --width 320 --height 180 --fps 10
+          --record ${app_out}/demo.mp4 --telemetry ${app_out}/demo.csv)
+set_tests_properties(app_drive_demo_recorded PROPERTIES PASS_REGULAR_EXPRESSION "90 frames from demo tracked")
+# The live pipeline's threads in a real window, the demo driving.
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME app_play_demo_window_xvfb
+    COMMAND ${XVFB_RUN} -a $<TARGET_FILE:handdrive> play --input demo --max-frames 30 --width 640 --height 360 --no-vsync --latency)
+  set_tests_properties(app_play_demo_window_xvfb PROPERTIES PASS_REGULAR_EXPRESSION "play: 30 frames" TIMEOUT 90)
+endif()
+# A bad camera is one line.
+add_test(NAME app_drive_missing_camera_is_one_line
+  COMMAND handdrive drive --headless --input camera:7 --duration 1)
+set_tests_properties(app_drive_missing_camera_is_one_line PROPERTIES WILL_FAIL TRUE)
+add_test(NAME app_drive_missing_camera_message
+  COMMAND handdrive drive --headless --input camera:7 --duration 1)
+set_tests_properties(app_drive_missing_camera_message PROPERTIES PASS_REGULAR_EXPRESSION "^drive: --input: input 'camera:7': no camera with index 7 could be opened\n$")
