@@ -8,7 +8,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <optional>
+#include <sstream>
 
 #include "app/CalibrateCommand.h"
 #include "app/DriveSession.h"
@@ -102,6 +104,45 @@ TEST(GestureLap, SyntheticDriverFinishesALapWithTheirHands) {
     EXPECT_LT(r.offTrackS, 0.5);
     EXPECT_LT(r.steerRms, 0.12);
     EXPECT_LT(r.wrongZoneShare, 0.10);
+}
+
+/// Telemetry of a 12 s demo drive, every tick, as the file's bytes.
+std::string demoTelemetry(const std::filesystem::path& file) {
+    DriveOptions o = lapOptions();
+    o.laps.reset();
+    o.durationS = 12.0;
+    o.telemetry = file;
+    auto session = DriveSession::create(o);
+    EXPECT_TRUE(session.has_value());
+    GestureDriveSettings ds;
+    GestureSourceSettings gs;
+    gs.demo.width = 320;
+    gs.demo.height = 240;
+    gs.demo.durationS = 12.0;
+    auto source = GestureSource::open(InputSpec{}, (*session)->simulation(), gs);
+    EXPECT_TRUE(source.has_value());
+    GestureDrive hands(std::move(*source), ds);
+    while (!(*session)->finished())
+        if (auto c = hands.controlsFor((*session)->simulation())) (*session)->step(*c);
+    session->reset();  // closes the telemetry file
+    std::ifstream in(file, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+TEST(GestureLap, TheSameDemoGivesByteIdenticalTelemetry) {
+    const auto dir = std::filesystem::temp_directory_path() / "handdrive_lap_test";
+    std::filesystem::create_directories(dir);
+    const std::string a = demoTelemetry(dir / "a.csv");
+    const std::string b = demoTelemetry(dir / "b.csv");
+    ASSERT_GT(a.size(), 10000u);
+    EXPECT_TRUE(a == b) << "two runs of the same demo drive differ";
+    // And the gestures drove: the forward zone was picked, and the car covered ground.
+    EXPECT_NE(a.find(",forward,"), std::string::npos);
+    const auto lastLine = a.substr(a.rfind('\n', a.size() - 2) + 1);
+    std::stringstream row(lastLine);
+    std::string t, x, y, z;
+    std::getline(row, t, ','), std::getline(row, x, ','), std::getline(row, y, ','), std::getline(row, z, ',');
+    EXPECT_GT(std::hypot(std::stod(x), std::stod(z)), 50.0) << lastLine;
 }
 
 TEST(GestureLap, CalibratedDriverFinishesALap) {
