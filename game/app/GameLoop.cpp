@@ -80,6 +80,16 @@ std::expected<std::unique_ptr<GameScene>, std::string> makeScene(const GameOptio
     return scene;
 }
 
+std::expected<std::unique_ptr<GlfwWindow>, std::string> openGameWindow(const GameOptions& o, const Simulation& sim) {
+    WindowSettings ws;
+    ws.width = o.width;
+    ws.height = o.height;
+    ws.vsync = o.vsync;
+    ws.fullscreen = o.fullscreen;
+    ws.title = sim.track() ? "HandDrive - " + sim.track()->name() : "HandDrive";
+    return GlfwWindow::create(ws);
+}
+
 std::optional<Controls> manualControls(GlfwWindow& window, KeyboardDriver& keyboard, const InputConfig& input, float dtS, float speedMps) {
     const DriveKeys keys = window.driveKeys();
     const Controls k = keyboard.update(keys, dtS, speedMps);
@@ -199,13 +209,7 @@ int runRenderedDrive(const GameOptions& o, Simulation& sim, const ControlPlanner
 
 int runWindowedGame(const GameOptions& o, Simulation& sim, const ControlPlanner& planner, const TickFunction& tick,
                     const FinishedFunction& finished, const FrameExtras& extras) {
-    WindowSettings ws;
-    ws.width = o.width;
-    ws.height = o.height;
-    ws.vsync = o.vsync;
-    ws.fullscreen = o.fullscreen;
-    ws.title = sim.track() ? "HandDrive - " + sim.track()->name() : "HandDrive";
-    auto win = GlfwWindow::create(ws);
+    auto win = openGameWindow(o, sim);
     if (!win) {
         std::fprintf(stderr, "play: %s\n", win.error().c_str());
         return 1;

@@ -77,6 +77,9 @@ class KeyboardDriver;
 /// The scene for a drive on `sim`'s track (the committed .glb, or built from the track data).
 std::expected<std::unique_ptr<GameScene>, std::string> makeScene(const GameOptions& options, const Simulation& sim, GLFWwindow* window);
 
+/// The game's window for a drive on `sim`'s track (size, vsync, fullscreen from the options).
+std::expected<std::unique_ptr<GlfwWindow>, std::string> openGameWindow(const GameOptions& options, const Simulation& sim);
+
 /// Keyboard or gamepad controls while one of them is in use (a key held, the wheel still centring,
 /// the pad moved); std::nullopt when nobody touches them, so another driver may drive.
 std::optional<Controls> manualControls(GlfwWindow& window, KeyboardDriver& keyboard, const InputConfig& input, float dtS, float speedMps);

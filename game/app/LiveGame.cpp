@@ -53,13 +53,7 @@ std::string latencyText(const LiveLatency& l, double fps) {
 }
 
 int runLiveGame(const GameOptions& o, Simulation& sim, LivePipeline& pipeline, TrackingToggles toggles) {
-    WindowSettings ws;
-    ws.width = o.width;
-    ws.height = o.height;
-    ws.vsync = o.vsync;
-    ws.fullscreen = o.fullscreen;
-    ws.title = sim.track() ? "HandDrive - " + sim.track()->name() : "HandDrive";
-    auto win = GlfwWindow::create(ws);
+    auto win = openGameWindow(o, sim);
     if (!win) {
         std::fprintf(stderr, "play: %s\n", win.error().c_str());
         return 1;

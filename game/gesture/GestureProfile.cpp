@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/JsonFields.h"
 #include "common/TextFile.h"
 
 namespace hd {
@@ -16,25 +17,14 @@ namespace {
 using json = nlohmann::json;
 constexpr const char* kFormat = "handdrive-gesture-profile";
 
-// One checked number: present, a finite number within [lo, hi].
 std::expected<float, std::string> number(const json& o, const char* key, float lo, float hi, const std::string& where) {
-    if (!o.is_object() || !o.contains(key)) return std::unexpected(where + "." + key + ": missing (expected a number)");
-    const json& v = o.at(key);
-    if (!v.is_number()) return std::unexpected(where + "." + key + ": expected a number, got " + v.dump());
-    const double d = v.get<double>();
-    if (!std::isfinite(d) || d < lo || d > hi)
-        return std::unexpected(where + "." + key + ": expected " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + v.dump());
-    return static_cast<float>(d);
+    auto v = requiredNumber(o, key, lo, hi, where);
+    if (!v) return std::unexpected(v.error());
+    return static_cast<float>(*v);
 }
 
 std::expected<void, std::string> onlyKeys(const json& o, std::initializer_list<const char*> allowed, const std::string& where) {
-    if (!o.is_object()) return std::unexpected(where + ": expected an object");
-    for (auto it = o.begin(); it != o.end(); ++it) {
-        bool ok = false;
-        for (const char* a : allowed) ok = ok || it.key() == a;
-        if (!ok) return std::unexpected(where + ": unknown field '" + it.key() + "'");
-    }
-    return {};
+    return onlyKnownFields(o, allowed, where);
 }
 
 std::expected<std::vector<float>, std::string> numbers(const json& o, const char* key, std::size_t n, float lo, float hi,
