@@ -13,6 +13,7 @@
 #include "app/DriveSession.h"
 #include "app/GestureDrive.h"
 #include "app/GestureOverlay.h"
+#include "app/TrackingViews.h"
 #include "render/EglContext.h"
 #include "render/GameScene.h"
 #include "render/ImageIo.h"
@@ -74,24 +75,8 @@ DrawnDriver drawnDriver() {
     return d;
 }
 
-/// The conversion the app will make, done by hand here: image pixels about the body reference
-/// (the gesture module's smoothed face centre), in its face radii.
-AvatarPose poseOf(const MotionFrame& motion, const GestureView& view) {
-    const float r = view.faceRadiusPx > 0.0f ? view.faceRadiusPx : 1.0f;
-    auto hand = [&](PartId id) {
-        const PartEstimate& e = motion[id];
-        return AvatarHand{(e.x - view.faceX) / r, (e.y - view.faceY) / r, e.state != TrackState::Lost,
-                          e.shape == HandShape::Fist};
-    };
-    AvatarPose p;
-    const PartEstimate& f = motion[PartId::Face];
-    p.faceX = (f.x - view.faceX) / r;
-    p.faceY = (f.y - view.faceY) / r;
-    p.faceRollRad = f.rollDeg * 3.14159265f / 180.0f;
-    p.right = hand(PartId::RightHand);
-    p.left = hand(PartId::LeftHand);
-    return p;
-}
+/// The app's conversion (TrackingViews.h): image pixels about the gesture module's body reference.
+AvatarPose poseOf(const MotionFrame& motion, const GestureView& view) { return avatarPoseOf(motion, view, false); }
 AvatarPose poseOf(const DrawnDriver& d) { return poseOf(d.motion, d.view); }
 
 TEST(TrackingView, PictureInPictureAndVirtualPersonInOneFrame) {
