@@ -153,7 +153,12 @@ int runLiveGame(const GameOptions& o, Simulation& sim, LivePipeline& pipeline, T
                 if (auto p = calibration->finish()) {
                     pipeline.setGestureSettings(p->applyTo(toggles.gestures));
                     const auto saved = saveProfile(*p, toggles.profilePath);
-                    say(saved ? "calibrated and saved to " + toggles.profilePath.string() : saved.error(), 8.0);
+                    char buf[200];
+                    std::snprintf(buf, sizeof buf, "calibrated: full lock %.0f / %.0f deg, zone borders %.2f / %.2f / %.2f face radii; ",
+                                  static_cast<double>(p->wheel.fullLeftRad / kDegToRad), static_cast<double>(p->wheel.fullRightRad / kDegToRad),
+                                  static_cast<double>(p->zoneBordersFaceRadii[0]), static_cast<double>(p->zoneBordersFaceRadii[1]),
+                                  static_cast<double>(p->zoneBordersFaceRadii[2]));
+                    say(saved ? buf + std::string("saved to ") + toggles.profilePath.string() : saved.error(), 10.0);
                 } else {
                     say(p.error() + " (F2 to try again)", 8.0);
                 }
