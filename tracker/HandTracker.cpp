@@ -198,6 +198,7 @@ void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTra
     // Hand shape from the distribution of the hand's own contour cells.
     if (!ambiguous && !moving && !m.ownMask.empty()) {
         t.lastHist = maskShapeHistogram(m.ownMask);
+        t.histValid = true;  // Tracker::calibrateShape may take it as a template
         // Finger reach, measured from the palm's inscribed disk away from the forearm.
         float reach = 0.0f;
         if (m.palmRadiusCells > 0.0f) {

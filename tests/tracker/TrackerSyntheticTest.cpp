@@ -171,5 +171,28 @@ TEST(TrackerSynthetic, DroppedFramesStillTracked) {
     }
 }
 
+TEST(TrackerSynthetic, ShapeTemplatesCanBeRecalibratedFromATrackedHand) {
+    // calibrateShape takes the hand's last shape histogram as the new template; it needs a hand
+    // measured with a shape vote, and refuses the face and Unknown.
+    synth::SynthConfig cfg;
+    cfg.scenario = "shapes";
+    cfg.width = 320;
+    cfg.height = 240;
+    synth::SyntheticDriver driver(cfg);
+    ASSERT_TRUE(driver.ok()) << driver.error();
+    Tracker tracker;
+    cv::Mat frame;
+    MotionFrame truth;
+    bool calibrated = false;
+    for (std::int64_t i = 0; i < 60 && driver.next(frame, truth); ++i) {
+        const MotionFrame m = tracker.track(frame, i, static_cast<double>(i) / cfg.fps);
+        if (i > 20 && m[PartId::RightHand].state == TrackState::Tracking && truth[PartId::RightHand].shape == HandShape::Open)
+            calibrated = calibrated || tracker.calibrateShape(PartId::RightHand, HandShape::Open);
+    }
+    EXPECT_TRUE(calibrated);
+    EXPECT_FALSE(tracker.calibrateShape(PartId::Face, HandShape::Open));
+    EXPECT_FALSE(tracker.calibrateShape(PartId::LeftHand, HandShape::Unknown));
+}
+
 }  // namespace
 }  // namespace hd
