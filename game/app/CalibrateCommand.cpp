@@ -51,7 +51,7 @@ std::expected<std::string, std::string> runCalibration(const CalibrateOptions& o
     if (!profile) return std::unexpected(profile.error());
     const std::filesystem::path file = o.profile.empty() ? defaultProfilePath() : o.profile;
     if (auto saved = saveProfile(*profile, file); !saved) return std::unexpected("calibrate: " + saved.error());
-    return "calibrate: profile written to " + file.string() + "\n" + Calibration::describe(*profile);
+    return "calibrate: profile written to " + file.string() + "\n" + Calibration::describe(*profile) + calibration.shapeReport();
 }
 
 void addCalibrateCommand(CLI::App& app) {
@@ -68,7 +68,8 @@ void addCalibrateCommand(CLI::App& app) {
     cmd->add_option("--data-dir", *dataDir, "folder that holds assets/")->capture_default_str();
     cmd->footer(
         "The sequence (seconds from its start): 0-2.5 rest; 2.5-5.5 full left; 5.5-8.5 full right; 8.5-10.5 left hand raised;\n"
-        "10.5-12.5 left hand at rest; 12.5-14.5 left hand lower (brake); 14.5-16.5 left hand lowest (reverse). Turn calmly.");
+        "10.5-12.5 left hand at rest; 12.5-14.5 left hand lower (brake); 14.5-16.5 left hand lowest (reverse);\n"
+        "16.5-18.5 left hand open at rest; 18.5-20.5 left fist. Turn calmly.");
     cmd->callback([o, dataDir, profile] {
         CalibrateOptions opts = *o;
         opts.dataDir = *dataDir;

@@ -31,7 +31,9 @@ GestureIntent calibrationPose(CalibrationStep step, const GestureSettings& g) {
         case CalibrationStep::Brake: p.zone = PedalZone::Brake, p.depth = 0.5f; break;
         case CalibrationStep::Lower: p.zone = PedalZone::Reverse; break;
         case CalibrationStep::Rest:
-        case CalibrationStep::Neutral: break;
+        case CalibrationStep::Neutral:
+        case CalibrationStep::OpenHand:
+        case CalibrationStep::Fist: break;
     }
     return p;
 }
@@ -89,6 +91,7 @@ void DemoDriver::decide(const CarState& car, const TrackProjection& where, doubl
     pedalY_ += (targetY - pedalY_) * u;
     command_->wheelAngleDeg = wheelDeg_;
     command_->pedalHandY = pedalY_;
+    command_->leftOpenness = prompt && prompt->step == CalibrationStep::Fist ? 0.0 : 1.0;
 }
 
 bool DemoDriver::frame(const Simulation& sim, std::int64_t index, cv::Mat& image, MotionFrame& truth) {

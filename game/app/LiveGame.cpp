@@ -158,7 +158,9 @@ int runLiveGame(const GameOptions& o, Simulation& sim, LivePipeline& pipeline, T
                                   static_cast<double>(p->wheel.fullLeftRad / kDegToRad), static_cast<double>(p->wheel.fullRightRad / kDegToRad),
                                   static_cast<double>(p->zoneBordersFaceRadii[0]), static_cast<double>(p->zoneBordersFaceRadii[1]),
                                   static_cast<double>(p->zoneBordersFaceRadii[2]));
-                    say(saved ? buf + std::string("saved to ") + toggles.profilePath.string() : saved.error(), 10.0);
+                    std::string shapes = calibration->shapeReport();
+                    if (!shapes.empty() && shapes.back() == '\n') shapes.pop_back();
+                    say(saved ? buf + std::string("saved to ") + toggles.profilePath.string() + "; " + shapes : saved.error(), 10.0);
                 } else {
                     say(p.error() + " (F2 to try again)", 8.0);
                 }

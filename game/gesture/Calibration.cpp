@@ -74,6 +74,8 @@ const std::vector<CalibrationPrompt>& calibrationSequence() {
         {CalibrationStep::Neutral, 10.5, 12.5, "left hand back at rest (hold speed)"},
         {CalibrationStep::Brake, 12.5, 14.5, "left hand lower (brake)"},
         {CalibrationStep::Lower, 14.5, 16.5, "left hand lowest (reverse)"},
+        {CalibrationStep::OpenHand, 16.5, 18.5, "left hand back at rest, open"},
+        {CalibrationStep::Fist, 18.5, 20.5, "left hand: make a fist"},
     };
     return kSteps;
 }
@@ -169,6 +171,24 @@ std::expected<GestureProfile, std::string> Calibration::finish() const {
     // The raised hand is full throttle.
     p.forwardFullDepthFaceRadii = std::max(0.1f, p.zoneBordersFaceRadii[0] - h[0]);
     return p;
+}
+
+std::string Calibration::shapeReport() const {
+    auto share = [&](CalibrationStep step, HandShape want) {
+        const CalibrationPrompt& p = promptOf(step);
+        int seen = 0, right = 0;
+        for (const Sample& s : samples_) {
+            if (s.t < p.endS - kSettledS || s.t >= p.endS || !measured(s.left)) continue;
+            ++seen;
+            right += s.left.shape == want ? 1 : 0;
+        }
+        return seen ? 100.0 * right / seen : 0.0;
+    };
+    const double open = share(CalibrationStep::OpenHand, HandShape::Open), fist = share(CalibrationStep::Fist, HandShape::Fist);
+    char buf[240];
+    std::snprintf(buf, sizeof buf, "hand shapes: the open hand was read as open in %.0f %% of the frames, the fist as a fist in %.0f %%%s\n",
+                  open, fist, open < 50.0 || fist < 50.0 ? " (under half: hand-shape buttons may misfire; try better light)" : "");
+    return buf;
 }
 
 std::string Calibration::describe(const GestureProfile& p) {

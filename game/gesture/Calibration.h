@@ -9,13 +9,17 @@
 //   10.5 - 12.5 s  neutral   left hand at rest: hold speed
 //   12.5 - 14.5 s  brake     left hand lower: brake
 //   14.5 - 16.5 s  lower     left hand lowest: reverse
+//   16.5 - 18.5 s  open      left hand back at rest, open
+//   18.5 - 20.5 s  fist      left hand a fist
 //
 // Turn the wheel calmly (the tracker follows a hand turning the wheel at up to about 200 deg/s;
 // faster, it can stay behind on the forearm at the bottom of the wheel).
 //
 // From the frames it fits the wheel (a circle through everything the right hand did), the rest
 // angle and the two full-lock angles, and the four pedal heights (the borders go midway between
-// them). Only the settled last part of each step is used, so the player has time to move. Every
+// them), and checks that the tracker tells the open hand from the fist (its shape templates are its
+// own; the check says how often each was read right). Only the settled last part of each step is
+// used, so the player has time to move. Every
 // length is in face radii from the face (BodyFrame.h), so the profile holds at any distance.
 
 #include <expected>
@@ -28,7 +32,7 @@
 
 namespace hd {
 
-enum class CalibrationStep { Rest, FullLeft, FullRight, Raise, Neutral, Brake, Lower };
+enum class CalibrationStep { Rest, FullLeft, FullRight, Raise, Neutral, Brake, Lower, OpenHand, Fist };
 
 struct CalibrationPrompt {
     CalibrationStep step;
@@ -59,6 +63,9 @@ public:
     std::expected<GestureProfile, std::string> finish() const;
     /// "wheel: hub 3.9 face radii below the face, ...; zones: ..." for the user.
     static std::string describe(const GestureProfile& profile);
+    /// "hand shapes: open read as open in 95 % of the frames, fist as fist in 90 %", with a warning
+    /// when either is under half (hand-shape buttons would misfire).
+    std::string shapeReport() const;
 
 private:
     struct Sample {
