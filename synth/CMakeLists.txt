@@ -3,6 +3,7 @@
 # is to use it at run time (a demo driver). OpenCV and handdrive_motion only: no tracker, no GL.
 add_library(handdrive_synth
   BodyModel.cpp
+  DriverHands.cpp
   Palette.cpp
   Scenario.cpp
   SynthConfig.cpp

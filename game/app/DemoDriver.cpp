@@ -9,17 +9,6 @@ namespace hd {
 
 namespace {
 
-int zoneIndex(PedalZone z) {
-    switch (z) {
-        case PedalZone::Forward: return 0;
-        case PedalZone::Brake: return 2;
-        case PedalZone::Reverse: return 3;
-        case PedalZone::Neutral:
-        case PedalZone::None: break;
-    }
-    return 1;
-}
-
 /// The pose a person strikes for each calibration prompt: the wheel at rest or at full lock (the
 /// lock they have learned), the pedal hand at their own natural zone heights.
 GestureIntent calibrationPose(CalibrationStep step, const GestureSettings& g) {
@@ -46,7 +35,8 @@ std::expected<std::unique_ptr<DemoDriver>, std::string> DemoDriver::create(const
     d->mind_ = std::make_unique<DriverIntent>(s.gestures);
     d->command_ = std::make_shared<synth::DriverCommand>();
     d->body_ = synth::BodyLayout{};
-    d->pedalY_ = d->command_->pedalHandY = synth::pedalHandY(d->body_, 1, 0.0);
+    d->hands_ = std::make_unique<synth::DriverHands>(d->body_, s.hands);
+    *d->command_ = d->hands_->command();
     synth::SynthConfig config;
     config.width = s.width;
     config.height = s.height;
@@ -79,16 +69,7 @@ void DemoDriver::decide(const Simulation& sim, double t) {
         intended_ = pilot_->drive(sim.car(), sim.trackStatus().projection);
         intent_ = mind_->update(intended_, sim.car().speedMps, dt);
     }
-    const double targetY = synth::pedalHandY(body_, zoneIndex(intent_.zone), intent_.depth);
-    const double targetWheelDeg = static_cast<double>(intent_.wheelAngleRad) / static_cast<double>(kDegToRad);
-    // Hands follow the intention with a first-order lag, as a person's do.
-    const double u = dt > 0.0 ? 1.0 - std::exp(-dt / std::max(settings_.handLagS, 1e-3)) : 1.0;
-    const double maxStep = settings_.maxWheelRateDegS * dt;
-    wheelDeg_ += std::clamp((targetWheelDeg - wheelDeg_) * u, -maxStep, maxStep);
-    if (dt == 0.0) wheelDeg_ = targetWheelDeg;
-    pedalY_ += (targetY - pedalY_) * u;
-    command_->wheelAngleDeg = wheelDeg_;
-    command_->pedalHandY = pedalY_;
+    *command_ = hands_->follow(wheelDegrees(intent_), pedalZoneIndex(intent_.zone), intent_.depth, dt);
 }
 
 bool DemoDriver::frame(const Simulation& sim, std::int64_t index, cv::Mat& image, MotionFrame& truth) {

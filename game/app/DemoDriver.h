@@ -19,6 +19,7 @@
 #include "gesture/DriverIntent.h"
 #include "sim/Autopilot.h"
 #include "sim/Simulation.h"
+#include "synth/DriverHands.h"
 #include "synth/Scenario.h"
 #include "synth/SyntheticDriver.h"
 #include "tracker/MotionFrame.h"
@@ -32,10 +33,8 @@ struct DemoDriverSettings {
     std::uint64_t seed = 1;      ///< clothing, noise
     double noiseSigma = 2.0;     ///< sensor noise, grey levels
     double durationS = 3600.0;   ///< longest drive the clip can hold, s
-    double handLagS = 0.08;      ///< the hands follow the intention with this time constant, s
-    /// ... and turn the wheel at most this fast, deg/s. (A brisk real turn reaches 400 deg/s; the
-    /// tracker loses the hand at the bottom of the wheel above about 200: see Calibration.h.)
-    double maxWheelRateDegS = 180.0;
+    /// How the hands follow the intention (lag, wheel rate), the same for `handdrive-synth --perform`.
+    synth::DriverHandsSettings hands;
     bool calibrateFirst = false; ///< perform the calibration sequence before driving
     /// Before driving, the person sits at rest this long (hands on the wheel and at Neutral), as a
     /// player does before starting: the tracker acquires the hands in their rest pose. (Acquired
@@ -78,7 +77,7 @@ private:
     GestureIntent intent_;
     bool calibrating_ = false;
     double lastT_ = -1.0;
-    double wheelDeg_ = 0.0, pedalY_ = 0.0;  ///< the hands' current (lagging) positions
+    std::unique_ptr<synth::DriverHands> hands_;  ///< the hands' current (lagging) positions
 };
 
 }  // namespace hd

@@ -24,6 +24,24 @@ struct DriverIntentSettings {
     float minDepth = 0.25f;     ///< the hand goes at least this deep into Forward or Brake
 };
 
+/// The intent's wheel angle in degrees (+ = right), as synth::DriverCommand takes it.
+inline double wheelDegrees(const GestureIntent& intent) {
+    return static_cast<double>(intent.wheelAngleRad) / static_cast<double>(kDegToRad);
+}
+
+/// The zone as the generator numbers it (synth::pedalHandY): 0 Forward, 1 Neutral (and None),
+/// 2 Brake, 3 Reverse. Numbers, not the generator's types: the gesture module does not link it.
+inline int pedalZoneIndex(PedalZone zone) {
+    switch (zone) {
+        case PedalZone::Forward: return 0;
+        case PedalZone::Brake: return 2;
+        case PedalZone::Reverse: return 3;
+        case PedalZone::Neutral:
+        case PedalZone::None: break;
+    }
+    return 1;
+}
+
 class DriverIntent {
 public:
     explicit DriverIntent(const GestureSettings& gestures, DriverIntentSettings settings = {});

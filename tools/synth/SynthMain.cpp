@@ -1,11 +1,14 @@
 // handdrive-synth: writes a synthetic driver video and its ground-truth CSV.
 //
 //   handdrive-synth --scenario steering --size 640x480 --seed 1 --out steering.avi --truth steering.csv
+//   handdrive-synth --perform drive.csv --size 320x240 --out drive.avi --truth-controls drive-controls.csv
 
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -14,7 +17,9 @@
 
 #include "synth/Scenario.h"
 #include "synth/SyntheticDriver.h"
+#include "tools/synth/PerformedDrive.h"
 #include "tools/synth/SizeArg.h"
+#include "tools/synth/TelemetryCsv.h"
 #include "tools/synth/ToolCli.h"
 #include "tracker/MotionCsv.h"
 
@@ -50,13 +55,18 @@ int fail(const std::string& message) { return hd::tools::failWith(kTool, message
 
 int main(int argc, char** argv) {
     hd::synth::SynthConfig config;
-    std::string size = "640x480", out, truthPath, sheetPath, background = "plain", codec = "mjpg";
+    std::string size = "640x480", out, truthPath, sheetPath, background = "plain", codec = "mjpg", performPath, controlsPath;
     double duration = 0.0;
     bool list = false, markTruth = false;
 
     CLI::App app{"Synthetic driver videos with exact per-frame ground truth (HandDrive)"};
-    app.add_option("--scenario", config.scenario, "motion: steering, pedals, shapes, head_roll, depth, cross_hands, "
+    auto* scenarioOpt = app.add_option("--scenario", config.scenario, "motion: steering, pedals, shapes, head_roll, depth, cross_hands, "
                                                   "cross_arms, hands_on_arms, hands_over_face, drive");
+    app.add_option("--perform", performPath, "telemetry CSV of a drive (`handdrive drive --telemetry`): a person performs "
+                                             "its controls, after 1 s at rest (video time = telemetry time + 1 s)")
+        ->excludes(scenarioOpt);
+    app.add_option("--truth-controls", controlsPath, "with --perform: per-frame CSV of what the person performs "
+                                                     "(frame,time_s,wheel_deg,zone,depth,steer,throttle,brake)");
     app.add_option("--size", size, "frame size WxH, 160x120 .. 1280x720");
     app.add_option("--seed", config.seed, "random seed (clutter, clothing, noise, the drive mix)");
     auto* framesOpt = app.add_option("--frames", config.frames, "number of frames (default: the scenario's length)");
@@ -93,10 +103,31 @@ int main(int argc, char** argv) {
     if (duration < 0.0 || !std::isfinite(duration)) return fail("--duration: expected a positive number of seconds");
     if (duration > 0.0) config.frames = std::max<std::int64_t>(1, std::llround(duration * config.fps));
     if (codec != "mjpg" && codec != "ffv1") return fail("--codec '" + codec + "': expected mjpg or ffv1");
-    if (out.empty() && truthPath.empty() && sheetPath.empty())
-        return fail("nothing to write: give --out VIDEO, --truth CSV and/or --sheet PNG");
+    if (!controlsPath.empty() && performPath.empty()) return fail("--truth-controls: needs --perform TELEMETRY.csv");
+    if (out.empty() && truthPath.empty() && sheetPath.empty() && controlsPath.empty())
+        return fail("nothing to write: give --out VIDEO, --truth CSV, --truth-controls CSV and/or --sheet PNG");
 
-    hd::synth::SyntheticDriver driver(config);
+    // --perform: the person follows the drive; each frame's command is set before it is rendered
+    // (as the demo driver does), so the scenario just shows the current command.
+    std::optional<hd::synth::PerformedDrive> performer;
+    auto command = std::make_shared<hd::synth::DriverCommand>();
+    std::optional<hd::synth::Scenario> scenario;
+    if (!performPath.empty()) {
+        auto drive = hd::synth::readTelemetryCsv(performPath);
+        if (!drive) return fail(drive.error());
+        performer.emplace(std::move(*drive));
+        config.scenario = "perform";
+        // Default length: the whole drive, its last row included.
+        if (duration == 0.0 && framesOpt->count() == 0)
+            config.frames = static_cast<std::int64_t>(std::floor(performer->durationS() * config.fps + 1e-9)) + 1;
+        *command = performer->at(0.0).command;
+        scenario = hd::synth::Scenario::perform([command](double) { return *command; },
+                                                static_cast<double>(config.frames) / config.fps + 1.0,
+                                                performer->settings().body);
+    }
+
+    hd::synth::SyntheticDriver driver = scenario ? hd::synth::SyntheticDriver(config, std::move(*scenario))
+                                                 : hd::synth::SyntheticDriver(config);
     if (!driver.ok()) return fail(driver.error());
     if (!driver.warning().empty()) std::cerr << "handdrive-synth: warning: " << driver.warning() << '\n';
 
@@ -105,6 +136,12 @@ int main(int argc, char** argv) {
         truth.open(truthPath);
         if (!truth) return fail(truthPath + ": cannot open for writing");
         hd::writeMotionCsvHeader(truth);
+    }
+    std::ofstream controls;
+    if (!controlsPath.empty()) {
+        controls.open(controlsPath, std::ios::binary | std::ios::trunc);
+        if (!controls) return fail(controlsPath + ": cannot open for writing");
+        controls << "frame,time_s,wheel_deg,zone,depth,steer,throttle,brake\n";
     }
     cv::VideoWriter video;
     if (!out.empty()) {
@@ -125,7 +162,23 @@ int main(int argc, char** argv) {
     const std::int64_t n = driver.frameCount();
     cv::Mat frame;
     hd::MotionFrame gt;
-    while (driver.next(frame, gt)) {
+    for (;;) {
+        const std::int64_t index = driver.position();
+        if (!driver.ok() || index >= n) break;
+        if (performer) {
+            const hd::synth::PerformedFrame& p = performer->at(static_cast<double>(index) / config.fps);
+            *command = p.command;
+            if (controls.is_open()) {
+                char row[200];
+                const std::string_view zone = hd::toString(p.intent.zone);
+                std::snprintf(row, sizeof row, "%lld,%.4f,%.3f,%.*s,%.4f,%.4f,%.4f,%.4f\n", static_cast<long long>(index),
+                              p.videoTimeS, p.command.wheelAngleDeg, static_cast<int>(zone.size()), zone.data(),
+                              static_cast<double>(p.intent.depth), static_cast<double>(p.controls.steer),
+                              static_cast<double>(p.controls.throttle), static_cast<double>(p.controls.brake));
+                controls << row;
+            }
+        }
+        if (!driver.next(frame, gt)) break;
         if (markTruth) drawTruth(frame, gt);
         if (video.isOpened()) video.write(frame);
         if (truth.is_open()) hd::writeMotionCsvRows(truth, gt);
@@ -153,8 +206,13 @@ int main(int argc, char** argv) {
         truth.flush();
         if (!truth) return fail(truthPath + ": write failed");
     }
+    if (controls.is_open()) {
+        controls.flush();
+        if (!controls) return fail(controlsPath + ": write failed");
+    }
     std::cout << "handdrive-synth: " << driver.frameCount() << " frames of '" << config.scenario << "' at " << config.width
               << "x" << config.height << (out.empty() ? "" : " -> " + out) << (truthPath.empty() ? "" : ", truth -> " + truthPath)
+              << (controlsPath.empty() ? "" : ", controls -> " + controlsPath)
               << '\n';
     return 0;
 }
