@@ -52,7 +52,9 @@ int runGestureDrive(const DriveOptions& options, bool headless, const GameOption
         return 2;
     }
     if (spec->live()) {
-        std::fputs("drive: --input camera runs in real time: use `handdrive play --input camera` (headless live drives are not built yet)\n", stderr);
+        // Name the camera as given (camera:7), so the line says which input was refused.
+        std::fprintf(stderr, "drive: --input %s is a live camera and runs in real time: use `handdrive play --input %s` (headless live drives are not built yet)\n",
+                     a.input.c_str(), a.input.c_str());
         return 2;
     }
     InputConfig config;

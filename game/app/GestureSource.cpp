@@ -40,6 +40,10 @@ std::expected<std::unique_ptr<GestureSource>, std::string> GestureSource::open(c
         g->demo_ = std::move(*demo);
         ts.mirrored = false;  // the generator's camera is not mirrored
     } else if (spec.kind == InputSpec::Kind::File) {
+        // FFmpeg's decoder prints its own lines for a damaged file ("[mjpeg @ 0x...] overread 8"),
+        // before and besides the one line that says how the drive ended. Quiet unless the user
+        // asked for them (the variable is OpenCV's; it is read when FFmpeg is first used).
+        ::setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", 0);
         auto f = FrameSource::open(spec.path, settings.size);
         if (!f) return std::unexpected("--input: " + f.error());
         g->frames_ = std::move(*f);
@@ -80,7 +84,7 @@ std::optional<TrackedFrame> GestureSource::next(const Simulation& sim) {
         auto f = frames_->next();
         if (!f) {
             endMessage_ = frames_->error().empty()
-                              ? frames_->name() + ": the video ended after " + std::to_string(index_) + " frames"
+                              ? frames_->name() + ": the video ended after " + std::to_string(index_) + (index_ == 1 ? " frame" : " frames")
                               : frames_->error();
             return std::nullopt;
         }

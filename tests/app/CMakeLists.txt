@@ -16,3 +16,15 @@ add_executable(app_tracking_view_tests TrackingViewTest.cpp)
 target_link_libraries(app_tracking_view_tests PRIVATE handdrive_app GTest::gtest_main handdrive_warnings)
 target_compile_definitions(app_tracking_view_tests PRIVATE HANDDRIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(app_tracking_view_tests PROPERTIES LABELS headless)
+
+# `handdrive drive --input FILE` as a user runs it: a video of a performed drive
+# (`handdrive-synth --perform`), twice for determinism, and the inputs that go wrong.
+add_executable(app_input_file_tests DriveInputFileTest.cpp)
+target_include_directories(app_input_file_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(app_input_file_tests PRIVATE handdrive_synth_perform GTest::gtest_main handdrive_warnings)
+target_compile_definitions(app_input_file_tests PRIVATE
+  HANDDRIVE_EXE="$<TARGET_FILE:handdrive>"
+  HANDDRIVE_SYNTH_EXE="$<TARGET_FILE:handdrive-synth>"
+  HANDDRIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(app_input_file_tests handdrive handdrive-synth)
+gtest_discover_tests(app_input_file_tests PROPERTIES LABELS e2e)
