@@ -1,11 +1,12 @@
 // `handdrive drive --input FILE` end to end, as a user runs it: a video of a person performing a
 // drive (`handdrive-synth --perform`), driven headless twice (byte-identical telemetry), and the
 // inputs that go wrong: a video cut short, garbage after a valid header, a missing file, a camera
-// that `drive` will not run and a malformed camera spec. Each ends with one line naming the input.
+// that is not there (drive and play) and a malformed camera spec. Each ends with one line naming
+// the input.
 //
 // Exit codes of `drive --input FILE`: 0 when the drive ran and ended because the video ended, or
 // was cut short after frames were read (the line says after how many); 2 when nothing could be
-// opened or decoded (missing file, not a video, a live camera, a malformed spec).
+// opened or decoded (missing file, not a video, no such camera, a malformed spec).
 
 #include <algorithm>
 #include <cmath>
@@ -205,15 +206,20 @@ TEST(DriveInputFile, MissingFileIsOneLineAndFails) {
 
 TEST(DriveInputFile, CamerasAreOneLineAndFail) {
     const auto dir = tempDir("camera");
-    // `drive` runs in simulated time; a live camera is for `play` (no camera 7 here either way).
-    const CliRun r = driveInput(dir, "camera:7");
-    EXPECT_EQ(WEXITSTATUS(r.status), 2) << r.output;
-    EXPECT_EQ(countLines(r.output), 1) << r.output;
-    EXPECT_EQ(linesNaming(r.output, "camera:7"), 1) << r.output;
-    const CliRun x = driveInput(dir, "camera:x");
-    EXPECT_EQ(WEXITSTATUS(x.status), 2) << x.output;
-    EXPECT_EQ(countLines(x.output), 1) << x.output;
-    EXPECT_EQ(linesNaming(x.output, "'camera:x': expected camera:N"), 1) << x.output;
+    // No camera 7 on a test machine: `drive` (headless, live) and `play` both say so in one line
+    // naming it, before any window opens (DISPLAY unset, so nothing could open one anyway).
+    const std::string exe = "env -u DISPLAY XDG_CONFIG_HOME=" + (dir / "config").string() + " " HANDDRIVE_EXE;
+    const std::string drive = "drive --headless --track default --data-dir " HANDDRIVE_SOURCE_DIR " --input ";
+    for (const std::string& command : {drive, std::string("play --input ")}) {
+        const CliRun r = test::runCli(exe, command + "camera:7");
+        EXPECT_NE(WEXITSTATUS(r.status), 0) << command << r.output;
+        EXPECT_EQ(countLines(r.output), 1) << command << r.output;
+        EXPECT_EQ(linesNaming(r.output, "camera:7"), 1) << command << r.output;
+        const CliRun x = test::runCli(exe, command + "camera:x");
+        EXPECT_EQ(WEXITSTATUS(x.status), 2) << command << x.output;
+        EXPECT_EQ(countLines(x.output), 1) << command << x.output;
+        EXPECT_EQ(linesNaming(x.output, "'camera:x': expected camera:N"), 1) << command << x.output;
+    }
     std::filesystem::remove_all(dir);
 }
 
