@@ -90,9 +90,8 @@ std::optional<CapturedFrame> GestureSource::capture(const CarState& car, const T
     } else {
         auto f = frames_->next();
         if (!f) {
-            endMessage_ = frames_->error().empty()
-                              ? frames_->name() + ": the video ended after " + std::to_string(index_) + (index_ == 1 ? " frame" : " frames")
-                              : frames_->error();
+            const std::string frames = std::to_string(index_) + (index_ == 1 ? " frame" : " frames");
+            endMessage_ = frames_->error().empty() ? frames_->name() + ": the video ended after " + frames : frames_->error();
             return std::nullopt;
         }
         out.image = std::move(f->image);

@@ -8,6 +8,9 @@
 // was cut short after frames were read (the line says after how many); 2 when nothing could be
 // opened or decoded (missing file, not a video, no such camera, a malformed spec).
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,10 +20,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include "common/CliRun.h"
 #include "tools/synth/TelemetryCsv.h"
@@ -32,7 +31,8 @@ using test::CliRun;
 using test::countLines;
 
 std::filesystem::path tempDir(const std::string& name) {
-    auto d = std::filesystem::temp_directory_path() / ("handdrive_input_file_" + name + "_" + std::to_string(::getpid()));
+    auto d =
+        std::filesystem::temp_directory_path() / ("handdrive_input_file_" + name + "_" + std::to_string(::getpid()));
     std::filesystem::create_directories(d);
     return d;
 }
@@ -48,7 +48,8 @@ CliRun handdrive(const std::filesystem::path& dir, const std::string& args) {
 }
 
 CliRun driveInput(const std::filesystem::path& dir, const std::string& input, const std::string& extra = "") {
-    return handdrive(dir, "drive --headless --track default --data-dir " HANDDRIVE_SOURCE_DIR " --input " + input + " " + extra);
+    return handdrive(
+        dir, "drive --headless --track default --data-dir " HANDDRIVE_SOURCE_DIR " --input " + input + " " + extra);
 }
 
 /// Lines of `output` that mention `what`.
@@ -63,10 +64,12 @@ int linesNaming(const std::string& output, const std::string& what) {
 /// MJPG video; returns the video, with the drive's telemetry beside it as drive.csv.
 std::filesystem::path performedVideo(const std::filesystem::path& dir, const std::string& how, double seconds) {
     const auto telemetry = dir / "drive.csv", video = dir / "performed.avi";
-    const CliRun d = handdrive(dir, "drive --headless --track default --data-dir " HANDDRIVE_SOURCE_DIR " " + how +
-                                        " --duration " + std::to_string(seconds) + " --telemetry " + telemetry.string());
+    const CliRun d =
+        handdrive(dir, "drive --headless --track default --data-dir " HANDDRIVE_SOURCE_DIR " " + how + " --duration " +
+                           std::to_string(seconds) + " --telemetry " + telemetry.string());
     EXPECT_EQ(d.status, 0) << d.output;
-    const CliRun s = test::runCli(HANDDRIVE_SYNTH_EXE, "--perform " + telemetry.string() + " --size 320x240 --out " + video.string());
+    const CliRun s = test::runCli(HANDDRIVE_SYNTH_EXE,
+                                  "--perform " + telemetry.string() + " --size 320x240 --out " + video.string());
     EXPECT_EQ(s.status, 0) << s.output;
     return video;
 }
@@ -80,8 +83,9 @@ struct SteerMatch {
 /// The gesture drive's applied steer against the performed drive's, over the gesture drive's
 /// [fromS, toS]: the video shows the drive 1 s late (the performer's rest), so gesture time t
 /// shows drive time t - 1; `lagS` more allows for the pipeline's delay and the hands' lag.
-SteerMatch compareSteer(const std::vector<synth::TelemetrySample>& performed, const std::vector<synth::TelemetrySample>& gesture,
-                        double fromS, double toS, double lagS = 0.0) {
+SteerMatch compareSteer(const std::vector<synth::TelemetrySample>& performed,
+                        const std::vector<synth::TelemetrySample>& gesture, double fromS, double toS,
+                        double lagS = 0.0) {
     SteerMatch m;
     double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0, sq = 0;
     for (const auto& g : gesture) {
@@ -149,9 +153,10 @@ TEST(DriveInputFile, GestureSteerFollowsAPerformedWeave) {
         const SteerMatch l = compareSteer(*performed, *gesture, 1.5, 6.0, 0.02 * i);
         if (l.correlation > best.correlation) best = l, bestLag = 0.02 * i;
     }
-    std::printf("drive --input performed weave: steer RMS %.4f, correlation %.3f over %d ticks (1.5..6 s); "
-                "best at %.2f s later: RMS %.4f, correlation %.3f\n",
-                m.rms, m.correlation, m.samples, bestLag, best.rms, best.correlation);
+    std::printf(
+        "drive --input performed weave: steer RMS %.4f, correlation %.3f over %d ticks (1.5..6 s); "
+        "best at %.2f s later: RMS %.4f, correlation %.3f\n",
+        m.rms, m.correlation, m.samples, bestLag, best.rms, best.correlation);
     EXPECT_LT(m.rms, 0.2);
     EXPECT_GT(m.correlation, 0.6);
     EXPECT_GT(best.correlation, 0.9);

@@ -3,6 +3,9 @@
 // (DriverIntent + DriverHands on a recorded drive), and the command line end to end on an
 // autopilot drive made by `handdrive drive --autopilot`.
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -10,10 +13,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include "common/CliRun.h"
 #include "input/KeyboardDriver.h"
@@ -42,9 +41,10 @@ void expectOneLineError(const std::string& text, const std::string& mustContain)
 }
 
 TEST(TelemetryCsv, ReadsWhatDriveWrites) {
-    const auto r = parse(std::string(kHeader) + "0.0000,0,0.55,-8,0,0.000,0.0000,0.0000,0.0000,none,1,0,0.0000,1\n"
-                                                "0.5000,0,0.55,-7,0,36.000,-0.2500,1.0000,0.0000,forward,1,0,0.5000,1\r\n"
-                                                "1.0000,0,0.55,-6,0,-7.200,0.1000,0.3000,0.0000,none,-1,0,1.0000,1\n");
+    const auto r = parse(std::string(kHeader) +
+                         "0.0000,0,0.55,-8,0,0.000,0.0000,0.0000,0.0000,none,1,0,0.0000,1\n"
+                         "0.5000,0,0.55,-7,0,36.000,-0.2500,1.0000,0.0000,forward,1,0,0.5000,1\r\n"
+                         "1.0000,0,0.55,-6,0,-7.200,0.1000,0.3000,0.0000,none,-1,0,1.0000,1\n");
     ASSERT_TRUE(r.has_value()) << r.error();
     ASSERT_EQ(r->size(), 3u);
     EXPECT_DOUBLE_EQ((*r)[1].timeS, 0.5);
@@ -75,7 +75,8 @@ TEST(TelemetryCsv, ErrorsNameTheFileLineAndColumn) {
     expectOneLineError(std::string(kHeader) + "0,0,0,0,0,0,nan,0,0,none,1,0,0,1\n",
                        "drive.csv:2: column 7 (steer): 'nan': expected a finite number");
     expectOneLineError(std::string(kHeader) + "0,0,0,0,0,0,0,inf,0,none,1,0,0,1\n", "drive.csv:2: column 8 (throttle)");
-    expectOneLineError(std::string(kHeader) + "0,0,0,0,0,0,0,0,,none,1,0,0,1\n", "drive.csv:2: column 9 (brake) is empty");
+    expectOneLineError(std::string(kHeader) + "0,0,0,0,0,0,0,0,,none,1,0,0,1\n",
+                       "drive.csv:2: column 9 (brake) is empty");
     expectOneLineError(std::string(kHeader) + "0,0,0,0,0,0,0,0\n", "drive.csv:2: column 9 (brake) is missing");
     expectOneLineError(std::string(kHeader) + "0,0,0,0,0,0,0,0,0,sideways,1,0,0,1\n",
                        "drive.csv:2: column 10 (zone): 'sideways': expected none, forward");
@@ -95,17 +96,17 @@ TEST(TelemetryCsv, SampleAtInterpolatesAndHoldsTheZone) {
     std::vector<TelemetrySample> d(2);
     d[0].timeS = 1.0, d[0].controls.steer = 0.0f, d[0].controls.zone = PedalZone::Forward, d[0].speedMps = 10.0f;
     d[1].timeS = 2.0, d[1].controls.steer = 0.5f, d[1].controls.zone = PedalZone::Brake, d[1].speedMps = 20.0f;
-    EXPECT_FLOAT_EQ(sampleAt(d, 0.0).controls.steer, 0.0f);   // before the first row: the first
+    EXPECT_FLOAT_EQ(sampleAt(d, 0.0).controls.steer, 0.0f);  // before the first row: the first
     EXPECT_FLOAT_EQ(sampleAt(d, 1.5).controls.steer, 0.25f);
     EXPECT_FLOAT_EQ(sampleAt(d, 1.5).speedMps, 15.0f);
     EXPECT_EQ(sampleAt(d, 1.99).controls.zone, PedalZone::Forward);
     EXPECT_EQ(sampleAt(d, 2.0).controls.zone, PedalZone::Brake);
-    EXPECT_FLOAT_EQ(sampleAt(d, 9.0).controls.steer, 0.5f);   // after the last: the last
+    EXPECT_FLOAT_EQ(sampleAt(d, 9.0).controls.steer, 0.5f);  // after the last: the last
 }
 
 TEST(PerformedDrive, RestsFirstThenShowsTheDrive) {
     std::vector<TelemetrySample> d(2);
-    d[0].controls.throttle = 1.0f;            // accelerating from rest: Forward
+    d[0].controls.throttle = 1.0f;  // accelerating from rest: Forward
     d[1].timeS = 4.0, d[1].controls.throttle = 1.0f, d[1].controls.steer = 0.5f, d[1].speedMps = 5.0f;
     PerformedDrive p(d);
     EXPECT_DOUBLE_EQ(p.durationS(), 5.0);
@@ -163,12 +164,14 @@ TEST(PerformCli, PerformsAnAutopilotDrive) {
     const auto dir = tempDir("autopilot");
     const auto telemetry = dir / "auto.csv", controls = dir / "controls.csv", video = dir / "drive.avi";
     // 30 s: the default circuit's first bend comes after a 16 s straight and a braking zone.
-    const CliRun drive = hd::test::runCli("XDG_CONFIG_HOME=" + dir.string() + " " HANDDRIVE_EXE,
-                                          "drive --headless --autopilot --track default --duration 30 --data-dir " HANDDRIVE_SOURCE_DIR
-                                          " --telemetry " + telemetry.string());
+    const CliRun drive = hd::test::runCli(
+        "XDG_CONFIG_HOME=" + dir.string() + " " HANDDRIVE_EXE,
+        "drive --headless --autopilot --track default --duration 30 --data-dir " HANDDRIVE_SOURCE_DIR " --telemetry " +
+            telemetry.string());
     ASSERT_EQ(drive.status, 0) << drive.output;
-    const CliRun r = hd::test::runCli(HANDDRIVE_SYNTH_EXE, "--perform " + telemetry.string() + " --size 320x240 --out " +
-                                                               video.string() + " --truth-controls " + controls.string());
+    const CliRun r =
+        hd::test::runCli(HANDDRIVE_SYNTH_EXE, "--perform " + telemetry.string() + " --size 320x240 --out " +
+                                                  video.string() + " --truth-controls " + controls.string());
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_EQ(countLines(r.output), 1) << r.output;
     EXPECT_GT(std::filesystem::file_size(video), 100000u);
@@ -196,7 +199,9 @@ TEST(PerformCli, PerformsAnAutopilotDrive) {
         brakeFrames += c.zone == "brake" ? 1 : 0;
         if (driveT < 0.5) continue;  // the hands are still catching up
         const float l = std::max(lock.lockAt(s.speedMps), 1e-3f);
-        const double want = steerToWheel(std::clamp(s.controls.steer / l, -1.0f, 1.0f), g.steering.wheel, g.steering.deadZoneRad) / kDegToRad;
+        const double want =
+            steerToWheel(std::clamp(s.controls.steer / l, -1.0f, 1.0f), g.steering.wheel, g.steering.deadZoneRad) /
+            kDegToRad;
         sq += (c.wheelDeg - want) * (c.wheelDeg - want);
         ++compared;
         if (std::fabs(s.controls.steer) > 0.1) {
@@ -205,8 +210,10 @@ TEST(PerformCli, PerformsAnAutopilotDrive) {
         }
     }
     const double rms = std::sqrt(sq / std::max(compared, 1));
-    std::printf("perform: wheel angle vs steerToWheel(telemetry steer): RMS %.2f deg over %d frames; %d of %d turning "
-                "frames with the right sign; %d frames in Brake\n", rms, compared, sameSign, turning, brakeFrames);
+    std::printf(
+        "perform: wheel angle vs steerToWheel(telemetry steer): RMS %.2f deg over %d frames; %d of %d turning "
+        "frames with the right sign; %d frames in Brake\n",
+        rms, compared, sameSign, turning, brakeFrames);
     EXPECT_LT(rms, 5.0);
     EXPECT_GT(turning, 60);  // the bend at 21..27 s
     EXPECT_GE(sameSign, turning * 95 / 100);
@@ -218,15 +225,18 @@ TEST(PerformCli, BadTelemetryIsOneLine) {
     const auto dir = tempDir("bad");
     const auto bad = dir / "bad.csv";
     std::ofstream(bad) << kHeader << "0,0,0,0,0,0,0,0,0,none,1,0,0,1\n0.1,0,0,0,0,0,nan,0,0,none,1,0,0,1\n";
-    const CliRun r = hd::test::runCli(HANDDRIVE_SYNTH_EXE, "--perform " + bad.string() + " --truth-controls " + (dir / "c.csv").string());
+    const CliRun r = hd::test::runCli(HANDDRIVE_SYNTH_EXE,
+                                      "--perform " + bad.string() + " --truth-controls " + (dir / "c.csv").string());
     EXPECT_EQ(WEXITSTATUS(r.status), 2) << r.output;
     EXPECT_EQ(countLines(r.output), 1) << r.output;
     EXPECT_NE(r.output.find(bad.string() + ":3: column 7 (steer)"), std::string::npos) << r.output;
-    const CliRun missing = hd::test::runCli(HANDDRIVE_SYNTH_EXE, "--perform " + (dir / "none.csv").string() + " --out " + (dir / "v.avi").string());
+    const CliRun missing = hd::test::runCli(
+        HANDDRIVE_SYNTH_EXE, "--perform " + (dir / "none.csv").string() + " --out " + (dir / "v.avi").string());
     EXPECT_EQ(WEXITSTATUS(missing.status), 2) << missing.output;
     EXPECT_EQ(countLines(missing.output), 1) << missing.output;
     EXPECT_NE(missing.output.find("none.csv: cannot open"), std::string::npos) << missing.output;
-    const CliRun noPerform = hd::test::runCli(HANDDRIVE_SYNTH_EXE, "--scenario steering --truth-controls " + (dir / "c.csv").string());
+    const CliRun noPerform =
+        hd::test::runCli(HANDDRIVE_SYNTH_EXE, "--scenario steering --truth-controls " + (dir / "c.csv").string());
     EXPECT_EQ(WEXITSTATUS(noPerform.status), 2) << noPerform.output;
     EXPECT_EQ(countLines(noPerform.output), 1) << noPerform.output;
     std::filesystem::remove_all(dir);

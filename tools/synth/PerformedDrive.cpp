@@ -5,7 +5,10 @@
 namespace hd::synth {
 
 PerformedDrive::PerformedDrive(std::vector<TelemetrySample> drive, PerformSettings settings)
-    : drive_(std::move(drive)), settings_(settings), mind_(settings.gestures, settings.intent), hands_(settings.body, settings.hands) {
+    : drive_(std::move(drive)),
+      settings_(settings),
+      mind_(settings.gestures, settings.intent),
+      hands_(settings.body, settings.hands) {
     frame_.command = hands_.command();
 }
 
@@ -25,7 +28,8 @@ const PerformedFrame& PerformedDrive::at(double videoTimeS) {
         frame_.controls = s.controls;
         frame_.intent = mind_.update(s.controls, s.speedMps, dt);
     }
-    frame_.command = hands_.follow(wheelDegrees(frame_.intent), pedalZoneIndex(frame_.intent.zone), frame_.intent.depth, dt);
+    frame_.command =
+        hands_.follow(wheelDegrees(frame_.intent), pedalZoneIndex(frame_.intent.zone), frame_.intent.depth, dt);
     return frame_;
 }
 

@@ -19,20 +19,20 @@
 namespace hd::synth {
 
 struct PerformSettings {
-    double getReadyS = 1.0;            ///< rest before the drive starts, s (the demo driver's getReadyS)
-    GestureSettings gestures;          ///< the mapping the person has learned (the defaults)
+    double getReadyS = 1.0;    ///< rest before the drive starts, s (the demo driver's getReadyS)
+    GestureSettings gestures;  ///< the mapping the person has learned (the defaults)
     DriverIntentSettings intent;
     DriverHandsSettings hands;
-    BodyLayout body;                   ///< the person's proportions (the generator's default)
+    BodyLayout body;  ///< the person's proportions (the generator's default)
 };
 
 /// What the person does in one frame, and why.
 struct PerformedFrame {
-    double videoTimeS = 0.0;      ///< s from the video's start
-    double driveTimeS = 0.0;      ///< telemetry time it shows: videoTimeS - getReadyS (< 0 while at rest)
-    Controls controls;            ///< the drive's controls at driveTimeS (zero while at rest)
-    GestureIntent intent;         ///< the pose the person means (wheel, zone, depth)
-    DriverCommand command;        ///< what the hands are doing (lagging behind the intent)
+    double videoTimeS = 0.0;  ///< s from the video's start
+    double driveTimeS = 0.0;  ///< telemetry time it shows: videoTimeS - getReadyS (< 0 while at rest)
+    Controls controls;        ///< the drive's controls at driveTimeS (zero while at rest)
+    GestureIntent intent;     ///< the pose the person means (wheel, zone, depth)
+    DriverCommand command;    ///< what the hands are doing (lagging behind the intent)
 };
 
 class PerformedDrive {

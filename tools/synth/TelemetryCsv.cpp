@@ -31,7 +31,8 @@ std::string_view trimmed(std::string_view s) {
 
 // The columns the performer reads; gear is optional (reverse only).
 enum Column { kT, kSpeed, kSteer, kThrottle, kBrake, kZone, kGear, kColumnCount };
-constexpr std::array<std::string_view, kColumnCount> kNames = {"t", "speed_kmh", "steer", "throttle", "brake", "zone", "gear"};
+constexpr std::array<std::string_view, kColumnCount> kNames = {"t",     "speed_kmh", "steer", "throttle",
+                                                               "brake", "zone",      "gear"};
 
 }  // namespace
 
@@ -47,7 +48,8 @@ std::expected<std::vector<TelemetrySample>, std::string> parseTelemetryCsv(std::
             if (trimmed(header[i]) == kNames[c] && !at[c]) at[c] = i;
     for (int c = 0; c < kGear; ++c)
         if (!at[c])
-            return std::unexpected(name + ":1: no '" + std::string(kNames[c]) + "' column in the header (expected a telemetry " +
+            return std::unexpected(name + ":1: no '" + std::string(kNames[c]) +
+                                   "' column in the header (expected a telemetry " +
                                    "CSV from `handdrive drive --telemetry`)");
     std::size_t needed = 0;
     for (const auto& c : at) needed = std::max(needed, c.value_or(0));
@@ -63,8 +65,8 @@ std::expected<std::vector<TelemetrySample>, std::string> parseTelemetryCsv(std::
             for (int c = 0; c < kColumnCount; ++c)
                 if (at[c] && *at[c] >= fields.size())
                     return std::unexpected(where + std::to_string(*at[c] + 1) + " (" + std::string(kNames[c]) +
-                                           ") is missing: the row has " + std::to_string(fields.size()) + " fields, the header " +
-                                           std::to_string(header.size()));
+                                           ") is missing: the row has " + std::to_string(fields.size()) +
+                                           " fields, the header " + std::to_string(header.size()));
         }
         const auto number = [&](Column c) -> std::expected<double, std::string> {
             const std::string_view text = trimmed(fields[*at[c]]);
@@ -74,7 +76,8 @@ std::expected<std::vector<TelemetrySample>, std::string> parseTelemetryCsv(std::
             if (text.empty()) return std::unexpected(col + " is empty: expected a number");
             if (ec != std::errc() || end != text.data() + text.size())
                 return std::unexpected(col + ": '" + std::string(text) + "' is not a number");
-            if (!std::isfinite(v)) return std::unexpected(col + ": '" + std::string(text) + "': expected a finite number");
+            if (!std::isfinite(v))
+                return std::unexpected(col + ": '" + std::string(text) + "': expected a finite number");
             return v;
         };
         TelemetrySample s;
@@ -101,7 +104,8 @@ std::expected<std::vector<TelemetrySample>, std::string> parseTelemetryCsv(std::
             s.controls.reverse = *gear < 0.0;
         }
         if (!rows.empty() && s.timeS < rows.back().timeS)
-            return std::unexpected(where + std::to_string(*at[kT] + 1) + " (t): time " + std::string(trimmed(fields[*at[kT]])) +
+            return std::unexpected(where + std::to_string(*at[kT] + 1) + " (t): time " +
+                                   std::string(trimmed(fields[*at[kT]])) +
                                    " is before the previous row's (expected rows in time order)");
         rows.push_back(s);
     }
@@ -112,12 +116,14 @@ std::expected<std::vector<TelemetrySample>, std::string> parseTelemetryCsv(std::
 
 std::expected<std::vector<TelemetrySample>, std::string> readTelemetryCsv(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) return std::unexpected(path + ": cannot open (expected a telemetry CSV from `handdrive drive --telemetry`)");
+    if (!in)
+        return std::unexpected(path + ": cannot open (expected a telemetry CSV from `handdrive drive --telemetry`)");
     return parseTelemetryCsv(in, path);
 }
 
 TelemetrySample sampleAt(const std::vector<TelemetrySample>& drive, double t) {
-    const auto after = std::upper_bound(drive.begin(), drive.end(), t, [](double x, const TelemetrySample& s) { return x < s.timeS; });
+    const auto after =
+        std::upper_bound(drive.begin(), drive.end(), t, [](double x, const TelemetrySample& s) { return x < s.timeS; });
     if (after == drive.begin()) return drive.front();
     if (after == drive.end()) return drive.back();
     const TelemetrySample& a = *(after - 1);
