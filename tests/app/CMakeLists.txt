@@ -39,3 +39,15 @@ set_tests_properties(app_drive_missing_camera_is_one_line PROPERTIES WILL_FAIL T
 add_test(NAME app_drive_missing_camera_message
   COMMAND handdrive drive --headless --input camera:7 --duration 1)
 set_tests_properties(app_drive_missing_camera_message PROPERTIES PASS_REGULAR_EXPRESSION "^drive: --input: input 'camera:7': no camera with index 7 could be opened\n$")
+
+# `handdrive drive --input FILE` as a user runs it: a video of a performed drive
+# (`handdrive-synth --perform`), twice for determinism, and the inputs that go wrong.
+add_executable(app_input_file_tests DriveInputFileTest.cpp)
+target_include_directories(app_input_file_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(app_input_file_tests PRIVATE handdrive_synth_perform GTest::gtest_main handdrive_warnings)
+target_compile_definitions(app_input_file_tests PRIVATE
+  HANDDRIVE_EXE="$<TARGET_FILE:handdrive>"
+  HANDDRIVE_SYNTH_EXE="$<TARGET_FILE:handdrive-synth>"
+  HANDDRIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(app_input_file_tests handdrive handdrive-synth)
+gtest_discover_tests(app_input_file_tests PROPERTIES LABELS e2e)
