@@ -3,6 +3,7 @@
 # uses it at run time (game/app/DemoDriver, `--input demo`). OpenCV and handdrive_motion only: no tracker, no GL.
 add_library(handdrive_synth
   BodyModel.cpp
+  DriverHands.cpp
   Palette.cpp
   Scenario.cpp
   SynthConfig.cpp
