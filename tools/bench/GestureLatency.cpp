@@ -8,7 +8,11 @@
 // shared machine are noisy: ratios to an in-run baseline are what the project reports).
 // Goal: capture -> applied p95 under 0.25 of a frame.
 //
-//   gesture_latency [--seconds 20] [--warmup 1] [--cpu 0] [--scenario drive] [--keep-video PATH]
+// With --source demo the demo driver (`--input demo`, a synthetic person watching the car) renders
+// 640x480 frames in the capture thread instead; the video is closer to a camera (a decoded frame
+// arrives, nothing is rendered on the core), so it is the default.
+//
+//   gesture_latency [--seconds 20] [--warmup 1] [--cpu 0] [--source file|demo] [--scenario drive] [--keep-video PATH]
 
 #include <sched.h>
 #include <unistd.h>
@@ -92,12 +96,14 @@ double cvtColorMs(const cv::Mat& frame, int reps) {
 int main(int argc, char** argv) {
     double seconds = 20.0, warmupS = 1.0;
     int cpu = 0;
-    std::string scenario = "drive", keepVideo;
+    std::string scenario = "drive", keepVideo, sourceKind = "file";
     CLI::App app{"Capture-to-controls latency through the live pipeline, 640x480 at 30 fps on one core"};
     app.add_option("--seconds", seconds, "how long the live drive runs, s")->check(CLI::Range(2.0, 600.0));
     app.add_option("--warmup", warmupS, "frames captured in the first this many seconds are not counted (the tracker finds the person), s")
         ->check(CLI::Range(0.0, 10.0));
     app.add_option("--cpu", cpu, "the one CPU the whole process runs on")->check(CLI::Range(0, 1023));
+    app.add_option("--source", sourceKind, "file: a video of the scenario; demo: the demo driver at 640x480")
+        ->check(CLI::IsMember({"file", "demo"}));
     app.add_option("--scenario", scenario, "synthetic scenario of the video");
     app.add_option("--keep-video", keepVideo, "write the video here and keep it (default: a temporary file, removed)");
     if (auto rc = hd::tools::parseCommandLine(app, argc, argv, "gesture_latency")) return *rc;
@@ -116,7 +122,8 @@ int main(int argc, char** argv) {
                                                   ("handdrive_gesture_latency_" + std::to_string(::getpid()) + ".avi")
                                             : std::filesystem::path(keepVideo);
     const auto frames = static_cast<std::int64_t>(std::ceil((seconds + 1.0) * kFps));  // outlasts the drive
-    if (const std::string e = writeVideo(video, scenario, frames); !e.empty()) return hd::tools::failWith("gesture_latency", e);
+    const bool demo = sourceKind == "demo";  // then the video holds only the baseline's frame
+    if (const std::string e = writeVideo(video, scenario, demo ? 1 : frames); !e.empty()) return hd::tools::failWith("gesture_latency", e);
     struct RemoveVideo {
         std::filesystem::path path;
         ~RemoveVideo() {
@@ -140,10 +147,17 @@ int main(int argc, char** argv) {
     auto session = hd::DriveSession::create(o);
     if (!session) return hd::tools::failWith("gesture_latency", session.error());
     hd::DriveSession& s = **session;
-    hd::InputSpec spec;
-    spec.kind = hd::InputSpec::Kind::File;
-    spec.path = video.string();
-    auto source = hd::GestureSource::open(spec, s.simulation(), hd::GestureSourceSettings{});
+    hd::InputSpec spec;  // the demo by default
+    if (!demo) {
+        spec.kind = hd::InputSpec::Kind::File;
+        spec.path = video.string();
+    }
+    hd::GestureSourceSettings gs;
+    gs.demo.width = kWidth;
+    gs.demo.height = kHeight;
+    gs.demo.fps = kFps;
+    gs.demo.durationS = seconds + 5.0;
+    auto source = hd::GestureSource::open(spec, s.simulation(), gs);
     if (!source) return hd::tools::failWith("gesture_latency", source.error());
 
     std::mutex mutex;
@@ -191,9 +205,10 @@ int main(int argc, char** argv) {
         total.push_back(ms(l.capturedAt, l.appliedAt));
     }
 
-    std::printf("Capture -> controls latency through the LivePipeline: %dx%d MJPG video at %.0f fps (scenario %s), %.1f s live,\n"
+    const std::string what = demo ? "the demo driver rendering" : "MJPG video (scenario " + scenario + ")";
+    std::printf("Capture -> controls latency through the LivePipeline: %dx%d %s at %.0f fps, %.1f s live,\n"
                 "whole process pinned to CPU %d (one core: capture, tracking and the 240 Hz simulation share it), OpenCV 1 thread\n",
-                kWidth, kHeight, kFps, scenario.c_str(), ranS, cpu);
+                kWidth, kHeight, what.c_str(), kFps, ranS, cpu);
     std::printf("frames: %lld captured, %lld tracked, %lld dropped (taken but never tracked), %lld applied; %zu timed (after %.1f s warm-up)\n",
                 static_cast<long long>(totals.framesCaptured), static_cast<long long>(totals.framesTracked),
                 static_cast<long long>(totals.framesCaptured - totals.framesTracked), static_cast<long long>(applied), total.size(),
