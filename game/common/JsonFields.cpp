@@ -4,6 +4,14 @@
 
 namespace hd {
 
+std::expected<nlohmann::json, std::string> parseJson(std::string_view text, const std::string& source) {
+    try {
+        return nlohmann::json::parse(text);
+    } catch (const nlohmann::json::exception& e) {
+        return std::unexpected(source + ": not valid JSON (" + std::string(e.what()) + ")");
+    }
+}
+
 std::expected<double, std::string> requiredNumber(const nlohmann::json& o, const char* key, double lo, double hi,
                                                   const std::string& where) {
     if (!o.is_object() || !o.contains(key)) return std::unexpected(where + "." + key + ": missing (expected a number)");

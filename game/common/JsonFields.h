@@ -5,11 +5,15 @@
 #include <expected>
 #include <initializer_list>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
 namespace hd {
 
+/// Parses a whole JSON text; a syntax error or a number that does not fit a double is one line
+/// "<source>: not valid JSON (...)". Never throws.
+std::expected<nlohmann::json, std::string> parseJson(std::string_view text, const std::string& source);
 /// `object[key]`: a finite number within [lo, hi]. Missing is an error.
 std::expected<double, std::string> requiredNumber(const nlohmann::json& object, const char* key, double lo, double hi,
                                                   const std::string& where);

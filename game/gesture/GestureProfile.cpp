@@ -68,12 +68,9 @@ std::string serializeProfile(const GestureProfile& p) {
 
 std::expected<GestureProfile, std::string> parseProfile(std::string_view text, std::string_view source) {
     const std::string src(source);
-    json root;
-    try {
-        root = json::parse(text);
-    } catch (const json::exception& e) {
-        return std::unexpected(src + ": not valid JSON (" + std::string(e.what()) + ")");
-    }
+    auto parsed = parseJson(text, src);
+    if (!parsed) return std::unexpected(parsed.error());
+    json& root = *parsed;
     if (auto r = onlyKeys(root, {"format", "version", "wheel", "pedals"}, src); !r) return std::unexpected(r.error());
     if (!root.contains("format") || root["format"] != kFormat)
         return std::unexpected(src + ": format: expected \"" + kFormat + "\"");

@@ -56,12 +56,9 @@ std::expected<void, std::string> onlyKeys(const json& o, std::initializer_list<c
 
 std::expected<InputConfig, std::string> parseInputConfig(std::string_view text, std::string_view source) {
     const std::string src(source);
-    json root;
-    try {
-        root = json::parse(text);
-    } catch (const json::exception& e) {
-        return std::unexpected(src + ": not valid JSON (" + std::string(e.what()) + ")");
-    }
+    auto parsed = parseJson(text, src);
+    if (!parsed) return std::unexpected(parsed.error());
+    json& root = *parsed;
     InputConfig c;
     if (auto r = onlyKeys(root, {"keyboard", "gamepad", "hand_buttons", "gestures"}, src); !r) return std::unexpected(r.error());
     if (root.contains("keyboard")) {
