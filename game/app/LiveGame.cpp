@@ -68,6 +68,8 @@ int runLiveGame(const GameOptions& o, Simulation& sim, LivePipeline& pipeline, T
     KeyboardDriver keyboard(o.input.keyboard);
     TrackingViews views;
     bool paused = false;
+    bool debugDraw = o.debugDraw;
+    pipeline.setDebugDraw(debugDraw);
     double last = window.timeS();
     float fps = 60.0f;
     int frames = 0;
@@ -97,7 +99,10 @@ int runLiveGame(const GameOptions& o, Simulation& sim, LivePipeline& pipeline, T
                 case GameKey::Reset: pipeline.requestReset(), keyboard.reset(); break;
                 case GameKey::Camera: (*scene)->cycleCamera(); break;
                 case GameKey::Fullscreen: window.toggleFullscreen(); break;
-                case GameKey::DebugDraw: break;  // the simulation belongs to its thread here
+                case GameKey::DebugDraw:
+                    debugDraw = !debugDraw;
+                    pipeline.setDebugDraw(debugDraw);
+                    break;
                 case GameKey::PictureInPicture: toggles.pictureInPicture = !toggles.pictureInPicture; break;
                 case GameKey::VirtualPerson: toggles.virtualPerson = !toggles.virtualPerson; break;
                 case GameKey::Latency: toggles.latency = !toggles.latency; break;
@@ -183,6 +188,7 @@ int runLiveGame(const GameOptions& o, Simulation& sim, LivePipeline& pipeline, T
         HudData hud = hudOf(snap, car, fps, paused, (*scene)->camera());
         hud.message = message;
         if (toggles.latency) hud.debugText = latencyText(pipeline.latency(), 30.0);
+        if (debugDraw && snap.debug) (*scene)->debugLines().append(*snap.debug);
         const HudAction action = (*scene)->render(car, window.framebufferSize(), 0, &hud, static_cast<float>(frameDt),
                                                   views.overlays(toggles.pictureInPicture, toggles.virtualPerson));
         switch (action) {

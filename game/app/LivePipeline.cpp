@@ -236,6 +236,11 @@ void LivePipeline::simulationLoop() {
             snap.checkpoint = static_cast<int>(laps.nextCheckpoint());
             snap.checkpointCount = static_cast<int>(t->checkpoints().size());
         }
+        if (debugDraw_) {
+            auto lines = std::make_shared<DebugLines>();
+            sim_.drawDebug(*lines);
+            snap.debug = std::move(lines);
+        }
         snap.tickedAt = LiveClock::now();
         snapshots_.publish(snap);
         if (finishedFn_ && finishedFn_()) {

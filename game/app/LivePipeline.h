@@ -33,6 +33,7 @@
 #include "app/GestureSource.h"
 #include "app/LatestValue.h"
 #include "gesture/GestureControls.h"
+#include "render/DebugLines.h"
 #include "sim/Simulation.h"
 
 namespace hd {
@@ -68,6 +69,9 @@ struct SimSnapshot {
     bool manual = false;          ///< the keyboard or pad drove this tick
     bool paused = false;
     LiveClock::time_point tickedAt{};  ///< wall time the tick ran
+    /// The simulation's debug lines of this tick (wheel rays, velocity), when asked for with
+    /// setDebugDraw(true); null otherwise.
+    std::shared_ptr<const DebugLines> debug;
 };
 
 /// Stage latencies of the last gesture sample that reached the simulation, ms.
@@ -118,6 +122,8 @@ public:
     /// Keyboard or pad controls while one is in use; std::nullopt hands back to the gestures.
     void setManualControls(std::optional<Controls> controls);
     void setPaused(bool paused) { paused_ = paused; }
+    /// Whether snapshots carry the simulation's debug lines (F3).
+    void setDebugDraw(bool on) { debugDraw_ = on; }
     /// New gesture settings (a fresh calibration); the tracking thread takes them at its next frame.
     void setGestureSettings(const GestureSettings& settings);
     void requestReset() { resetRequested_ = true; }
@@ -151,7 +157,7 @@ private:
     LatestValue<GestureSample> samples_;
     LatestValue<SimSnapshot> snapshots_;
 
-    std::atomic<bool> stop_{false}, paused_{false}, resetRequested_{false}, sourceEnded_{false}, finished_{false};
+    std::atomic<bool> stop_{false}, paused_{false}, debugDraw_{false}, resetRequested_{false}, sourceEnded_{false}, finished_{false};
     mutable std::mutex mutex_;  ///< guards the fields below
     std::optional<Controls> manual_;
     std::optional<GestureSettings> newGestureSettings_;

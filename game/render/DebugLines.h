@@ -15,6 +15,8 @@ class DebugLines final : public DebugDraw {
 public:
     void line(const glm::vec3& from, const glm::vec3& to, const glm::vec3& rgb) override;
     void clear() { vertices_.clear(); }
+    /// Adds every line of `other` (lines drawn on another thread, handed over as a copy).
+    void append(const DebugLines& other) { vertices_.insert(vertices_.end(), other.vertices_.begin(), other.vertices_.end()); }
     bool empty() const { return vertices_.empty(); }
     /// Interleaved position (3 floats) and colour (3 floats), two vertices per line.
     const std::vector<float>& vertices() const { return vertices_; }
