@@ -1,5 +1,6 @@
 #include "tracker/FaceDetector.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <vector>
@@ -23,7 +24,41 @@ std::string findFaceCascade() {
 
 struct FaceDetector::Impl {
     cv::CascadeClassifier cascade;
+    cv::CascadeClassifier verifier;  ///< a second, differently trained cascade (alt2) beside the first
     int width = 160;
+
+    /// Faces too small for the reduced scan, on the full frame: every candidate from `smallest` px
+    /// up to what the reduced scan would have seen, confirmed by the verifier, the driver picked.
+    std::optional<cv::Rect> detectSmall(const cv::Mat& grey, int largest) {
+        std::vector<cv::Rect> faces;
+        cascade.detectMultiScale(grey, faces, 1.2, 4, 0, cv::Size(kSmallestFacePx, kSmallestFacePx), cv::Size(largest, largest));
+        std::optional<cv::Rect> best;
+        double bestScore = 0.0;
+        const cv::Point2d centre(0.5 * grey.cols, 0.5 * grey.rows);
+        const double halfDiag = 0.5 * std::hypot(grey.cols, grey.rows);
+        for (const cv::Rect& f : faces) {
+            if (!verified(grey, f)) continue;
+            // The driver: large and central (a face in a poster or a passer-by at the edge loses).
+            const cv::Point2d c(f.x + 0.5 * f.width, f.y + 0.5 * f.height);
+            const double score = f.area() * (1.0 - 0.5 * std::hypot(c.x - centre.x, c.y - centre.y) / halfDiag);
+            if (score > bestScore) bestScore = score, best = f;
+        }
+        return best;
+    }
+
+    /// The verifier must also see a face in the candidate's neighbourhood (padded by half its size).
+    bool verified(const cv::Mat& grey, const cv::Rect& f) {
+        if (verifier.empty()) return true;
+        const cv::Rect padded = cv::Rect(f.x - f.width / 2, f.y - f.height / 2, 2 * f.width, 2 * f.height) & cv::Rect(0, 0, grey.cols, grey.rows);
+        std::vector<cv::Rect> found;
+        const int minSide = std::max(kSmallestFacePx - 4, f.width * 2 / 3);
+        verifier.detectMultiScale(grey(padded), found, 1.1, 2, 0, cv::Size(minSide, minSide));
+        return !found.empty();
+    }
+
+    static constexpr int kSmallestFacePx = 20;  ///< a person sitting back far enough for both hands at 320x240
+    static constexpr int kSmallScanEvery = 4;   ///< detector attempts per full-frame small-face scan
+    int attempts = 0;
 };
 
 FaceDetector::FaceDetector(const std::string& cascadePath, int detectorWidth) : impl_(std::make_unique<Impl>()) {
@@ -45,7 +80,15 @@ FaceDetector::FaceDetector(const std::string& cascadePath, int detectorWidth) : 
     } catch (const cv::Exception&) {
         ok = false;
     }
-    message_ = ok ? "face detector: " + path
+    if (ok) {
+        // The verifier lives beside the main cascade (Debian's opencv-data ships both).
+        const std::string alt2 = (std::filesystem::path(path).parent_path() / "haarcascade_frontalface_alt2.xml").string();
+        try {
+            if (std::filesystem::is_regular_file(alt2, ec)) impl_->verifier.load(alt2);
+        } catch (const cv::Exception&) {
+        }
+    }
+    message_ = ok ? "face detector: " + path + (impl_->verifier.empty() ? "" : " (small faces confirmed by haarcascade_frontalface_alt2)")
                   : "face detector: cannot load Haar cascade " + path +
                         " (expected an OpenCV cascade XML); using the skin-colour prior to find the face";
 }
@@ -68,7 +111,26 @@ std::optional<cv::Rect> FaceDetector::detect(const cv::Mat& bgr) {
         std::vector<cv::Rect> faces;
         const int minSide = std::max(16, grey.rows / 8);
         impl_->cascade.detectMultiScale(grey, faces, 1.15, 3, 0, cv::Size(minSide, minSide));
-        if (faces.empty()) return std::nullopt;
+        if (faces.empty()) {
+            // Nothing the reduced scan can see: every fourth attempt, look for a smaller face on a
+            // frame at most 640 pixels wide (a 20 px face there; the scan costs tens of ms, so it
+            // runs at most every few seconds while no face is found).
+            if (s >= 1.0 || impl_->attempts++ % Impl::kSmallScanEvery != 0) return std::nullopt;
+            const double fs = std::min(1.0, 640.0 / bgr.cols);
+            cv::Mat wide, fullGrey;
+            if (fs < 1.0)
+                cv::resize(bgr, wide, cv::Size(), fs, fs, cv::INTER_AREA);
+            else
+                wide = bgr;
+            cv::cvtColor(wide, fullGrey, cv::COLOR_BGR2GRAY);
+            cv::equalizeHist(fullGrey, fullGrey);
+            const int largest = static_cast<int>(std::ceil(minSide * fs / s)) + 8;
+            const auto distant = impl_->detectSmall(fullGrey, largest);
+            if (!distant) return std::nullopt;
+            const cv::Rect back(static_cast<int>(distant->x / fs), static_cast<int>(distant->y / fs),
+                                static_cast<int>(distant->width / fs), static_cast<int>(distant->height / fs));
+            return back & cv::Rect(0, 0, bgr.cols, bgr.rows);
+        }
         cv::Rect best = faces.front();
         for (const cv::Rect& f : faces)
             if (f.area() > best.area()) best = f;

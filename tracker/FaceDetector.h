@@ -1,7 +1,10 @@
 #pragma once
 // FaceDetector: finds the face to start (or restart) tracking. A Haar cascade from Debian's
 // opencv-data on a reduced copy of the frame; it is never run on every frame (a full-frame scan
-// of 640x480 costs ~170 ms here, the reduced 160-pixel-wide scan a few ms).
+// of 640x480 costs ~170 ms here, the reduced 160-pixel-wide scan a few ms). When the reduced scan
+// finds nothing, every fourth attempt also scans a frame of at most 640 pixels' width for faces
+// down to 20 px (a person sitting back), confirms each with a second cascade (alt2), and picks the
+// driver: large and central.
 
 #include <memory>
 #include <optional>

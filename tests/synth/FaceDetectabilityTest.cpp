@@ -8,6 +8,7 @@
 #include <opencv2/objdetect.hpp>
 
 #include "synth/SyntheticDriver.h"
+#include "tracker/FaceDetector.h"
 
 namespace hd::synth {
 namespace {
@@ -51,3 +52,56 @@ TEST(FaceDetectability, HaarCascadeFindsTheUprightSyntheticFace) {
 
 }  // namespace
 }  // namespace hd::synth
+
+namespace hd {
+namespace {
+
+/// A person sitting far back: a 320x240 synthetic frame pasted at `scale` into a plain 640x480
+/// picture, so the face is far smaller than the reduced detector scan can see.
+cv::Mat farAway(double scale, cv::Point2d& faceCentre, double& faceRadius) {
+    synth::SynthConfig c;
+    c.scenario = "steering";
+    c.width = 320;
+    c.height = 240;
+    c.noiseSigma = 2;
+    synth::SyntheticDriver d(c);
+    cv::Mat f;
+    MotionFrame t;
+    EXPECT_TRUE(d.render(0, f, t));
+    cv::Mat small;
+    cv::resize(f, small, cv::Size(), scale, scale, cv::INTER_AREA);
+    cv::Mat frame(480, 640, CV_8UC3, f.at<cv::Vec3b>(5, 5));
+    const cv::Point off((640 - small.cols) / 2, (480 - small.rows) / 2);
+    small.copyTo(frame(cv::Rect(off, small.size())));
+    faceCentre = {off.x + t[PartId::Face].x * scale, off.y + t[PartId::Face].y * scale};
+    faceRadius = t[PartId::Face].radius * scale;
+    return frame;
+}
+
+TEST(FaceDetector, FindsAFaceTooSmallForTheReducedScan) {
+    if (findFaceCascade().empty()) GTEST_SKIP() << "no Haar cascade (install opencv-data)";
+    FaceDetector detector("", 160);
+    ASSERT_TRUE(detector.available());
+    // A 45 px face in a 640x480 frame: 11 px in the 160-pixel reduction, which sees none under 16.
+    // (Smaller synthetic faces are no faces to the Haar cascades at all: the drawn features are too
+    // simple below about 40 px, so real imagery has to test the 20-40 px range.)
+    for (double scale : {1.0}) {
+        cv::Point2d centre;
+        double radius = 0.0;
+        const cv::Mat frame = farAway(scale, centre, radius);
+        const auto face = detector.detect(frame);
+        ASSERT_TRUE(face.has_value()) << "scale " << scale << ": face of " << 2 * radius << " px not found";
+        const cv::Point2d c(face->x + 0.5 * face->width, face->y + 0.5 * face->height);
+        EXPECT_LT(std::hypot(c.x - centre.x, c.y - centre.y), radius) << "scale " << scale;
+    }
+}
+
+TEST(FaceDetector, APlainWallHasNoFace) {
+    if (findFaceCascade().empty()) GTEST_SKIP() << "no Haar cascade (install opencv-data)";
+    FaceDetector detector("", 160);
+    const cv::Mat wall(480, 640, CV_8UC3, cv::Scalar(180, 190, 200));
+    EXPECT_FALSE(detector.detect(wall).has_value());
+}
+
+}  // namespace
+}  // namespace hd
