@@ -2,7 +2,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <mutex>
+#include <vector>
 #include <cstdio>
 #include <thread>
 
@@ -74,6 +77,14 @@ int runLive(const char* command, DriveSession& s, const GestureSetup& setup, std
             const GameOptions& game, bool window) {
     LivePipelineSettings ls;
     ls.gestures = setup.gestures;
+    // Capture -> applied of every frame, for the summary (the simulation thread appends).
+    std::mutex latencyMutex;
+    std::vector<double> captureToAppliedMs;
+    ls.onApplied = [&](const LatencySample& l) {
+        if (!l.fromFrame) return;
+        std::lock_guard lock(latencyMutex);
+        if (captureToAppliedMs.size() < 1'000'000) captureToAppliedMs.push_back(std::chrono::duration<double, std::milli>(l.appliedAt - l.capturedAt).count());
+    };
     LivePipeline pipeline(std::move(source), s.simulation(), ls, [&s](const Controls& c) { s.step(c); }, [&s] { return s.finished(); });
     const auto start = std::chrono::steady_clock::now();
     int rc = 0;
@@ -93,8 +104,12 @@ int runLive(const char* command, DriveSession& s, const GestureSetup& setup, std
         }
         pipeline.stop();
         const LiveLatency l = pipeline.latency();
-        std::printf("%s: %lld frames taken, %lld tracked; last capture -> applied %.2f ms\n", command,
-                    static_cast<long long>(l.framesCaptured), static_cast<long long>(l.framesTracked), l.captureToAppliedMs);
+        std::sort(captureToAppliedMs.begin(), captureToAppliedMs.end());
+        auto at = [&](double q) {
+            return captureToAppliedMs.empty() ? 0.0 : captureToAppliedMs[static_cast<std::size_t>(q * static_cast<double>(captureToAppliedMs.size() - 1))];
+        };
+        std::printf("%s: %lld frames taken, %lld tracked; capture -> applied median %.2f ms, 95th percentile %.2f ms\n", command,
+                    static_cast<long long>(l.framesCaptured), static_cast<long long>(l.framesTracked), at(0.5), at(0.95));
     }
     std::fputs(driveSummary(s, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()).c_str(), stdout);
     return rc;
