@@ -43,4 +43,22 @@ const char* toString(Background b) {
     return "?";
 }
 
+std::expected<Sleeve, std::string> parseSleeve(const std::string& name) {
+    if (name == "long") return Sleeve::Long;
+    if (name == "elbow") return Sleeve::Elbow;
+    if (name == "short") return Sleeve::Short;
+    if (name == "none") return Sleeve::None;
+    return std::unexpected("sleeve '" + name + "': expected long, elbow, short or none");
+}
+
+const char* toString(Sleeve s) {
+    switch (s) {
+        case Sleeve::Long: return "long";
+        case Sleeve::Elbow: return "elbow";
+        case Sleeve::Short: return "short";
+        case Sleeve::None: return "none";
+    }
+    return "?";
+}
+
 }  // namespace hd::synth

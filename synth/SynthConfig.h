@@ -14,6 +14,16 @@ enum class Background : std::uint8_t {
     Photo,      ///< a real photograph from opencv-doc's samples; falls back to Cluttered when missing
 };
 
+/// How far the clothing covers the arms. Long is the original drawing: the sleeve covers the upper
+/// arm with a cuff over the elbow (the forearm is bare, as if pushed up). The others show bare skin
+/// (skin layers) where the sleeve stops.
+enum class Sleeve : std::uint8_t {
+    Long,   ///< sleeve over the upper arm, cuff at the elbow (the original drawing)
+    Elbow,  ///< sleeve ends just above the elbow, no cuff: the elbow is bare
+    Short,  ///< a T-shirt sleeve over the top 40 % of the upper arm
+    None,   ///< bare arms from the shoulder (a sleeveless top)
+};
+
 struct SynthConfig {
     std::string scenario = "steering";  ///< see Scenario::names()
     int width = 640;                    ///< pixels, 160..1280
@@ -30,6 +40,7 @@ struct SynthConfig {
     int jpegQuality = 0;                ///< 1..100: round-trip each frame through JPEG; 0 = off
     bool lightingChanges = false;       ///< slow changes of brightness and of a side light
     bool varyPerson = false;            ///< a build and seat position drawn from the seed (see variedBody); off = the standard person
+    Sleeve sleeve = Sleeve::Long;       ///< how much arm the clothing covers
 };
 
 /// Checks ranges and names; the error is one line naming the field and what was expected.
@@ -38,5 +49,9 @@ std::expected<void, std::string> validate(const SynthConfig& config);
 /// "plain" / "cluttered" / "photo".
 std::expected<Background, std::string> parseBackground(const std::string& name);
 const char* toString(Background background);
+
+/// "long" / "elbow" / "short" / "none".
+std::expected<Sleeve, std::string> parseSleeve(const std::string& name);
+const char* toString(Sleeve sleeve);
 
 }  // namespace hd::synth

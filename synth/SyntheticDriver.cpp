@@ -17,7 +17,9 @@ namespace hd::synth {
 bool layer::isSkin(std::uint8_t v) {
     if (v == kNeck || v == kEar || v == kFace || v == kFaceShade || v == kFaceLight) return true;
     for (std::uint8_t base : {kRightArm, kLeftArm})
-        if (v == base + kForearm || v == base + kForearmShade || v == base + kHand || v == base + kHandShade) return true;
+        if (v == base + kForearm || v == base + kForearmShade || v == base + kHand || v == base + kHandShade ||
+            v == base + kUpperArm || v == base + kUpperArmShade)
+            return true;
     return false;
 }
 
@@ -182,6 +184,8 @@ void SyntheticDriver::Impl::build() {
         colours[base + kForearmShade] = shade;
         colours[base + kHand] = skin;
         colours[base + kHandShade] = shade;
+        colours[base + kUpperArm] = skin;
+        colours[base + kUpperArmShade] = shade;
     }
     makeBackground();
 
@@ -352,8 +356,22 @@ void SyntheticDriver::Impl::renderLayers(const Pose& p, std::array<int, 3>* ownP
         const auto s = static_cast<std::size_t>(side);
         const ArmPose arm = poseArm(b, side, p.palm[s], p.handScale[s]);
         const cv::Point2d S = px(arm.shoulder), E = px(arm.elbow);
-        capsule(layers, S, E, (b.sleeveHalfWidth + 0.004) * bodyPx, (b.elbowHalfWidth + 0.012) * bodyPx, kClothingShade);
-        capsule(layers, S, E, b.sleeveHalfWidth * bodyPx, (b.elbowHalfWidth + 0.008) * bodyPx, base + kSleeve);
+        if (config.sleeve == Sleeve::Long) {
+            capsule(layers, S, E, (b.sleeveHalfWidth + 0.004) * bodyPx, (b.elbowHalfWidth + 0.012) * bodyPx, kClothingShade);
+            capsule(layers, S, E, b.sleeveHalfWidth * bodyPx, (b.elbowHalfWidth + 0.008) * bodyPx, base + kSleeve);
+            continue;
+        }
+        // Bare upper arm (a little slimmer than the sleeve over it would be), then the sleeve over
+        // its top part: to just above the elbow, over the top 40 %, or none at all.
+        const double armTop = b.sleeveHalfWidth * 0.8, armBottom = b.elbowHalfWidth + 0.002;
+        capsule(layers, S, E, (armTop + 0.003) * bodyPx, (armBottom + 0.003) * bodyPx, base + kUpperArmShade);
+        capsule(layers, S, E, armTop * bodyPx, armBottom * bodyPx, base + kUpperArm);
+        if (config.sleeve == Sleeve::None) continue;
+        const double reach = config.sleeve == Sleeve::Elbow ? 0.8 : 0.4;
+        const cv::Point2d end = S + (E - S) * reach;
+        const double endHalf = b.sleeveHalfWidth + (b.elbowHalfWidth + 0.008 - b.sleeveHalfWidth) * reach;
+        capsule(layers, S, end, (b.sleeveHalfWidth + 0.004) * bodyPx, (endHalf + 0.004) * bodyPx, kClothingShade);
+        capsule(layers, S, end, b.sleeveHalfWidth * bodyPx, endHalf * bodyPx, base + kSleeve);
     }
     auto drawArm = [&](int side) {
         const std::uint8_t base = side == kRight ? kRightArm : kLeftArm;
@@ -363,8 +381,9 @@ void SyntheticDriver::Impl::renderLayers(const Pose& p, std::array<int, 3>* ownP
         const double u = bodyPx * hs;  // pixels per body unit for the hand
         capsule(layers, E, Wr, (b.elbowHalfWidth + 0.003) * bodyPx, (b.wristHalfWidth + 0.003) * u, base + kForearmShade);
         capsule(layers, E, Wr, b.elbowHalfWidth * bodyPx, b.wristHalfWidth * u, base + kForearm);
-        // The sleeve's cuff over the elbow.
-        fillEllipse(layers, E, cv::Point2d(b.elbowHalfWidth + 0.010, b.elbowHalfWidth + 0.010) * bodyPx, 0.0, base + kSleeve);
+        // The sleeve's cuff over the elbow (long sleeves only).
+        if (config.sleeve == Sleeve::Long)
+            fillEllipse(layers, E, cv::Point2d(b.elbowHalfWidth + 0.010, b.elbowHalfWidth + 0.010) * bodyPx, 0.0, base + kSleeve);
 
         // Hand: palm ellipse, then fingers (open) or a curled-finger bar and a folded thumb (fist).
         const double f = std::clamp(p.openness[static_cast<std::size_t>(side)], 0.0, 1.0);

@@ -41,11 +41,13 @@ inline constexpr std::uint8_t kBrow = 14;
 inline constexpr std::uint8_t kLips = 15;
 inline constexpr std::uint8_t kFaceLight = 16;  ///< lighter skin: cheeks, nose bridge
 inline constexpr std::uint8_t kFaceLast = 16;
-/// Per arm: base + 0 sleeve, + 1 forearm skin, + 2 forearm shade, + 3 hand skin, + 4 hand shade.
+/// Per arm: base + 0 sleeve, + 1 forearm skin, + 2 forearm shade, + 3 hand skin, + 4 hand shade,
+/// + 5 bare upper-arm skin, + 6 its shade (only with SynthConfig::sleeve other than Long).
 inline constexpr std::uint8_t kRightArm = 20;
 inline constexpr std::uint8_t kLeftArm = 30;
-inline constexpr std::uint8_t kSleeve = 0, kForearm = 1, kForearmShade = 2, kHand = 3, kHandShade = 4;
-/// True for layers drawn in a skin tone (face, neck, ears, forearms, hands, and their shades).
+inline constexpr std::uint8_t kSleeve = 0, kForearm = 1, kForearmShade = 2, kHand = 3, kHandShade = 4, kUpperArm = 5,
+                              kUpperArmShade = 6;
+/// True for layers drawn in a skin tone (face, neck, ears, forearms, upper arms, hands, and their shades).
 bool isSkin(std::uint8_t value);
 }  // namespace layer
 

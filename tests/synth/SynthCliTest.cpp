@@ -81,7 +81,8 @@ TEST(SynthCli, UnwritableOutputsAreOneLine) {
 
 TEST(SynthCli, BadOptionValuesAreOneLine) {
     for (const char* args : {"--seed banana --truth /tmp/x.csv", "--background wood --truth /tmp/x.csv",
-                             "--skin green --truth /tmp/x.csv", "--frames 3", "--bogus"}) {
+                             "--skin green --truth /tmp/x.csv",
+                             "--sleeve rolled --truth /tmp/x.csv", "--frames 3", "--bogus"}) {
         const CliRun r = run(args);
         EXPECT_NE(r.status, 0) << args;
         EXPECT_EQ(countLines(r.output), 1) << args << ": " << r.output;

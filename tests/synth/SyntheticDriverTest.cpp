@@ -1,6 +1,7 @@
 #include "synth/SyntheticDriver.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 
@@ -155,6 +156,67 @@ TEST(SyntheticDriver, TruthPointsLieOnSkinPixels) {
             }
         }
     }
+}
+
+int countValue(const cv::Mat& layers, std::uint8_t v) { return cv::countNonZero(layers == v); }
+
+TEST(SyntheticDriver, SleevesUncoverMoreArmAsTheyShorten) {
+    // Long is the original drawing (no bare upper arm); elbow, short and none show more and more
+    // skin-coloured upper arm and less sleeve. The truth does not depend on the sleeve.
+    std::array<int, 4> bare{}, sleeve{};
+    MotionFrame longTruth;
+    for (Sleeve s : {Sleeve::Long, Sleeve::Elbow, Sleeve::Short, Sleeve::None}) {
+        SynthConfig c = smallConfig("steering");
+        c.sleeve = s;
+        SyntheticDriver d(c);
+        ASSERT_TRUE(d.ok()) << d.error();
+        cv::Mat f;
+        MotionFrame t;
+        ASSERT_TRUE(d.render(10, f, t));
+        if (s == Sleeve::Long) longTruth = t;
+        else EXPECT_TRUE(sameTruth(t, longTruth)) << toString(s);
+        const auto i = static_cast<std::size_t>(s);
+        for (std::uint8_t base : {layer::kRightArm, layer::kLeftArm}) {
+            bare[i] += countValue(d.lastLayers(), base + layer::kUpperArm) + countValue(d.lastLayers(), base + layer::kUpperArmShade);
+            sleeve[i] += countValue(d.lastLayers(), base + layer::kSleeve);
+            EXPECT_TRUE(layer::isSkin(base + layer::kUpperArm));
+            EXPECT_TRUE(layer::isSkin(base + layer::kUpperArmShade));
+        }
+    }
+    EXPECT_EQ(bare[0], 0);
+    EXPECT_GT(bare[1], 0);
+    EXPECT_GT(bare[2], bare[1]);
+    EXPECT_GT(bare[3], bare[2]);
+    EXPECT_GT(sleeve[0], sleeve[1]);
+    EXPECT_GT(sleeve[1], sleeve[2]);
+    EXPECT_EQ(sleeve[3], 0);
+}
+
+TEST(SyntheticDriver, BareArmsKeepTheTruthOnSkinAndTheRenderedSkinTone) {
+    SynthConfig c = smallConfig("drive");
+    c.sleeve = Sleeve::None;
+    c.skin = "tan";
+    c.frames = 60;
+    SyntheticDriver d(c);
+    ASSERT_TRUE(d.ok()) << d.error();
+    cv::Mat f;
+    MotionFrame t;
+    while (d.next(f, t)) {
+        for (PartId id : kAllParts) {
+            const PartEstimate& p = t[id];
+            if (p.state != TrackState::Tracking) continue;
+            EXPECT_TRUE(layer::isSkin(d.lastLayers().at<std::uint8_t>(cv::Point(cvRound(p.x), cvRound(p.y)))))
+                << "frame " << t.frameIndex << " part " << toString(id);
+        }
+        // Bare upper arms are drawn in the skin tone.
+        const cv::Mat upper = d.lastLayers() == layer::kRightArm + layer::kUpperArm;
+        if (cv::countNonZero(upper) > 50) {
+            const cv::Scalar mean = cv::mean(f, upper);
+            EXPECT_LT(cv::norm(cv::Vec3d(mean[0], mean[1], mean[2]) - cv::Vec3d(95, 133, 196)), 30.0) << "frame " << t.frameIndex;
+        }
+    }
+    EXPECT_FALSE(parseSleeve("rolled"));
+    EXPECT_EQ(*parseSleeve("short"), Sleeve::Short);
 }
 
 TEST(SyntheticDriver, CrossingsAreMarkedOccluded) {

@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
     using namespace hd::synth;
     std::vector<std::string> scenarios = Scenario::names();
     std::vector<std::string> sizes = {"320x240", "640x480"};
-    std::string background = "plain", outDir, skin = "medium";
+    std::string background = "plain", outDir, skin = "medium", sleeve = "long";
     double noise = 2.0;
     std::uint64_t seed = 1;
     std::int64_t maxFrames = 0;
@@ -109,9 +109,12 @@ int main(int argc, char** argv) {
     app.add_option("--out-dir", outDir, "also write truth and tracked CSVs here, for handdrive-score");
     app.add_flag("--baseline-only", onlyBaseline, "run only CamShift");
     app.add_flag("--vary-person", varyPerson, "a build and seat position drawn from the seed");
+    app.add_option("--sleeve", sleeve, "long (default), elbow, short or none");
     if (auto rc = hd::tools::parseCommandLine(app, argc, argv, kTool)) return *rc;
     const auto bg = parseBackground(background);
     if (!bg) return fail(bg.error());
+    const auto sl = parseSleeve(sleeve);
+    if (!sl) return fail(sl.error());
     if (!outDir.empty()) {
         std::error_code ec;
         std::filesystem::create_directories(outDir, ec);
@@ -136,6 +139,7 @@ int main(int argc, char** argv) {
             config.noiseSigma = noise;
             config.frames = maxFrames;
             config.varyPerson = varyPerson;
+            config.sleeve = *sl;
             SyntheticDriver driver(config);
             if (!driver.ok()) return fail(driver.error());
 
@@ -188,6 +192,7 @@ int main(int argc, char** argv) {
     }
     std::cerr << '\n';
     std::cout << "Synthetic set: background " << background << ", noise " << noise << ", seed " << seed << ", skin " << skin << (varyPerson ? ", varied person" : "")
+              << (*sl != Sleeve::Long ? std::string(", sleeve ") + toString(*sl) : std::string())
               << "\n\n";
     std::cout << formatAccuracyTable(reports) << '\n';
     std::cout << targetSummary(runs, sizes, trackerNames) << '\n';

@@ -83,6 +83,8 @@ int main(int argc, char** argv) {
     app.add_option("--jpeg", config.jpegQuality, "JPEG artefacts at this quality (1..100)");
     app.add_flag("--lighting", config.lightingChanges, "slow lighting changes");
     app.add_flag("--vary-person", config.varyPerson, "a slightly different build and seat position from the seed");
+    std::string sleeve = "long";
+    app.add_option("--sleeve", sleeve, "sleeve length: long (cuff at the elbow), elbow, short, none (bare arms)");
     app.add_option("--codec", codec, "mjpg (fast, lossy) or ffv1 (lossless)");
     app.add_option("--sheet", sheetPath, "also write a contact sheet (PNG) of 12 evenly spaced frames, for a quick look");
     app.add_flag("--draw-truth", markTruth, "draw the ground truth onto the written frames (for looking, not for tracking)");
@@ -100,6 +102,9 @@ int main(int argc, char** argv) {
     const auto bg = hd::synth::parseBackground(background);
     if (!bg) return fail(bg.error());
     config.background = *bg;
+    const auto sl = hd::synth::parseSleeve(sleeve);
+    if (!sl) return fail(sl.error());
+    config.sleeve = *sl;
     if (duration < 0.0 || !std::isfinite(duration)) return fail("--duration: expected a positive number of seconds");
     if (duration > 0.0) config.frames = std::max<std::int64_t>(1, std::llround(duration * config.fps));
     if (codec != "mjpg" && codec != "ffv1") return fail("--codec '" + codec + "': expected mjpg or ffv1");
