@@ -41,6 +41,10 @@ struct SynthConfig {
     bool lightingChanges = false;       ///< slow changes of brightness and of a side light
     bool varyPerson = false;            ///< a build and seat position drawn from the seed (see variedBody); off = the standard person
     Sleeve sleeve = Sleeve::Long;       ///< how much arm the clothing covers
+    /// Distance to the camera: the face's height (its ellipse, at the clip's first frame) as a share
+    /// of the frame height, 0.08..0.35; the whole person and the truth are scaled to give it.
+    /// 0 = the standard distance (a face of about 0.21 of the frame).
+    double faceHeightShare = 0.0;
 };
 
 /// Checks ranges and names; the error is one line naming the field and what was expected.

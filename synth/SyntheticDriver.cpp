@@ -121,8 +121,15 @@ struct SyntheticDriver::Impl {
     Pose pose;                              ///< of the last rendered frame
     Pose firstPose;                         ///< pose at t = 0, the "calibration" sizes for z
 
+    /// Distance (SynthConfig::faceHeightShare): the person is scaled by distanceK about the frame
+    /// centre and moved down by distanceDy pixels; 1 and 0 for the standard distance.
+    double distanceK = 1.0;
+    double distanceDy = 0.0;
+
     void build();
     void makeBackground();
+    /// Body units to image pixels at depth scale `scale`.
+    cv::Point2d toImage(cv::Point2d q, double scale) const;
     void renderLayers(const Pose& p, std::array<int, 3>* ownPixels, std::array<int, 3>* visiblePixels);
     void colourise(double t, cv::Mat& out);
     void renderFrame(std::int64_t index, cv::Mat& out, MotionFrame& truth);
@@ -199,6 +206,26 @@ void SyntheticDriver::Impl::build() {
     }
     layers = cv::Mat::zeros(config.height, config.width, CV_8UC1);
     firstPose = scenario->at(0.0);
+    if (config.faceHeightShare > 0.0) {
+        const BodyLayout& b = scenario->body();
+        distanceK = config.faceHeightShare / (2.0 * b.faceAxes.y * firstPose.scale);
+        // Scaled about the frame centre; a near face would leave the frame at the top, so it is
+        // moved down until the hair clears the top edge by 3 % of the frame.
+        const double H = config.height;
+        const double faceY = b.scalePivotY * H + (b.faceCentre.y - b.scalePivotY) * H * firstPose.scale;  // unscaled
+        const double faceTop = H * 0.5 + distanceK * (faceY - H * 0.5) -
+                               (b.faceAxes.y + 0.03) * H * firstPose.scale * distanceK;
+        distanceDy = std::max(0.0, 0.03 * H - faceTop);
+    }
+}
+
+cv::Point2d SyntheticDriver::Impl::toImage(cv::Point2d q, double scale) const {
+    const BodyLayout& b = scenario->body();
+    const double W = config.width, H = config.height;
+    const double bodyPx = H * scale;
+    const cv::Point2d p(W * 0.5 + (q.x + b.offsetX) * bodyPx, b.scalePivotY * H + (q.y - b.scalePivotY) * bodyPx);
+    if (config.faceHeightShare <= 0.0) return p;  // the standard distance, bit for bit
+    return {W * 0.5 + distanceK * (p.x - W * 0.5), H * 0.5 + distanceK * (p.y - H * 0.5) + distanceDy};
 }
 
 void SyntheticDriver::Impl::makeBackground() {
@@ -290,19 +317,20 @@ void SyntheticDriver::Impl::makeBackground() {
 void SyntheticDriver::Impl::renderLayers(const Pose& p, std::array<int, 3>* ownPixels, std::array<int, 3>* visiblePixels) {
     using namespace layer;
     const BodyLayout& b = scenario->body();
-    const double W = config.width, H = config.height;
-    const double bodyPx = H * p.scale;  // pixels per body unit
-    auto px = [&](cv::Point2d q) {
-        return cv::Point2d(W * 0.5 + (q.x + b.offsetX) * bodyPx, b.scalePivotY * H + (q.y - b.scalePivotY) * bodyPx);
-    };
+    const double H = config.height;
+    const double bodyPx = H * p.scale * distanceK;  // pixels per body unit
+    auto px = [&](cv::Point2d q) { return toImage(q, p.scale); };
     layers.setTo(cv::Scalar(kBackground));
 
-    // Seat back and headrest behind the person.
-    fillPolygon(layers, {px({-0.30, 0.47}), px({0.30, 0.47}), px({0.33, 1.2}), px({-0.33, 1.2})}, kSeat);
+    // Seat back and headrest behind the person. The body's lower edge (1.2) is below the frame at
+    // the standard distance; a far camera (faceHeightShare) would show it, so it goes further down.
+    const double low = config.faceHeightShare > 0.0 ? 4.0 : 1.2;
+    const double seatLow = config.faceHeightShare > 0.0 ? 0.33 + 0.03 * (low - 1.2) / 0.73 : 0.33;
+    fillPolygon(layers, {px({-0.30, 0.47}), px({0.30, 0.47}), px({seatLow, low}), px({-seatLow, low})}, kSeat);
 
     // Torso in clothing, shoulders rounded.
     fillPolygon(layers,
-                {px({-0.19, 0.465}), px({0.19, 0.465}), px({0.245, 0.56}), px({0.235, 1.2}), px({-0.235, 1.2}),
+                {px({-0.19, 0.465}), px({0.19, 0.465}), px({0.245, 0.56}), px({0.235, low}), px({-0.235, low}),
                  px({-0.245, 0.56})},
                 kClothing);
     for (int side : {kRight, kLeft}) fillEllipse(layers, px(b.shoulder(side)), cv::Point2d(0.06, 0.05) * bodyPx, 0.0, kClothing);
@@ -517,10 +545,8 @@ void SyntheticDriver::Impl::renderFrame(std::int64_t index, cv::Mat& out, Motion
     // Ground truth.
     const BodyLayout& b = scenario->body();
     const double W = config.width, H = config.height;
-    const double bodyPx = H * pose.scale;
-    auto px = [&](cv::Point2d q) {
-        return cv::Point2d(W * 0.5 + (q.x + b.offsetX) * bodyPx, b.scalePivotY * H + (q.y - b.scalePivotY) * bodyPx);
-    };
+    const double bodyPx = H * pose.scale * distanceK;
+    auto px = [&](cv::Point2d q) { return toImage(q, pose.scale); };
     truth = MotionFrame{};
     truth.frameIndex = index;
     truth.timeS = t;

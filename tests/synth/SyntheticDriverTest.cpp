@@ -219,6 +219,47 @@ TEST(SyntheticDriver, BareArmsKeepTheTruthOnSkinAndTheRenderedSkinTone) {
     EXPECT_EQ(*parseSleeve("short"), Sleeve::Short);
 }
 
+TEST(SyntheticDriver, FaceHeightScalesThePersonAndTheTruth) {
+    // The face's ellipse (and so the truth's radius) is the asked share of the frame height; the
+    // whole person scales with it, in frame, and the truth still lies on skin.
+    SynthConfig base = smallConfig("steering");
+    SyntheticDriver d0(base);
+    cv::Mat f;
+    MotionFrame t0;
+    ASSERT_TRUE(d0.render(0, f, t0));
+    double prevHand = 0.0;
+    for (double share : {0.08, 0.10, 0.21, 0.30, 0.35}) {
+        SynthConfig c = base;
+        c.faceHeightShare = share;
+        SyntheticDriver d(c);
+        ASSERT_TRUE(d.ok()) << d.error();
+        MotionFrame t;
+        ASSERT_TRUE(d.render(0, f, t));
+        const PartEstimate& face = t[PartId::Face];
+        const BodyLayout b;
+        // radius = mean semi-axis; height = 2 * semi-axis y.
+        const double heightPx = face.radius * 2.0 * b.faceAxes.y / (0.5 * (b.faceAxes.x + b.faceAxes.y));
+        EXPECT_NEAR(heightPx / c.height, share, 0.002) << share;
+        EXPECT_GT(face.y - heightPx / 2, 0.0) << share;  // the face stays in frame
+        EXPECT_NEAR(face.x, t0[PartId::Face].x, 0.5) << share;  // centred as before
+        const double hand = t[PartId::RightHand].radius;
+        EXPECT_GT(hand, prevHand) << share;
+        prevHand = hand;
+        EXPECT_NEAR(hand / t0[PartId::RightHand].radius, face.radius / t0[PartId::Face].radius, 1e-3) << share;
+        for (PartId id : kAllParts) {
+            if (t[id].state != TrackState::Tracking) continue;
+            EXPECT_TRUE(layer::isSkin(d.lastLayers().at<std::uint8_t>(cv::Point(cvRound(t[id].x), cvRound(t[id].y)))))
+                << share << " " << toString(id);
+        }
+        EXPECT_EQ(t[PartId::RightHand].z, t0[PartId::RightHand].z);  // z stays relative to the first frame
+    }
+    SynthConfig bad = base;
+    for (double share : {0.05, 0.5, -0.1}) {
+        bad.faceHeightShare = share;
+        EXPECT_FALSE(SyntheticDriver(bad).ok()) << share;
+    }
+}
+
 TEST(SyntheticDriver, CrossingsAreMarkedOccluded) {
     // In each crossing case some part is mostly hidden at some time, and visible at the start.
     for (const char* scenario : {"cross_hands", "hands_over_face"}) {

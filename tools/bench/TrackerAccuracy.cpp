@@ -110,6 +110,8 @@ int main(int argc, char** argv) {
     app.add_flag("--baseline-only", onlyBaseline, "run only CamShift");
     app.add_flag("--vary-person", varyPerson, "a build and seat position drawn from the seed");
     app.add_option("--sleeve", sleeve, "long (default), elbow, short or none");
+    double faceHeight = 0.0;
+    app.add_option("--face-height", faceHeight, "distance: face height as a share of the frame, 0.08..0.35 (0 = standard)");
     if (auto rc = hd::tools::parseCommandLine(app, argc, argv, kTool)) return *rc;
     const auto bg = parseBackground(background);
     if (!bg) return fail(bg.error());
@@ -140,6 +142,7 @@ int main(int argc, char** argv) {
             config.frames = maxFrames;
             config.varyPerson = varyPerson;
             config.sleeve = *sl;
+            config.faceHeightShare = faceHeight;
             SyntheticDriver driver(config);
             if (!driver.ok()) return fail(driver.error());
 
@@ -193,6 +196,7 @@ int main(int argc, char** argv) {
     std::cerr << '\n';
     std::cout << "Synthetic set: background " << background << ", noise " << noise << ", seed " << seed << ", skin " << skin << (varyPerson ? ", varied person" : "")
               << (*sl != Sleeve::Long ? std::string(", sleeve ") + toString(*sl) : std::string())
+              << (faceHeight > 0.0 ? ", face height " + std::to_string(faceHeight).substr(0, 4) : std::string())
               << "\n\n";
     std::cout << formatAccuracyTable(reports) << '\n';
     std::cout << targetSummary(runs, sizes, trackerNames) << '\n';
