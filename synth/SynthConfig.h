@@ -45,6 +45,10 @@ struct SynthConfig {
     /// of the frame height, 0.08..0.35; the whole person and the truth are scaled to give it.
     /// 0 = the standard distance (a face of about 0.21 of the frame).
     double faceHeightShare = 0.0;
+    /// A selfie camera: the image is flipped left-right, so the person's own right hand appears on
+    /// the image's right. The truth is flipped with it (x -> width-1-x, roll sign); parts keep
+    /// their names (the person's right hand stays right_hand).
+    bool mirrored = false;
 };
 
 /// Checks ranges and names; the error is one line naming the field and what was expected.

@@ -532,6 +532,11 @@ void SyntheticDriver::Impl::renderFrame(std::int64_t index, cv::Mat& out, Motion
     renderLayers(pose, &own, &visible);
     colourise(t, out);
     if (config.motionBlur) cv::addWeighted(out, 1.0 / 3.0, blurA, 2.0 / 3.0, 0.0, out);
+    if (config.mirrored) {
+        // The camera flips the picture before its noise and compression, as a selfie camera does.
+        cv::flip(out, out, 1);
+        cv::flip(layers, layers, 1);
+    }
     if (!noisePool.empty()) {
         const std::uint64_t pick = (static_cast<std::uint64_t>(index) * 2654435761u + config.seed) % noisePool.size();
         cv::add(out, noisePool[pick], out, cv::noArray(), CV_8UC3);
@@ -591,6 +596,13 @@ void SyntheticDriver::Impl::renderFrame(std::int64_t index, cv::Mat& out, Motion
     fe.state = own[2] == 0 ? TrackState::Lost : ff < kOccludedVisibleFraction ? TrackState::Occluded : TrackState::Tracking;
     fe.confidence = static_cast<float>(std::clamp(ff, 0.0, 1.0));
     fe.rollDeg = static_cast<float>(pose.headRollDeg);
+    if (config.mirrored) {
+        // Pixel column i shows what column W-1-i showed; a roll to the image's left becomes one to its right.
+        for (PartEstimate& e : truth.parts) e.x = static_cast<float>(W - 1.0 - e.x);
+        for (auto& chain : truth.chains)
+            for (auto& ring : chain) ring.x = static_cast<float>(W - 1.0 - ring.x);
+        fe.rollDeg = -fe.rollDeg;
+    }
 }
 
 // ---------------------------------------------------------------------------------------------

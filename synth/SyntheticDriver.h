@@ -9,7 +9,8 @@
 //
 // Deterministic: the same config (seed included) gives bit-identical frames and truth, and frame i
 // does not depend on which frames were rendered before it (render(i, ...) is random access).
-// The camera is not mirrored: the person's own right hand appears on the image's left.
+// The camera is not mirrored unless SynthConfig::mirrored: the person's own right hand appears on
+// the image's left (on its right when mirrored).
 
 #include <cstdint>
 #include <memory>
@@ -89,8 +90,8 @@ public:
     bool next(cv::Mat& frame, MotionFrame& truth);
     /// Renders frame `index` (0-based; any order). False when out of range or not ok().
     bool render(std::int64_t index, cv::Mat& frame, MotionFrame& truth);
-    /// The layer map (CV_8UC1, values from hd::synth::layer) of the last rendered frame, before blur
-    /// and noise (all background before the first frame; with motion blur, the middle sub-frame's).
+    /// The layer map (CV_8UC1, values from hd::synth::layer) of the last rendered frame (flipped
+    /// like the frame when mirrored), before blur and noise (all background before the first frame; with motion blur, the middle sub-frame's).
     const cv::Mat& lastLayers() const;
     /// The pose of the last rendered frame.
     const Pose& lastPose() const;

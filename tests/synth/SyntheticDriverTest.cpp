@@ -260,6 +260,45 @@ TEST(SyntheticDriver, FaceHeightScalesThePersonAndTheTruth) {
     }
 }
 
+TEST(SyntheticDriver, MirroredFlipsTheFramesAndTheTruth) {
+    SynthConfig c = smallConfig("head_roll");
+    c.background = Background::Cluttered;
+    SynthConfig m = c;
+    m.mirrored = true;
+    const float wf = static_cast<float>(c.width);
+    SyntheticDriver a(c), b(m);
+    ASSERT_TRUE(b.ok()) << b.error();
+    cv::Mat fa, fb, flipped;
+    MotionFrame ta, tb;
+    bool rolled = false;
+    for (std::int64_t i : {0, 20, 45, 70}) {
+        ASSERT_TRUE(a.render(i, fa, ta));
+        ASSERT_TRUE(b.render(i, fb, tb));
+        cv::flip(fa, flipped, 1);
+        EXPECT_EQ(cv::norm(fb, flipped, cv::NORM_INF), 0.0) << i;
+        cv::flip(a.lastLayers(), flipped, 1);
+        EXPECT_EQ(cv::norm(b.lastLayers(), flipped, cv::NORM_INF), 0.0) << i;
+        for (PartId id : kAllParts) {
+            EXPECT_FLOAT_EQ(tb[id].x, wf - 1.0f - ta[id].x) << i;
+            EXPECT_EQ(tb[id].y, ta[id].y);
+            EXPECT_EQ(tb[id].part, ta[id].part);
+            EXPECT_EQ(tb[id].state, ta[id].state);
+            EXPECT_EQ(tb[id].shape, ta[id].shape);
+        }
+        EXPECT_EQ(tb[PartId::Face].rollDeg, -ta[PartId::Face].rollDeg);
+        rolled = rolled || ta[PartId::Face].rollDeg != 0.0f;
+        for (std::size_t s = 0; s < 2; ++s) {
+            ASSERT_EQ(tb.chains[s].size(), ta.chains[s].size());
+            for (std::size_t k = 0; k < ta.chains[s].size(); ++k)
+                EXPECT_FLOAT_EQ(tb.chains[s][k].x, wf - 1.0f - ta.chains[s][k].x);
+        }
+    }
+    EXPECT_TRUE(rolled);
+    // The person's right hand is now on the image's right.
+    ASSERT_TRUE(b.render(0, fb, tb));
+    EXPECT_GT(tb[PartId::RightHand].x, wf / 2.0f);
+}
+
 TEST(SyntheticDriver, CrossingsAreMarkedOccluded) {
     // In each crossing case some part is mostly hidden at some time, and visible at the start.
     for (const char* scenario : {"cross_hands", "hands_over_face"}) {

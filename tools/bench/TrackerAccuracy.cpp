@@ -111,6 +111,8 @@ int main(int argc, char** argv) {
     app.add_flag("--vary-person", varyPerson, "a build and seat position drawn from the seed");
     app.add_option("--sleeve", sleeve, "long (default), elbow, short or none");
     double faceHeight = 0.0;
+    bool mirrored = false;
+    app.add_flag("--mirrored", mirrored, "a selfie camera: frames and truth flipped left-right");
     app.add_option("--face-height", faceHeight, "distance: face height as a share of the frame, 0.08..0.35 (0 = standard)");
     if (auto rc = hd::tools::parseCommandLine(app, argc, argv, kTool)) return *rc;
     const auto bg = parseBackground(background);
@@ -143,6 +145,7 @@ int main(int argc, char** argv) {
             config.varyPerson = varyPerson;
             config.sleeve = *sl;
             config.faceHeightShare = faceHeight;
+            config.mirrored = mirrored;
             SyntheticDriver driver(config);
             if (!driver.ok()) return fail(driver.error());
 
@@ -197,6 +200,7 @@ int main(int argc, char** argv) {
     std::cout << "Synthetic set: background " << background << ", noise " << noise << ", seed " << seed << ", skin " << skin << (varyPerson ? ", varied person" : "")
               << (*sl != Sleeve::Long ? std::string(", sleeve ") + toString(*sl) : std::string())
               << (faceHeight > 0.0 ? ", face height " + std::to_string(faceHeight).substr(0, 4) : std::string())
+              << (mirrored ? ", mirrored" : "")
               << "\n\n";
     std::cout << formatAccuracyTable(reports) << '\n';
     std::cout << targetSummary(runs, sizes, trackerNames) << '\n';

@@ -84,6 +84,7 @@ int main(int argc, char** argv) {
     app.add_flag("--lighting", config.lightingChanges, "slow lighting changes");
     app.add_flag("--vary-person", config.varyPerson, "a slightly different build and seat position from the seed");
     std::string sleeve = "long";
+    app.add_flag("--mirrored", config.mirrored, "a selfie camera: flip the picture (and the truth) left-right");
     app.add_option("--face-height", config.faceHeightShare, "distance: the face's height as a share of the frame, 0.08..0.35 (0 = standard)");
     app.add_option("--sleeve", sleeve, "sleeve length: long (cuff at the elbow), elbow, short, none (bare arms)");
     app.add_option("--codec", codec, "mjpg (fast, lossy) or ffv1 (lossless)");
