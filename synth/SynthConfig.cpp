@@ -33,7 +33,8 @@ std::expected<Background, std::string> parseBackground(const std::string& name) 
     if (name == "plain") return Background::Plain;
     if (name == "cluttered") return Background::Cluttered;
     if (name == "photo") return Background::Photo;
-    return std::unexpected("background '" + name + "': expected plain, cluttered or photo");
+    if (name == "skin") return Background::Skin;
+    return std::unexpected("background '" + name + "': expected plain, cluttered, photo or skin");
 }
 
 const char* toString(Background b) {
@@ -41,6 +42,7 @@ const char* toString(Background b) {
         case Background::Plain: return "plain";
         case Background::Cluttered: return "cluttered";
         case Background::Photo: return "photo";
+        case Background::Skin: return "skin";
     }
     return "?";
 }

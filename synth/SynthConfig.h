@@ -12,6 +12,7 @@ enum class Background : std::uint8_t {
     Plain,      ///< an evenly lit wall
     Cluttered,  ///< random shapes and lines (a room), no skin-coloured ones
     Photo,      ///< a real photograph from opencv-doc's samples; falls back to Cluttered when missing
+    Skin,       ///< large static skin-coloured patches (wood, beige, orange: the skin tones' hues, varied lightness)
 };
 
 /// How far the clothing covers the arms. Long is the original drawing: the sleeve covers the upper
@@ -54,7 +55,7 @@ struct SynthConfig {
 /// Checks ranges and names; the error is one line naming the field and what was expected.
 std::expected<void, std::string> validate(const SynthConfig& config);
 
-/// "plain" / "cluttered" / "photo".
+/// "plain" / "cluttered" / "photo" / "skin".
 std::expected<Background, std::string> parseBackground(const std::string& name);
 const char* toString(Background background);
 

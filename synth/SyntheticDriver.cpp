@@ -272,6 +272,28 @@ void SyntheticDriver::Impl::makeBackground() {
         }
         kind = Background::Cluttered;
     }
+    if (kind == Background::Skin) {
+        // Wood panels, beige cushions, orange posters: every colour is one of the skin tones at
+        // 0.55..1.25 of its lightness with a small hue jitter, so a skin-colour detector sees them
+        // all. Large, static patches, some as big as a hand's whole reach.
+        const auto& tones = skinToneNames();
+        const double s = h / 480.0;
+        for (int i = 0; i < 16; ++i) {
+            const cv::Vec3b tone = *skinTone(tones[static_cast<std::size_t>(rng.uniform(0, static_cast<int>(tones.size())))]);
+            const double k = rng.uniform(0.55, 1.25);
+            const cv::Scalar col(std::clamp(tone[0] * k + rng.uniform(-8.0, 8.0), 0.0, 255.0),
+                                 std::clamp(tone[1] * k + rng.uniform(-8.0, 8.0), 0.0, 255.0), std::clamp(tone[2] * k, 0.0, 255.0));
+            const cv::Point p(rng.uniform(0, w), rng.uniform(0, h));
+            if (rng.uniform(0, 3) == 0)
+                cv::ellipse(background, p, cv::Size(cvRound(rng.uniform(30, 110) * s), cvRound(rng.uniform(30, 110) * s)),
+                            rng.uniform(0.0, 180.0), 0, 360, col, cv::FILLED, cv::LINE_AA);
+            else
+                cv::rectangle(background, cv::Rect(p.x - cvRound(rng.uniform(30, 140) * s), p.y - cvRound(rng.uniform(30, 140) * s),
+                                                   cvRound(rng.uniform(60, 280) * s), cvRound(rng.uniform(60, 280) * s)),
+                              col, cv::FILLED, cv::LINE_AA);
+        }
+        return;
+    }
     if (kind == Background::Cluttered) {
         auto randomColour = [&] {
             while (true) {

@@ -299,6 +299,33 @@ TEST(SyntheticDriver, MirroredFlipsTheFramesAndTheTruth) {
     EXPECT_GT(tb[PartId::RightHand].x, wf / 2.0f);
 }
 
+TEST(SyntheticDriver, SkinBackgroundIsLargelySkinColouredAndStatic) {
+    SynthConfig c = smallConfig("steering");
+    c.background = Background::Skin;
+    SyntheticDriver d(c);
+    ASSERT_TRUE(d.ok()) << d.error();
+    cv::Mat f0, f1, ycc, skin;
+    MotionFrame t;
+    ASSERT_TRUE(d.render(0, f0, t));
+    // The background pixels (layer 0) that a YCrCb skin box accepts.
+    cv::cvtColor(f0, ycc, cv::COLOR_BGR2YCrCb);
+    cv::inRange(ycc, cv::Scalar(30, 133, 77), cv::Scalar(255, 180, 130), skin);
+    const cv::Mat bg = d.lastLayers() == layer::kBackground;
+    const double share = double(cv::countNonZero(skin & bg)) / cv::countNonZero(bg);
+    EXPECT_GT(share, 0.25);
+    // Static: the background is the same in a later frame wherever no part covers it in either.
+    const cv::Mat bg0 = bg.clone();
+    ASSERT_TRUE(d.render(40, f1, t));
+    cv::Mat both = bg0 & (d.lastLayers() == layer::kBackground), diff;
+    cv::erode(both, both, cv::Mat());
+    cv::absdiff(f0, f1, diff);
+    cv::cvtColor(diff, diff, cv::COLOR_BGR2GRAY);
+    double maxDiff = 0;
+    cv::minMaxLoc(diff, nullptr, &maxDiff, nullptr, nullptr, both);
+    EXPECT_LE(maxDiff, 1.0);
+    EXPECT_EQ(*parseBackground("skin"), Background::Skin);
+}
+
 TEST(SyntheticDriver, CrossingsAreMarkedOccluded) {
     // In each crossing case some part is mostly hidden at some time, and visible at the start.
     for (const char* scenario : {"cross_hands", "hands_over_face"}) {

@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
     CLI::App app{"HandDrive tracker vs CamShift on the synthetic driver set"};
     app.add_option("--scenarios", scenarios, "scenarios to run (default: all)")->delimiter(',');
     app.add_option("--sizes", sizes, "frame sizes WxH")->delimiter(',');
-    app.add_option("--background", background, "plain, cluttered or photo");
+    app.add_option("--background", background, "plain, cluttered, photo or skin");
     app.add_option("--skin", skin, "skin tone");
     app.add_option("--noise", noise, "sensor noise, grey levels");
     app.add_option("--seed", seed, "random seed");

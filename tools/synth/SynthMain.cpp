@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
     app.add_option("--truth", truthPath, "ground-truth CSV (frame,time_s,part,x_px,y_px,z,radius_px,state,shape,roll_deg)");
     app.add_option("--skin", config.skin, "skin tone: light, medium, tan, brown, dark");
     app.add_option("--clothing", config.clothing, "blue, grey, red, green, black, white, or auto");
-    app.add_option("--background", background, "plain, cluttered or photo");
+    app.add_option("--background", background, "plain, cluttered, photo or skin");
     app.add_option("--photo-dir", config.photoDir, "where --background photo looks for *.jpg");
     app.add_option("--noise", config.noiseSigma, "sensor noise, standard deviation in grey levels");
     app.add_flag("--blur", config.motionBlur, "motion blur");
