@@ -40,6 +40,25 @@ TEST(SynthCli, WritesVideoAndTruth) {
     std::filesystem::remove_all(dir);
 }
 
+TEST(SynthCli, VariationOptionsReachTheTruth) {
+    // --mirrored puts the person's right hand on the image's right; --face-height shrinks the person.
+    const auto dir = tempDir();
+    const auto plain = dir / "plain.csv", varied = dir / "varied.csv";
+    ASSERT_EQ(run("--scenario steering --size 320x240 --frames 3 --truth " + plain.string()).status, 0);
+    const CliRun r = run("--scenario steering --size 320x240 --frames 3 --sleeve none --face-height 0.10 --mirrored "
+                         "--background skin --truth " + varied.string());
+    ASSERT_EQ(r.status, 0) << r.output;
+    const auto a = hd::readMotionCsv(plain.string()), b = hd::readMotionCsv(varied.string());
+    ASSERT_TRUE(a && b);
+    ASSERT_EQ(b->size(), 3u);
+    const auto& pa = (*a)[0][hd::PartId::RightHand];
+    const auto& pb = (*b)[0][hd::PartId::RightHand];
+    EXPECT_LT(pa.x, 160.0f);
+    EXPECT_GT(pb.x, 160.0f);
+    EXPECT_LT(pb.radius, pa.radius);
+    std::filesystem::remove_all(dir);
+}
+
 TEST(SynthCli, ContactSheetWithTruthMarks) {
     const auto dir = tempDir();
     const auto sheet = dir / "sheet.png";
@@ -82,7 +101,8 @@ TEST(SynthCli, UnwritableOutputsAreOneLine) {
 TEST(SynthCli, BadOptionValuesAreOneLine) {
     for (const char* args : {"--seed banana --truth /tmp/x.csv", "--background wood --truth /tmp/x.csv",
                              "--skin green --truth /tmp/x.csv",
-                             "--sleeve rolled --truth /tmp/x.csv", "--frames 3", "--bogus"}) {
+                             "--sleeve rolled --truth /tmp/x.csv",
+                             "--face-height 0.5 --truth /tmp/x.csv", "--frames 3", "--bogus"}) {
         const CliRun r = run(args);
         EXPECT_NE(r.status, 0) << args;
         EXPECT_EQ(countLines(r.output), 1) << args << ": " << r.output;
