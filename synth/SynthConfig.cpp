@@ -24,6 +24,8 @@ std::expected<void, std::string> validate(const SynthConfig& c) {
     if (!std::isfinite(c.noiseSigma) || c.noiseSigma < 0.0 || c.noiseSigma > 50.0)
         return std::unexpected("noise: expected a standard deviation of 0..50 grey levels");
     if (c.jpegQuality < 0 || c.jpegQuality > 100) return std::unexpected("jpeg quality: expected 1..100, or 0 for off");
+    if (!std::isfinite(c.faceHeightShare) || (c.faceHeightShare != 0.0 && (c.faceHeightShare < 0.08 || c.faceHeightShare > 0.35)))
+        return std::unexpected("face height: expected a share of the frame height of 0.08..0.35, or 0 for the standard distance");
     return {};
 }
 
@@ -31,7 +33,8 @@ std::expected<Background, std::string> parseBackground(const std::string& name) 
     if (name == "plain") return Background::Plain;
     if (name == "cluttered") return Background::Cluttered;
     if (name == "photo") return Background::Photo;
-    return std::unexpected("background '" + name + "': expected plain, cluttered or photo");
+    if (name == "skin") return Background::Skin;
+    return std::unexpected("background '" + name + "': expected plain, cluttered, photo or skin");
 }
 
 const char* toString(Background b) {
@@ -39,6 +42,25 @@ const char* toString(Background b) {
         case Background::Plain: return "plain";
         case Background::Cluttered: return "cluttered";
         case Background::Photo: return "photo";
+        case Background::Skin: return "skin";
+    }
+    return "?";
+}
+
+std::expected<Sleeve, std::string> parseSleeve(const std::string& name) {
+    if (name == "long") return Sleeve::Long;
+    if (name == "elbow") return Sleeve::Elbow;
+    if (name == "short") return Sleeve::Short;
+    if (name == "none") return Sleeve::None;
+    return std::unexpected("sleeve '" + name + "': expected long, elbow, short or none");
+}
+
+const char* toString(Sleeve s) {
+    switch (s) {
+        case Sleeve::Long: return "long";
+        case Sleeve::Elbow: return "elbow";
+        case Sleeve::Short: return "short";
+        case Sleeve::None: return "none";
     }
     return "?";
 }

@@ -12,6 +12,17 @@ enum class Background : std::uint8_t {
     Plain,      ///< an evenly lit wall
     Cluttered,  ///< random shapes and lines (a room), no skin-coloured ones
     Photo,      ///< a real photograph from opencv-doc's samples; falls back to Cluttered when missing
+    Skin,       ///< large static skin-coloured patches (wood, beige, orange: the skin tones' hues, varied lightness)
+};
+
+/// How far the clothing covers the arms. Long is the original drawing: the sleeve covers the upper
+/// arm with a cuff over the elbow (the forearm is bare, as if pushed up). The others show bare skin
+/// (skin layers) where the sleeve stops.
+enum class Sleeve : std::uint8_t {
+    Long,   ///< sleeve over the upper arm, cuff at the elbow (the original drawing)
+    Elbow,  ///< sleeve ends just above the elbow, no cuff: the elbow is bare
+    Short,  ///< a T-shirt sleeve over the top 40 % of the upper arm
+    None,   ///< bare arms from the shoulder (a sleeveless top)
 };
 
 struct SynthConfig {
@@ -30,13 +41,26 @@ struct SynthConfig {
     int jpegQuality = 0;                ///< 1..100: round-trip each frame through JPEG; 0 = off
     bool lightingChanges = false;       ///< slow changes of brightness and of a side light
     bool varyPerson = false;            ///< a build and seat position drawn from the seed (see variedBody); off = the standard person
+    Sleeve sleeve = Sleeve::Long;       ///< how much arm the clothing covers
+    /// Distance to the camera: the face's height (its ellipse, at the clip's first frame) as a share
+    /// of the frame height, 0.08..0.35; the whole person and the truth are scaled to give it.
+    /// 0 = the standard distance (a face of about 0.21 of the frame).
+    double faceHeightShare = 0.0;
+    /// A selfie camera: the image is flipped left-right, so the person's own right hand appears on
+    /// the image's right. The truth is flipped with it (x -> width-1-x, roll sign); parts keep
+    /// their names (the person's right hand stays right_hand).
+    bool mirrored = false;
 };
 
 /// Checks ranges and names; the error is one line naming the field and what was expected.
 std::expected<void, std::string> validate(const SynthConfig& config);
 
-/// "plain" / "cluttered" / "photo".
+/// "plain" / "cluttered" / "photo" / "skin".
 std::expected<Background, std::string> parseBackground(const std::string& name);
 const char* toString(Background background);
+
+/// "long" / "elbow" / "short" / "none".
+std::expected<Sleeve, std::string> parseSleeve(const std::string& name);
+const char* toString(Sleeve sleeve);
 
 }  // namespace hd::synth

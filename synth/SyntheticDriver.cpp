@@ -17,7 +17,9 @@ namespace hd::synth {
 bool layer::isSkin(std::uint8_t v) {
     if (v == kNeck || v == kEar || v == kFace || v == kFaceShade || v == kFaceLight) return true;
     for (std::uint8_t base : {kRightArm, kLeftArm})
-        if (v == base + kForearm || v == base + kForearmShade || v == base + kHand || v == base + kHandShade) return true;
+        if (v == base + kForearm || v == base + kForearmShade || v == base + kHand || v == base + kHandShade ||
+            v == base + kUpperArm || v == base + kUpperArmShade)
+            return true;
     return false;
 }
 
@@ -119,8 +121,15 @@ struct SyntheticDriver::Impl {
     Pose pose;                              ///< of the last rendered frame
     Pose firstPose;                         ///< pose at t = 0, the "calibration" sizes for z
 
+    /// Distance (SynthConfig::faceHeightShare): the person is scaled by distanceK about the frame
+    /// centre and moved down by distanceDy pixels; 1 and 0 for the standard distance.
+    double distanceK = 1.0;
+    double distanceDy = 0.0;
+
     void build();
     void makeBackground();
+    /// Body units to image pixels at depth scale `scale`.
+    cv::Point2d toImage(cv::Point2d q, double scale) const;
     void renderLayers(const Pose& p, std::array<int, 3>* ownPixels, std::array<int, 3>* visiblePixels);
     void colourise(double t, cv::Mat& out);
     void renderFrame(std::int64_t index, cv::Mat& out, MotionFrame& truth);
@@ -182,6 +191,8 @@ void SyntheticDriver::Impl::build() {
         colours[base + kForearmShade] = shade;
         colours[base + kHand] = skin;
         colours[base + kHandShade] = shade;
+        colours[base + kUpperArm] = skin;
+        colours[base + kUpperArmShade] = shade;
     }
     makeBackground();
 
@@ -195,6 +206,26 @@ void SyntheticDriver::Impl::build() {
     }
     layers = cv::Mat::zeros(config.height, config.width, CV_8UC1);
     firstPose = scenario->at(0.0);
+    if (config.faceHeightShare > 0.0) {
+        const BodyLayout& b = scenario->body();
+        distanceK = config.faceHeightShare / (2.0 * b.faceAxes.y * firstPose.scale);
+        // Scaled about the frame centre; a near face would leave the frame at the top, so it is
+        // moved down until the hair clears the top edge by 3 % of the frame.
+        const double H = config.height;
+        const double faceY = b.scalePivotY * H + (b.faceCentre.y - b.scalePivotY) * H * firstPose.scale;  // unscaled
+        const double faceTop = H * 0.5 + distanceK * (faceY - H * 0.5) -
+                               (b.faceAxes.y + 0.03) * H * firstPose.scale * distanceK;
+        distanceDy = std::max(0.0, 0.03 * H - faceTop);
+    }
+}
+
+cv::Point2d SyntheticDriver::Impl::toImage(cv::Point2d q, double scale) const {
+    const BodyLayout& b = scenario->body();
+    const double W = config.width, H = config.height;
+    const double bodyPx = H * scale;
+    const cv::Point2d p(W * 0.5 + (q.x + b.offsetX) * bodyPx, b.scalePivotY * H + (q.y - b.scalePivotY) * bodyPx);
+    if (config.faceHeightShare <= 0.0) return p;  // the standard distance, bit for bit
+    return {W * 0.5 + distanceK * (p.x - W * 0.5), H * 0.5 + distanceK * (p.y - H * 0.5) + distanceDy};
 }
 
 void SyntheticDriver::Impl::makeBackground() {
@@ -241,6 +272,28 @@ void SyntheticDriver::Impl::makeBackground() {
         }
         kind = Background::Cluttered;
     }
+    if (kind == Background::Skin) {
+        // Wood panels, beige cushions, orange posters: every colour is one of the skin tones at
+        // 0.55..1.25 of its lightness with a small hue jitter, so a skin-colour detector sees them
+        // all. Large, static patches, some as big as a hand's whole reach.
+        const auto& tones = skinToneNames();
+        const double s = h / 480.0;
+        for (int i = 0; i < 16; ++i) {
+            const cv::Vec3b tone = *skinTone(tones[static_cast<std::size_t>(rng.uniform(0, static_cast<int>(tones.size())))]);
+            const double k = rng.uniform(0.55, 1.25);
+            const cv::Scalar col(std::clamp(tone[0] * k + rng.uniform(-8.0, 8.0), 0.0, 255.0),
+                                 std::clamp(tone[1] * k + rng.uniform(-8.0, 8.0), 0.0, 255.0), std::clamp(tone[2] * k, 0.0, 255.0));
+            const cv::Point p(rng.uniform(0, w), rng.uniform(0, h));
+            if (rng.uniform(0, 3) == 0)
+                cv::ellipse(background, p, cv::Size(cvRound(rng.uniform(30, 110) * s), cvRound(rng.uniform(30, 110) * s)),
+                            rng.uniform(0.0, 180.0), 0, 360, col, cv::FILLED, cv::LINE_AA);
+            else
+                cv::rectangle(background, cv::Rect(p.x - cvRound(rng.uniform(30, 140) * s), p.y - cvRound(rng.uniform(30, 140) * s),
+                                                   cvRound(rng.uniform(60, 280) * s), cvRound(rng.uniform(60, 280) * s)),
+                              col, cv::FILLED, cv::LINE_AA);
+        }
+        return;
+    }
     if (kind == Background::Cluttered) {
         auto randomColour = [&] {
             while (true) {
@@ -286,19 +339,20 @@ void SyntheticDriver::Impl::makeBackground() {
 void SyntheticDriver::Impl::renderLayers(const Pose& p, std::array<int, 3>* ownPixels, std::array<int, 3>* visiblePixels) {
     using namespace layer;
     const BodyLayout& b = scenario->body();
-    const double W = config.width, H = config.height;
-    const double bodyPx = H * p.scale;  // pixels per body unit
-    auto px = [&](cv::Point2d q) {
-        return cv::Point2d(W * 0.5 + (q.x + b.offsetX) * bodyPx, b.scalePivotY * H + (q.y - b.scalePivotY) * bodyPx);
-    };
+    const double H = config.height;
+    const double bodyPx = H * p.scale * distanceK;  // pixels per body unit
+    auto px = [&](cv::Point2d q) { return toImage(q, p.scale); };
     layers.setTo(cv::Scalar(kBackground));
 
-    // Seat back and headrest behind the person.
-    fillPolygon(layers, {px({-0.30, 0.47}), px({0.30, 0.47}), px({0.33, 1.2}), px({-0.33, 1.2})}, kSeat);
+    // Seat back and headrest behind the person. The body's lower edge (1.2) is below the frame at
+    // the standard distance; a far camera (faceHeightShare) would show it, so it goes further down.
+    const double low = config.faceHeightShare > 0.0 ? 4.0 : 1.2;
+    const double seatLow = config.faceHeightShare > 0.0 ? 0.33 + 0.03 * (low - 1.2) / 0.73 : 0.33;
+    fillPolygon(layers, {px({-0.30, 0.47}), px({0.30, 0.47}), px({seatLow, low}), px({-seatLow, low})}, kSeat);
 
     // Torso in clothing, shoulders rounded.
     fillPolygon(layers,
-                {px({-0.19, 0.465}), px({0.19, 0.465}), px({0.245, 0.56}), px({0.235, 1.2}), px({-0.235, 1.2}),
+                {px({-0.19, 0.465}), px({0.19, 0.465}), px({0.245, 0.56}), px({0.235, low}), px({-0.235, low}),
                  px({-0.245, 0.56})},
                 kClothing);
     for (int side : {kRight, kLeft}) fillEllipse(layers, px(b.shoulder(side)), cv::Point2d(0.06, 0.05) * bodyPx, 0.0, kClothing);
@@ -352,8 +406,22 @@ void SyntheticDriver::Impl::renderLayers(const Pose& p, std::array<int, 3>* ownP
         const auto s = static_cast<std::size_t>(side);
         const ArmPose arm = poseArm(b, side, p.palm[s], p.handScale[s]);
         const cv::Point2d S = px(arm.shoulder), E = px(arm.elbow);
-        capsule(layers, S, E, (b.sleeveHalfWidth + 0.004) * bodyPx, (b.elbowHalfWidth + 0.012) * bodyPx, kClothingShade);
-        capsule(layers, S, E, b.sleeveHalfWidth * bodyPx, (b.elbowHalfWidth + 0.008) * bodyPx, base + kSleeve);
+        if (config.sleeve == Sleeve::Long) {
+            capsule(layers, S, E, (b.sleeveHalfWidth + 0.004) * bodyPx, (b.elbowHalfWidth + 0.012) * bodyPx, kClothingShade);
+            capsule(layers, S, E, b.sleeveHalfWidth * bodyPx, (b.elbowHalfWidth + 0.008) * bodyPx, base + kSleeve);
+            continue;
+        }
+        // Bare upper arm (a little slimmer than the sleeve over it would be), then the sleeve over
+        // its top part: to just above the elbow, over the top 40 %, or none at all.
+        const double armTop = b.sleeveHalfWidth * 0.8, armBottom = b.elbowHalfWidth + 0.002;
+        capsule(layers, S, E, (armTop + 0.003) * bodyPx, (armBottom + 0.003) * bodyPx, base + kUpperArmShade);
+        capsule(layers, S, E, armTop * bodyPx, armBottom * bodyPx, base + kUpperArm);
+        if (config.sleeve == Sleeve::None) continue;
+        const double reach = config.sleeve == Sleeve::Elbow ? 0.8 : 0.4;
+        const cv::Point2d end = S + (E - S) * reach;
+        const double endHalf = b.sleeveHalfWidth + (b.elbowHalfWidth + 0.008 - b.sleeveHalfWidth) * reach;
+        capsule(layers, S, end, (b.sleeveHalfWidth + 0.004) * bodyPx, (endHalf + 0.004) * bodyPx, kClothingShade);
+        capsule(layers, S, end, b.sleeveHalfWidth * bodyPx, endHalf * bodyPx, base + kSleeve);
     }
     auto drawArm = [&](int side) {
         const std::uint8_t base = side == kRight ? kRightArm : kLeftArm;
@@ -363,8 +431,9 @@ void SyntheticDriver::Impl::renderLayers(const Pose& p, std::array<int, 3>* ownP
         const double u = bodyPx * hs;  // pixels per body unit for the hand
         capsule(layers, E, Wr, (b.elbowHalfWidth + 0.003) * bodyPx, (b.wristHalfWidth + 0.003) * u, base + kForearmShade);
         capsule(layers, E, Wr, b.elbowHalfWidth * bodyPx, b.wristHalfWidth * u, base + kForearm);
-        // The sleeve's cuff over the elbow.
-        fillEllipse(layers, E, cv::Point2d(b.elbowHalfWidth + 0.010, b.elbowHalfWidth + 0.010) * bodyPx, 0.0, base + kSleeve);
+        // The sleeve's cuff over the elbow (long sleeves only).
+        if (config.sleeve == Sleeve::Long)
+            fillEllipse(layers, E, cv::Point2d(b.elbowHalfWidth + 0.010, b.elbowHalfWidth + 0.010) * bodyPx, 0.0, base + kSleeve);
 
         // Hand: palm ellipse, then fingers (open) or a curled-finger bar and a folded thumb (fist).
         const double f = std::clamp(p.openness[static_cast<std::size_t>(side)], 0.0, 1.0);
@@ -485,6 +554,11 @@ void SyntheticDriver::Impl::renderFrame(std::int64_t index, cv::Mat& out, Motion
     renderLayers(pose, &own, &visible);
     colourise(t, out);
     if (config.motionBlur) cv::addWeighted(out, 1.0 / 3.0, blurA, 2.0 / 3.0, 0.0, out);
+    if (config.mirrored) {
+        // The camera flips the picture before its noise and compression, as a selfie camera does.
+        cv::flip(out, out, 1);
+        cv::flip(layers, layers, 1);
+    }
     if (!noisePool.empty()) {
         const std::uint64_t pick = (static_cast<std::uint64_t>(index) * 2654435761u + config.seed) % noisePool.size();
         cv::add(out, noisePool[pick], out, cv::noArray(), CV_8UC3);
@@ -498,10 +572,8 @@ void SyntheticDriver::Impl::renderFrame(std::int64_t index, cv::Mat& out, Motion
     // Ground truth.
     const BodyLayout& b = scenario->body();
     const double W = config.width, H = config.height;
-    const double bodyPx = H * pose.scale;
-    auto px = [&](cv::Point2d q) {
-        return cv::Point2d(W * 0.5 + (q.x + b.offsetX) * bodyPx, b.scalePivotY * H + (q.y - b.scalePivotY) * bodyPx);
-    };
+    const double bodyPx = H * pose.scale * distanceK;
+    auto px = [&](cv::Point2d q) { return toImage(q, pose.scale); };
     truth = MotionFrame{};
     truth.frameIndex = index;
     truth.timeS = t;
@@ -546,6 +618,13 @@ void SyntheticDriver::Impl::renderFrame(std::int64_t index, cv::Mat& out, Motion
     fe.state = own[2] == 0 ? TrackState::Lost : ff < kOccludedVisibleFraction ? TrackState::Occluded : TrackState::Tracking;
     fe.confidence = static_cast<float>(std::clamp(ff, 0.0, 1.0));
     fe.rollDeg = static_cast<float>(pose.headRollDeg);
+    if (config.mirrored) {
+        // Pixel column i shows what column W-1-i showed; a roll to the image's left becomes one to its right.
+        for (PartEstimate& e : truth.parts) e.x = static_cast<float>(W - 1.0 - e.x);
+        for (auto& chain : truth.chains)
+            for (auto& ring : chain) ring.x = static_cast<float>(W - 1.0 - ring.x);
+        fe.rollDeg = -fe.rollDeg;
+    }
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -9,7 +9,8 @@
 //
 // Deterministic: the same config (seed included) gives bit-identical frames and truth, and frame i
 // does not depend on which frames were rendered before it (render(i, ...) is random access).
-// The camera is not mirrored: the person's own right hand appears on the image's left.
+// The camera is not mirrored unless SynthConfig::mirrored: the person's own right hand appears on
+// the image's left (on its right when mirrored).
 
 #include <cstdint>
 #include <memory>
@@ -41,11 +42,13 @@ inline constexpr std::uint8_t kBrow = 14;
 inline constexpr std::uint8_t kLips = 15;
 inline constexpr std::uint8_t kFaceLight = 16;  ///< lighter skin: cheeks, nose bridge
 inline constexpr std::uint8_t kFaceLast = 16;
-/// Per arm: base + 0 sleeve, + 1 forearm skin, + 2 forearm shade, + 3 hand skin, + 4 hand shade.
+/// Per arm: base + 0 sleeve, + 1 forearm skin, + 2 forearm shade, + 3 hand skin, + 4 hand shade,
+/// + 5 bare upper-arm skin, + 6 its shade (only with SynthConfig::sleeve other than Long).
 inline constexpr std::uint8_t kRightArm = 20;
 inline constexpr std::uint8_t kLeftArm = 30;
-inline constexpr std::uint8_t kSleeve = 0, kForearm = 1, kForearmShade = 2, kHand = 3, kHandShade = 4;
-/// True for layers drawn in a skin tone (face, neck, ears, forearms, hands, and their shades).
+inline constexpr std::uint8_t kSleeve = 0, kForearm = 1, kForearmShade = 2, kHand = 3, kHandShade = 4, kUpperArm = 5,
+                              kUpperArmShade = 6;
+/// True for layers drawn in a skin tone (face, neck, ears, forearms, upper arms, hands, and their shades).
 bool isSkin(std::uint8_t value);
 }  // namespace layer
 
@@ -87,8 +90,8 @@ public:
     bool next(cv::Mat& frame, MotionFrame& truth);
     /// Renders frame `index` (0-based; any order). False when out of range or not ok().
     bool render(std::int64_t index, cv::Mat& frame, MotionFrame& truth);
-    /// The layer map (CV_8UC1, values from hd::synth::layer) of the last rendered frame, before blur
-    /// and noise (all background before the first frame; with motion blur, the middle sub-frame's).
+    /// The layer map (CV_8UC1, values from hd::synth::layer) of the last rendered frame (flipped
+    /// like the frame when mirrored), before blur and noise (all background before the first frame; with motion blur, the middle sub-frame's).
     const cv::Mat& lastLayers() const;
     /// The pose of the last rendered frame.
     const Pose& lastPose() const;

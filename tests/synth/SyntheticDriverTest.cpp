@@ -1,6 +1,7 @@
 #include "synth/SyntheticDriver.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 
@@ -155,6 +156,174 @@ TEST(SyntheticDriver, TruthPointsLieOnSkinPixels) {
             }
         }
     }
+}
+
+int countValue(const cv::Mat& layers, std::uint8_t v) { return cv::countNonZero(layers == v); }
+
+TEST(SyntheticDriver, SleevesUncoverMoreArmAsTheyShorten) {
+    // Long is the original drawing (no bare upper arm); elbow, short and none show more and more
+    // skin-coloured upper arm and less sleeve. The truth does not depend on the sleeve.
+    std::array<int, 4> bare{}, sleeve{};
+    MotionFrame longTruth;
+    for (Sleeve s : {Sleeve::Long, Sleeve::Elbow, Sleeve::Short, Sleeve::None}) {
+        SynthConfig c = smallConfig("steering");
+        c.sleeve = s;
+        SyntheticDriver d(c);
+        ASSERT_TRUE(d.ok()) << d.error();
+        cv::Mat f;
+        MotionFrame t;
+        ASSERT_TRUE(d.render(10, f, t));
+        if (s == Sleeve::Long) longTruth = t;
+        else EXPECT_TRUE(sameTruth(t, longTruth)) << toString(s);
+        const auto i = static_cast<std::size_t>(s);
+        for (std::uint8_t base : {layer::kRightArm, layer::kLeftArm}) {
+            bare[i] += countValue(d.lastLayers(), base + layer::kUpperArm) + countValue(d.lastLayers(), base + layer::kUpperArmShade);
+            sleeve[i] += countValue(d.lastLayers(), base + layer::kSleeve);
+            EXPECT_TRUE(layer::isSkin(base + layer::kUpperArm));
+            EXPECT_TRUE(layer::isSkin(base + layer::kUpperArmShade));
+        }
+    }
+    EXPECT_EQ(bare[0], 0);
+    EXPECT_GT(bare[1], 0);
+    EXPECT_GT(bare[2], bare[1]);
+    EXPECT_GT(bare[3], bare[2]);
+    EXPECT_GT(sleeve[0], sleeve[1]);
+    EXPECT_GT(sleeve[1], sleeve[2]);
+    EXPECT_EQ(sleeve[3], 0);
+}
+
+TEST(SyntheticDriver, BareArmsKeepTheTruthOnSkinAndTheRenderedSkinTone) {
+    SynthConfig c = smallConfig("drive");
+    c.sleeve = Sleeve::None;
+    c.skin = "tan";
+    c.frames = 60;
+    SyntheticDriver d(c);
+    ASSERT_TRUE(d.ok()) << d.error();
+    cv::Mat f;
+    MotionFrame t;
+    while (d.next(f, t)) {
+        for (PartId id : kAllParts) {
+            const PartEstimate& p = t[id];
+            if (p.state != TrackState::Tracking) continue;
+            EXPECT_TRUE(layer::isSkin(d.lastLayers().at<std::uint8_t>(cv::Point(cvRound(p.x), cvRound(p.y)))))
+                << "frame " << t.frameIndex << " part " << toString(id);
+        }
+        // Bare upper arms are drawn in the skin tone.
+        const cv::Mat upper = d.lastLayers() == layer::kRightArm + layer::kUpperArm;
+        if (cv::countNonZero(upper) > 50) {
+            const cv::Scalar mean = cv::mean(f, upper);
+            EXPECT_LT(cv::norm(cv::Vec3d(mean[0], mean[1], mean[2]) - cv::Vec3d(95, 133, 196)), 30.0) << "frame " << t.frameIndex;
+        }
+    }
+    EXPECT_FALSE(parseSleeve("rolled"));
+    EXPECT_EQ(*parseSleeve("short"), Sleeve::Short);
+}
+
+TEST(SyntheticDriver, FaceHeightScalesThePersonAndTheTruth) {
+    // The face's ellipse (and so the truth's radius) is the asked share of the frame height; the
+    // whole person scales with it, in frame, and the truth still lies on skin.
+    SynthConfig base = smallConfig("steering");
+    SyntheticDriver d0(base);
+    cv::Mat f;
+    MotionFrame t0;
+    ASSERT_TRUE(d0.render(0, f, t0));
+    double prevHand = 0.0;
+    for (double share : {0.08, 0.10, 0.21, 0.30, 0.35}) {
+        SynthConfig c = base;
+        c.faceHeightShare = share;
+        SyntheticDriver d(c);
+        ASSERT_TRUE(d.ok()) << d.error();
+        MotionFrame t;
+        ASSERT_TRUE(d.render(0, f, t));
+        const PartEstimate& face = t[PartId::Face];
+        const BodyLayout b;
+        // radius = mean semi-axis; height = 2 * semi-axis y.
+        const double heightPx = face.radius * 2.0 * b.faceAxes.y / (0.5 * (b.faceAxes.x + b.faceAxes.y));
+        EXPECT_NEAR(heightPx / c.height, share, 0.002) << share;
+        EXPECT_GT(face.y - heightPx / 2, 0.0) << share;  // the face stays in frame
+        EXPECT_NEAR(face.x, t0[PartId::Face].x, 0.5) << share;  // centred as before
+        const double hand = t[PartId::RightHand].radius;
+        EXPECT_GT(hand, prevHand) << share;
+        prevHand = hand;
+        EXPECT_NEAR(hand / t0[PartId::RightHand].radius, face.radius / t0[PartId::Face].radius, 1e-3) << share;
+        for (PartId id : kAllParts) {
+            if (t[id].state != TrackState::Tracking) continue;
+            EXPECT_TRUE(layer::isSkin(d.lastLayers().at<std::uint8_t>(cv::Point(cvRound(t[id].x), cvRound(t[id].y)))))
+                << share << " " << toString(id);
+        }
+        EXPECT_EQ(t[PartId::RightHand].z, t0[PartId::RightHand].z);  // z stays relative to the first frame
+    }
+    SynthConfig bad = base;
+    for (double share : {0.05, 0.5, -0.1}) {
+        bad.faceHeightShare = share;
+        EXPECT_FALSE(SyntheticDriver(bad).ok()) << share;
+    }
+}
+
+TEST(SyntheticDriver, MirroredFlipsTheFramesAndTheTruth) {
+    SynthConfig c = smallConfig("head_roll");
+    c.background = Background::Cluttered;
+    SynthConfig m = c;
+    m.mirrored = true;
+    const float wf = static_cast<float>(c.width);
+    SyntheticDriver a(c), b(m);
+    ASSERT_TRUE(b.ok()) << b.error();
+    cv::Mat fa, fb, flipped;
+    MotionFrame ta, tb;
+    bool rolled = false;
+    for (std::int64_t i : {0, 20, 45, 70}) {
+        ASSERT_TRUE(a.render(i, fa, ta));
+        ASSERT_TRUE(b.render(i, fb, tb));
+        cv::flip(fa, flipped, 1);
+        EXPECT_EQ(cv::norm(fb, flipped, cv::NORM_INF), 0.0) << i;
+        cv::flip(a.lastLayers(), flipped, 1);
+        EXPECT_EQ(cv::norm(b.lastLayers(), flipped, cv::NORM_INF), 0.0) << i;
+        for (PartId id : kAllParts) {
+            EXPECT_FLOAT_EQ(tb[id].x, wf - 1.0f - ta[id].x) << i;
+            EXPECT_EQ(tb[id].y, ta[id].y);
+            EXPECT_EQ(tb[id].part, ta[id].part);
+            EXPECT_EQ(tb[id].state, ta[id].state);
+            EXPECT_EQ(tb[id].shape, ta[id].shape);
+        }
+        EXPECT_EQ(tb[PartId::Face].rollDeg, -ta[PartId::Face].rollDeg);
+        rolled = rolled || ta[PartId::Face].rollDeg != 0.0f;
+        for (std::size_t s = 0; s < 2; ++s) {
+            ASSERT_EQ(tb.chains[s].size(), ta.chains[s].size());
+            for (std::size_t k = 0; k < ta.chains[s].size(); ++k)
+                EXPECT_FLOAT_EQ(tb.chains[s][k].x, wf - 1.0f - ta.chains[s][k].x);
+        }
+    }
+    EXPECT_TRUE(rolled);
+    // The person's right hand is now on the image's right.
+    ASSERT_TRUE(b.render(0, fb, tb));
+    EXPECT_GT(tb[PartId::RightHand].x, wf / 2.0f);
+}
+
+TEST(SyntheticDriver, SkinBackgroundIsLargelySkinColouredAndStatic) {
+    SynthConfig c = smallConfig("steering");
+    c.background = Background::Skin;
+    SyntheticDriver d(c);
+    ASSERT_TRUE(d.ok()) << d.error();
+    cv::Mat f0, f1, ycc, skin;
+    MotionFrame t;
+    ASSERT_TRUE(d.render(0, f0, t));
+    // The background pixels (layer 0) that a YCrCb skin box accepts.
+    cv::cvtColor(f0, ycc, cv::COLOR_BGR2YCrCb);
+    cv::inRange(ycc, cv::Scalar(30, 133, 77), cv::Scalar(255, 180, 130), skin);
+    const cv::Mat bg = d.lastLayers() == layer::kBackground;
+    const double share = double(cv::countNonZero(skin & bg)) / cv::countNonZero(bg);
+    EXPECT_GT(share, 0.25);
+    // Static: the background is the same in a later frame wherever no part covers it in either.
+    const cv::Mat bg0 = bg.clone();
+    ASSERT_TRUE(d.render(40, f1, t));
+    cv::Mat both = bg0 & (d.lastLayers() == layer::kBackground), diff;
+    cv::erode(both, both, cv::Mat());
+    cv::absdiff(f0, f1, diff);
+    cv::cvtColor(diff, diff, cv::COLOR_BGR2GRAY);
+    double maxDiff = 0;
+    cv::minMaxLoc(diff, nullptr, &maxDiff, nullptr, nullptr, both);
+    EXPECT_LE(maxDiff, 1.0);
+    EXPECT_EQ(*parseBackground("skin"), Background::Skin);
 }
 
 TEST(SyntheticDriver, CrossingsAreMarkedOccluded) {

@@ -76,13 +76,17 @@ int main(int argc, char** argv) {
     app.add_option("--truth", truthPath, "ground-truth CSV (frame,time_s,part,x_px,y_px,z,radius_px,state,shape,roll_deg)");
     app.add_option("--skin", config.skin, "skin tone: light, medium, tan, brown, dark");
     app.add_option("--clothing", config.clothing, "blue, grey, red, green, black, white, or auto");
-    app.add_option("--background", background, "plain, cluttered or photo");
+    app.add_option("--background", background, "plain, cluttered, photo or skin");
     app.add_option("--photo-dir", config.photoDir, "where --background photo looks for *.jpg");
     app.add_option("--noise", config.noiseSigma, "sensor noise, standard deviation in grey levels");
     app.add_flag("--blur", config.motionBlur, "motion blur");
     app.add_option("--jpeg", config.jpegQuality, "JPEG artefacts at this quality (1..100)");
     app.add_flag("--lighting", config.lightingChanges, "slow lighting changes");
     app.add_flag("--vary-person", config.varyPerson, "a slightly different build and seat position from the seed");
+    std::string sleeve = "long";
+    app.add_flag("--mirrored", config.mirrored, "a selfie camera: flip the picture (and the truth) left-right");
+    app.add_option("--face-height", config.faceHeightShare, "distance: the face's height as a share of the frame, 0.08..0.35 (0 = standard)");
+    app.add_option("--sleeve", sleeve, "sleeve length: long (cuff at the elbow), elbow, short, none (bare arms)");
     app.add_option("--codec", codec, "mjpg (fast, lossy) or ffv1 (lossless)");
     app.add_option("--sheet", sheetPath, "also write a contact sheet (PNG) of 12 evenly spaced frames, for a quick look");
     app.add_flag("--draw-truth", markTruth, "draw the ground truth onto the written frames (for looking, not for tracking)");
@@ -100,6 +104,9 @@ int main(int argc, char** argv) {
     const auto bg = hd::synth::parseBackground(background);
     if (!bg) return fail(bg.error());
     config.background = *bg;
+    const auto sl = hd::synth::parseSleeve(sleeve);
+    if (!sl) return fail(sl.error());
+    config.sleeve = *sl;
     if (duration < 0.0 || !std::isfinite(duration)) return fail("--duration: expected a positive number of seconds");
     if (duration > 0.0) config.frames = std::max<std::int64_t>(1, std::llround(duration * config.fps));
     if (codec != "mjpg" && codec != "ffv1") return fail("--codec '" + codec + "': expected mjpg or ffv1");
