@@ -12,14 +12,17 @@ namespace hd::synth {
 
 class HandDriveUnderTest final : public TrackerUnderTest {
 public:
+    /// `settings`: as a user would set them (e.g. `mirrored` for a selfie camera).
+    explicit HandDriveUnderTest(TrackerSettings settings = {}) : settings_(std::move(settings)) {}
     std::string name() const override { return "HandDrive"; }
-    void start(const cv::Mat&, const MotionFrame&) override { tracker_ = std::make_unique<Tracker>(); }
+    void start(const cv::Mat&, const MotionFrame&) override { tracker_ = std::make_unique<Tracker>(settings_); }
     MotionFrame track(const cv::Mat& frame, std::int64_t frameIndex, double timeS) override {
-        if (!tracker_) tracker_ = std::make_unique<Tracker>();
+        if (!tracker_) tracker_ = std::make_unique<Tracker>(settings_);
         return tracker_->track(frame, frameIndex, timeS);
     }
 
 private:
+    TrackerSettings settings_;
     std::unique_ptr<Tracker> tracker_;  // rebuilt per clip: nothing learned leaks between clips
 };
 

@@ -113,6 +113,8 @@ int main(int argc, char** argv) {
     double faceHeight = 0.0;
     bool mirrored = false;
     app.add_flag("--mirrored", mirrored, "a selfie camera: frames and truth flipped left-right");
+    bool tellMirrored = false;
+    app.add_flag("--tell-mirrored", tellMirrored, "with --mirrored: tell HandDrive's tracker, as `handdrive --mirrored` does");
     app.add_option("--face-height", faceHeight, "distance: face height as a share of the frame, 0.08..0.35 (0 = standard)");
     if (auto rc = hd::tools::parseCommandLine(app, argc, argv, kTool)) return *rc;
     const auto bg = parseBackground(background);
@@ -150,7 +152,9 @@ int main(int argc, char** argv) {
             if (!driver.ok()) return fail(driver.error());
 
             std::vector<std::unique_ptr<TrackerUnderTest>> trackers;
-            if (!onlyBaseline) trackers.push_back(std::make_unique<HandDriveUnderTest>());
+            hd::TrackerSettings told;
+            told.mirrored = mirrored && tellMirrored;
+            if (!onlyBaseline) trackers.push_back(std::make_unique<HandDriveUnderTest>(told));
             trackers.push_back(std::make_unique<CamShiftBaseline>());
             std::vector<std::vector<hd::MotionFrame>> tracked(trackers.size());
             std::vector<double> seconds(trackers.size(), 0.0);
