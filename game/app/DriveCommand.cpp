@@ -126,7 +126,7 @@ int runDrive(const DriveOptions& options, bool headless, const RenderArgs& r, co
 }  // namespace
 
 void addDriveCommand(CLI::App& app) {
-    CLI::App* cmd = app.add_subcommand("drive", "Drive the car: from a JSON script or with the autopilot");
+    CLI::App* cmd = app.add_subcommand("drive", "Drive the car: with the hands (--input), from a JSON script, or with the autopilot; headless as fast as possible");
     auto options = std::make_shared<DriveOptions>();
     auto headless = std::make_shared<bool>(false);
     options->dataDir = HANDDRIVE_DATA_DIR;

@@ -103,7 +103,7 @@ int runPlay(PlayArgs& a) {
 
 void addPlayCommand(CLI::App& app) {
     auto a = std::make_shared<PlayArgs>();
-    CLI::App* cmd = app.add_subcommand("play", "Drive with the keyboard or a gamepad in a window (headless: an autopilot drive to screenshots/video)");
+    CLI::App* cmd = app.add_subcommand("play", "The game in a window: your hands (--input camera|FILE|demo), the keyboard or a gamepad (headless: a drive to screenshots/video)");
     cmd->add_option("--track", a->game.trackName, "track name (assets/tracks/<name>.json)");
     cmd->add_flag("--headless", a->headless, "no window: render offscreen through EGL (default without DISPLAY)");
     cmd->add_flag("--autopilot", a->autopilot, "let the built-in driver drive in the window");
