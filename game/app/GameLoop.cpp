@@ -90,18 +90,17 @@ std::expected<std::unique_ptr<GlfwWindow>, std::string> openGameWindow(const Gam
     return GlfwWindow::create(ws);
 }
 
-std::optional<Controls> manualControls(GlfwWindow& window, KeyboardDriver& keyboard, const InputConfig& input, float dtS, float speedMps) {
+ManualInput manualControls(GlfwWindow& window, KeyboardDriver& keyboard, const InputConfig& input, float dtS, float speedMps) {
     const DriveKeys keys = window.driveKeys();
-    const Controls k = keyboard.update(keys, dtS, speedMps);
+    ManualInput m{keyboard.update(keys, dtS, speedMps), false};
     if (auto pad = window.gamepad()) {
         const Controls g = mapGamepad(*pad, input.gamepad);
         // The pad takes over while it is being used; the keyboard otherwise.
-        if (std::fabs(g.steer) > 0.0f || g.throttle > 0.0f || g.brake > 0.0f || g.reverse) return g;
+        if (std::fabs(g.steer) > 0.0f || g.throttle > 0.0f || g.brake > 0.0f || g.reverse) return {g, true};
     }
-    const bool held = keys.left || keys.right || keys.throttle || keys.back || keys.handbrake;
     // A released steering key still centres the wheel through the keyboard's ramp.
-    if (held || std::fabs(keyboard.steer()) > 0.0f) return k;
-    return std::nullopt;
+    m.inUse = keys.left || keys.right || keys.throttle || keys.back || keys.handbrake || std::fabs(keyboard.steer()) > 0.0f;
+    return m;
 }
 
 namespace {
@@ -261,7 +260,7 @@ int runWindowedGame(const GameOptions& o, Simulation& sim, const ControlPlanner&
             if (planner) {
                 live = Controls{};
             } else {
-                live = manualControls(window, keyboard, o.input, static_cast<float>(frameDt), sim.car().speedMps).value_or(Controls{});
+                live = manualControls(window, keyboard, o.input, static_cast<float>(frameDt), sim.car().speedMps).controls;
             }
             const int ticks = clock.advance(frameDt);
             for (int i = 0; i < ticks; ++i) {

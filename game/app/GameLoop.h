@@ -80,9 +80,13 @@ std::expected<std::unique_ptr<GameScene>, std::string> makeScene(const GameOptio
 /// The game's window for a drive on `sim`'s track (size, vsync, fullscreen from the options).
 std::expected<std::unique_ptr<GlfwWindow>, std::string> openGameWindow(const GameOptions& options, const Simulation& sim);
 
-/// Keyboard or gamepad controls while one of them is in use (a key held, the wheel still centring,
-/// the pad moved); std::nullopt when nobody touches them, so another driver may drive.
-std::optional<Controls> manualControls(GlfwWindow& window, KeyboardDriver& keyboard, const InputConfig& input, float dtS, float speedMps);
+/// The keyboard's or the gamepad's controls this frame.
+struct ManualInput {
+    Controls controls;   ///< the pad's while it is moved, else the keyboard's (reverse latch and all)
+    bool inUse = false;  ///< a key held, the keyboard's wheel still centring, or the pad moved: another driver must yield
+};
+/// Polls the keys and the pad and advances the keyboard's steering ramp by `dtS`.
+ManualInput manualControls(GlfwWindow& window, KeyboardDriver& keyboard, const InputConfig& input, float dtS, float speedMps);
 
 /// Parses "T:path" (T in simulated seconds, >= 0) for --screenshot. One-line error.
 std::expected<std::pair<double, std::filesystem::path>, std::string> parseScreenshotSpec(const std::string& spec);

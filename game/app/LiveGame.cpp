@@ -128,8 +128,11 @@ int runLiveGame(const GameOptions& o, Simulation& sim, LivePipeline& pipeline, T
         if (frameDt > 0.0) fps = fps + (static_cast<float>(1.0 / frameDt) - fps) * 0.05f;
 
         const SimSnapshot snap = pipeline.snapshot().value_or(SimSnapshot{});
-        pipeline.setManualControls(paused ? std::nullopt
-                                          : manualControls(window, keyboard, o.input, static_cast<float>(frameDt), snap.current.speedMps));
+        std::optional<Controls> manual;
+        if (!paused)
+            if (const ManualInput m = manualControls(window, keyboard, o.input, static_cast<float>(frameDt), snap.current.speedMps); m.inUse)
+                manual = m.controls;
+        pipeline.setManualControls(manual);
         // Interpolate between the last two ticks by the wall time since the last one.
         const double since = std::chrono::duration<double>(LiveClock::now() - snap.tickedAt).count();
         const float alpha = paused ? 1.0f : static_cast<float>(std::clamp(since / snap.dtS, 0.0, 1.0));
