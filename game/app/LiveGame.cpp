@@ -76,7 +76,8 @@ int runLiveGame(const GameOptions& o, Simulation& sim, LivePipeline& pipeline, T
     std::string lostNotice;
     // Guided calibration (F2): prompts on the HUD, every tracked frame goes into the fit.
     std::optional<Calibration> calibration;
-    std::uint64_t calibrationSerial = 0;
+    std::optional<GestureSample> gesture;  // the newest the tracking thread published
+    std::uint64_t gestureSeen = 0;
     std::string notice;
     double noticeUntil = 0.0;
     auto say = [&](const std::string& text, double seconds) {
@@ -106,11 +107,8 @@ int runLiveGame(const GameOptions& o, Simulation& sim, LivePipeline& pipeline, T
                 case GameKey::PictureInPicture: toggles.pictureInPicture = !toggles.pictureInPicture; break;
                 case GameKey::VirtualPerson: toggles.virtualPerson = !toggles.virtualPerson; break;
                 case GameKey::Latency: toggles.latency = !toggles.latency; break;
-                case GameKey::Calibrate:
-                    if (!toggles.profilePath.empty() && !calibration) {
-                        calibration.emplace(toggles.mirrored);
-                        calibrationSerial = pipeline.gestureSerial();
-                    }
+                case GameKey::Calibrate:  // starts the calibration, or starts it again
+                    if (!toggles.profilePath.empty()) calibration.emplace(toggles.mirrored);
                     break;
             }
         }
@@ -140,9 +138,14 @@ int runLiveGame(const GameOptions& o, Simulation& sim, LivePipeline& pipeline, T
         (*scene)->updateCamera(paused ? 0.0f : static_cast<float>(frameDt), car);
 
         std::string message;
-        if (auto g = pipeline.latestGesture()) {
-            views.update(g->image, g->motion, g->view, toggles.mirrored);
-            message = g->status;
+        const bool freshGesture = [&] {
+            auto g = pipeline.newerGesture(gestureSeen);
+            if (g) gesture = std::move(g);
+            return g.has_value();
+        }();
+        if (gesture) {
+            views.update(gesture->image, gesture->motion, gesture->view, toggles.mirrored);
+            message = gesture->status;
         }
         if (const std::string lost = pipeline.inputMessage(); !lost.empty()) {
             if (lostNotice.empty()) {
@@ -153,10 +156,7 @@ int runLiveGame(const GameOptions& o, Simulation& sim, LivePipeline& pipeline, T
         }
         if (snap.manual && message.empty()) message = "keyboard";
         if (calibration) {
-            if (auto g = pipeline.latestGesture(); g && pipeline.gestureSerial() != calibrationSerial) {
-                calibrationSerial = pipeline.gestureSerial();
-                calibration->add(g->motion);
-            }
+            if (freshGesture) calibration->add(gesture->motion);
             if (calibration->complete()) {
                 if (auto p = calibration->finish()) {
                     pipeline.setGestureSettings(p->applyTo(toggles.gestures));
@@ -174,20 +174,17 @@ int runLiveGame(const GameOptions& o, Simulation& sim, LivePipeline& pipeline, T
                 }
                 calibration.reset();
             } else {
+                // The prompt of the step the player is in now, with the seconds left in it.
+                const double t = calibration->elapsedS();
                 message = "calibrating: follow the prompts (F2 again restarts)";
+                if (const CalibrationPrompt* p = calibrationPromptAt(t)) {
+                    char buf[200];
+                    std::snprintf(buf, sizeof buf, "calibration: %s (%.0f s)", std::string(p->text).c_str(), std::ceil(p->endS - t));
+                    message = buf;
+                }
             }
         }
-        if (calibration && !calibration->complete()) {
-            // The prompt of the step the player is in now, with the seconds left in it.
-            const double t = calibration->elapsedS();
-            if (const CalibrationPrompt* p = calibrationPromptAt(t)) {
-                char buf[200];
-                std::snprintf(buf, sizeof buf, "calibration: %s (%.0f s)", std::string(p->text).c_str(), std::ceil(p->endS - t));
-                message = buf;
-            }
-        } else if (now < noticeUntil) {
-            message = notice;
-        }
+        if (!calibration && now < noticeUntil) message = notice;
         HudData hud = hudOf(snap, car, fps, paused, (*scene)->camera());
         hud.message = message;
         if (toggles.latency) hud.debugText = latencyText(pipeline.latency(), 30.0);

@@ -129,7 +129,11 @@ public:
     void requestReset() { resetRequested_ = true; }
     std::optional<SimSnapshot> snapshot() const { return snapshots_.latest(); }
     std::optional<GestureSample> latestGesture() const { return samples_.latest(); }
+    /// How many gesture samples were ever published.
     std::uint64_t gestureSerial() const { return samples_.serial(); }
+    /// The newest gesture sample if it is newer than `seen` (sets `seen`), read with its serial in
+    /// one go so that no sample is skipped or taken twice.
+    std::optional<GestureSample> newerGesture(std::uint64_t& seen) const { return samples_.newer(seen); }
     /// Hand-button events since the last call.
     std::vector<HandButtonEvent> takeEvents();
     LiveLatency latency() const;
