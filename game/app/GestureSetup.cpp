@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <chrono>
-#include <mutex>
-#include <vector>
 #include <cstdio>
+#include <mutex>
 #include <thread>
+#include <vector>
 
 #include "app/DriveSession.h"
 #include "app/TrackingViews.h"
@@ -28,45 +28,37 @@ void addGestureOptions(CLI::App* cmd, GestureArgs& a) {
     cmd->add_flag("--latency", a.latency, "Show each pipeline stage's latency (F6 toggles)");
 }
 
-TrackingToggles GestureSetup::toggles() const {
-    TrackingToggles t;
-    t.gestures = gestures;
-    t.profilePath = profilePath;
-    t.offerCalibration = offerCalibration;
-    t.pictureInPicture = pictureInPicture;
-    t.virtualPerson = virtualPerson;
-    t.latency = latency;
-    t.mirrored = spec.kind == InputSpec::Kind::Demo ? false : source.mirrored;
-    return t;
-}
-
 std::expected<GestureSetup, std::string> prepareGestures(const GestureArgs& a, const InputConfig& config) {
     GestureSetup g;
     auto spec = InputSpec::parse(a.input);
     if (!spec) return std::unexpected(spec.error());
     g.spec = *spec;
-    g.source.mirrored = a.mirrored;
+    const bool demo = g.spec.kind == InputSpec::Kind::Demo;
+    // The generator's camera is never mirrored; everything downstream follows this one flag.
+    const bool mirrored = !demo && a.mirrored;
+    g.source.mirrored = mirrored;
     if (!a.size.empty()) {
         auto size = parseFrameSize(a.size);
         if (!size) return std::unexpected("--size: " + size.error());
         g.source.size = *size;
     }
-    const bool demo = g.spec.kind == InputSpec::Kind::Demo;
-    g.gestures = gestureSettingsFrom(config, demo ? false : a.mirrored);
+    g.gestures = gestureSettingsFrom(config, mirrored);
     // The demo person performs the defaults; the player's own calibration is for the player.
     g.source.demo.gestures = g.gestures;
     if (!a.profile.empty() || !demo) {
-        g.profilePath = a.profile.empty() ? defaultProfilePath() : std::filesystem::path(a.profile);
-        const ProfileLoad p = loadProfileOrDefaults(g.profilePath);
+        g.toggles.profilePath = a.profile.empty() ? defaultProfilePath() : std::filesystem::path(a.profile);
+        const ProfileLoad p = loadProfileOrDefaults(g.toggles.profilePath);
         g.notice = p.message;
-        g.offerCalibration = !p.profile;
+        g.toggles.offerCalibration = !p.profile;
         if (!a.profile.empty() && !p.profile && p.message.empty())
             return std::unexpected("--profile " + a.profile + ": no such file (expected a profile from `handdrive calibrate`)");
         if (p.profile) g.gestures = p.profile->applyTo(g.gestures);
     }
-    g.pictureInPicture = !a.noPictureInPicture;
-    g.virtualPerson = !a.noVirtualPerson;
-    g.latency = a.latency;
+    g.toggles.gestures = g.gestures;
+    g.toggles.mirrored = mirrored;
+    g.toggles.pictureInPicture = !a.noPictureInPicture;
+    g.toggles.virtualPerson = !a.noVirtualPerson;
+    g.toggles.latency = a.latency;
     return g;
 }
 
@@ -89,7 +81,7 @@ int runLive(const char* command, DriveSession& s, const GestureSetup& setup, std
     const auto start = std::chrono::steady_clock::now();
     int rc = 0;
     if (window) {
-        rc = runLiveGame(game, s.simulation(), pipeline, setup.toggles());
+        rc = runLiveGame(game, s.simulation(), pipeline, setup.toggles);
     } else {
         // Headless and live: the drive runs in real time until it finishes; the main thread only
         // reports what happens.
@@ -135,7 +127,7 @@ int runHandsDrive(const char* command, DriveSession& s, const GestureSetup& setu
     ds.gestures = setup.gestures;
     GestureDrive hands(std::move(*source), ds);
     TrackingViews views;
-    const TrackingToggles toggles = setup.toggles();
+    const TrackingToggles& toggles = setup.toggles;
     bool ended = false;
     const auto planner = [&](const Simulation& sim) {
         auto c = hands.controlsFor(sim);

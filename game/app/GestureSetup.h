@@ -42,10 +42,9 @@ struct GestureSetup {
     GestureSourceSettings source;
     GestureSettings gestures;
     std::string notice;  ///< one line to print (a bad profile replaced by the defaults), empty = none
-    TrackingToggles toggles() const;
-    bool pictureInPicture = true, virtualPerson = true, latency = false;
-    std::filesystem::path profilePath;  ///< where calibration stores the profile (empty for the demo)
-    bool offerCalibration = false;      ///< no profile yet: offer the calibration
+    /// The views shown at start, where calibration stores its profile (empty for the demo), and
+    /// whether to offer it (no profile yet).
+    TrackingToggles toggles;
 };
 
 /// Parses and loads everything; the error is one line. `config` is the controls file already loaded.
