@@ -28,6 +28,12 @@ std::expected<InputSpec, std::string> InputSpec::parse(const std::string& text) 
     return s;
 }
 
+std::expected<std::unique_ptr<FrameSource>, std::string> openFirstCamera(std::optional<cv::Size> size) {
+    for (int i = 0; i < 10; ++i)
+        if (auto f = FrameSource::open("camera:" + std::to_string(i), size)) return f;
+    return std::unexpected(std::string("no webcam opens (tried camera:0 .. camera:9)"));
+}
+
 std::expected<std::unique_ptr<GestureSource>, std::string> GestureSource::open(const InputSpec& spec, const Simulation& sim,
                                                                                 const GestureSourceSettings& settings) {
     std::unique_ptr<GestureSource> g(new GestureSource());
@@ -52,10 +58,9 @@ std::expected<std::unique_ptr<GestureSource>, std::string> GestureSource::open(c
         if (!f) return std::unexpected("--input: " + f.error());
         g->frames_ = std::move(*f);
     } else {
-        // "camera": the first one that opens.
-        for (int i = 0; i < 10 && !g->frames_; ++i)
-            if (auto f = FrameSource::open("camera:" + std::to_string(i), settings.size)) g->frames_ = std::move(*f);
-        if (!g->frames_) return std::unexpected(std::string("--input camera: no webcam opens (tried camera:0 .. camera:9)"));
+        auto f = openFirstCamera(settings.size);
+        if (!f) return std::unexpected("--input camera: " + f.error());
+        g->frames_ = std::move(*f);
     }
     g->tracker_ = std::make_unique<Tracker>(ts);
     return g;

@@ -33,6 +33,10 @@ struct InputSpec {
     bool live() const { return kind == Kind::Camera; }
 };
 
+/// The first webcam that opens (camera:0 .. camera:9), frames resized to `size` if given; the
+/// error says which were tried.
+std::expected<std::unique_ptr<FrameSource>, std::string> openFirstCamera(std::optional<cv::Size> size = {});
+
 struct GestureSourceSettings {
     std::optional<cv::Size> size;  ///< resize camera and file frames to this
     bool mirrored = false;         ///< the camera image is a selfie view

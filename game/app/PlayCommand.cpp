@@ -12,7 +12,6 @@
 #include "app/DriveSession.h"
 #include "app/GameLoop.h"
 #include "app/GestureSetup.h"
-#include "tracker/FrameSource.h"
 
 namespace hd {
 
@@ -133,15 +132,15 @@ void addPlayCommand(CLI::App& app) {
 
 namespace {
 
-/// True when a webcam is plugged in and opens (Linux: a /dev/video* node first, so a machine
-/// without one is not probed at all).
+/// True when a webcam is plugged in and opens, as `--input camera` would find it (Linux: a
+/// /dev/video* node first, so a machine without one is not probed at all).
 bool webcamAvailable() {
     std::error_code ec;
     bool node = false;
     for (const auto& e : std::filesystem::directory_iterator("/dev", ec))
         if (e.path().filename().string().rfind("video", 0) == 0) node = true;
-    if (!node) return false;
-    return InputSpec::parse("camera").has_value() && FrameSource::open("camera:0").has_value();
+    // Opened here and again by the game: the price of deciding before the window opens.
+    return node && openFirstCamera().has_value();
 }
 
 }  // namespace
