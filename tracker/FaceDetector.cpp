@@ -97,17 +97,34 @@ FaceDetector::~FaceDetector() = default;
 
 bool FaceDetector::available() const { return !impl_->cascade.empty(); }
 
+namespace {
+
+/// `bgr` scaled by `scale` (<= 1), grey, histogram-equalised: what the cascades look at.
+cv::Mat equalisedGrey(const cv::Mat& bgr, double scale) {
+    cv::Mat small, grey;
+    if (scale < 1.0)
+        cv::resize(bgr, small, cv::Size(), scale, scale, cv::INTER_AREA);
+    else
+        small = bgr;
+    cv::cvtColor(small, grey, cv::COLOR_BGR2GRAY);
+    cv::equalizeHist(grey, grey);
+    return grey;
+}
+
+/// A rectangle found at `scale`, in full-frame pixels, clipped to the frame.
+cv::Rect toFullFrame(const cv::Rect& r, double scale, const cv::Mat& bgr) {
+    const cv::Rect full(static_cast<int>(r.x / scale), static_cast<int>(r.y / scale), static_cast<int>(r.width / scale),
+                        static_cast<int>(r.height / scale));
+    return full & cv::Rect(0, 0, bgr.cols, bgr.rows);
+}
+
+}  // namespace
+
 std::optional<cv::Rect> FaceDetector::detect(const cv::Mat& bgr) {
     if (!available() || bgr.empty() || bgr.type() != CV_8UC3) return std::nullopt;
     try {
         const double s = std::min(1.0, static_cast<double>(impl_->width) / bgr.cols);
-        cv::Mat small, grey;
-        if (s < 1.0)
-            cv::resize(bgr, small, cv::Size(), s, s, cv::INTER_AREA);
-        else
-            small = bgr;
-        cv::cvtColor(small, grey, cv::COLOR_BGR2GRAY);
-        cv::equalizeHist(grey, grey);
+        const cv::Mat grey = equalisedGrey(bgr, s);
         std::vector<cv::Rect> faces;
         const int minSide = std::max(16, grey.rows / 8);
         impl_->cascade.detectMultiScale(grey, faces, 1.15, 3, 0, cv::Size(minSide, minSide));
@@ -117,26 +134,15 @@ std::optional<cv::Rect> FaceDetector::detect(const cv::Mat& bgr) {
             // runs at most every few seconds while no face is found).
             if (s >= 1.0 || impl_->attempts++ % Impl::kSmallScanEvery != 0) return std::nullopt;
             const double fs = std::min(1.0, 640.0 / bgr.cols);
-            cv::Mat wide, fullGrey;
-            if (fs < 1.0)
-                cv::resize(bgr, wide, cv::Size(), fs, fs, cv::INTER_AREA);
-            else
-                wide = bgr;
-            cv::cvtColor(wide, fullGrey, cv::COLOR_BGR2GRAY);
-            cv::equalizeHist(fullGrey, fullGrey);
             const int largest = static_cast<int>(std::ceil(minSide * fs / s)) + 8;
-            const auto distant = impl_->detectSmall(fullGrey, largest);
+            const auto distant = impl_->detectSmall(equalisedGrey(bgr, fs), largest);
             if (!distant) return std::nullopt;
-            const cv::Rect back(static_cast<int>(distant->x / fs), static_cast<int>(distant->y / fs),
-                                static_cast<int>(distant->width / fs), static_cast<int>(distant->height / fs));
-            return back & cv::Rect(0, 0, bgr.cols, bgr.rows);
+            return toFullFrame(*distant, fs, bgr);
         }
         cv::Rect best = faces.front();
         for (const cv::Rect& f : faces)
             if (f.area() > best.area()) best = f;
-        const cv::Rect full(static_cast<int>(best.x / s), static_cast<int>(best.y / s),
-                            static_cast<int>(best.width / s), static_cast<int>(best.height / s));
-        return full & cv::Rect(0, 0, bgr.cols, bgr.rows);
+        return toFullFrame(best, s, bgr);
     } catch (const cv::Exception&) {
         return std::nullopt;
     }

@@ -23,10 +23,6 @@ std::expected<float, std::string> number(const json& o, const char* key, float l
     return static_cast<float>(*v);
 }
 
-std::expected<void, std::string> onlyKeys(const json& o, std::initializer_list<const char*> allowed, const std::string& where) {
-    return onlyKnownFields(o, allowed, where);
-}
-
 std::expected<std::vector<float>, std::string> numbers(const json& o, const char* key, std::size_t n, float lo, float hi,
                                                        const std::string& where) {
     if (!o.contains(key) || !o.at(key).is_array() || o.at(key).size() != n)
@@ -71,7 +67,7 @@ std::expected<GestureProfile, std::string> parseProfile(std::string_view text, s
     auto parsed = parseJson(text, src);
     if (!parsed) return std::unexpected(parsed.error());
     json& root = *parsed;
-    if (auto r = onlyKeys(root, {"format", "version", "wheel", "pedals"}, src); !r) return std::unexpected(r.error());
+    if (auto r = onlyKnownFields(root, {"format", "version", "wheel", "pedals"}, src); !r) return std::unexpected(r.error());
     if (!root.contains("format") || root["format"] != kFormat)
         return std::unexpected(src + ": format: expected \"" + kFormat + "\"");
     if (!root.contains("version") || !root["version"].is_number_integer() || root["version"].get<long long>() != kGestureProfileVersion)
@@ -81,7 +77,7 @@ std::expected<GestureProfile, std::string> parseProfile(std::string_view text, s
     const std::string w = src + ": wheel";
     if (!root.contains("wheel")) return std::unexpected(w + ": missing");
     const json& wh = root["wheel"];
-    if (auto r = onlyKeys(wh, {"hub", "radius", "rest_deg", "full_left_deg", "full_right_deg"}, w); !r) return std::unexpected(r.error());
+    if (auto r = onlyKnownFields(wh, {"hub", "radius", "rest_deg", "full_left_deg", "full_right_deg"}, w); !r) return std::unexpected(r.error());
     auto hub = numbers(wh, "hub", 2, -20.0f, 20.0f, w);
     auto radius = number(wh, "radius", 0.2f, 10.0f, w);
     auto rest = number(wh, "rest_deg", -180.0f, 180.0f, w);
@@ -98,7 +94,7 @@ std::expected<GestureProfile, std::string> parseProfile(std::string_view text, s
     const std::string pw = src + ": pedals";
     if (!root.contains("pedals")) return std::unexpected(pw + ": missing");
     const json& pe = root["pedals"];
-    if (auto r = onlyKeys(pe, {"borders", "forward_full_depth"}, pw); !r) return std::unexpected(r.error());
+    if (auto r = onlyKnownFields(pe, {"borders", "forward_full_depth"}, pw); !r) return std::unexpected(r.error());
     auto borders = numbers(pe, "borders", 3, -10.0f, 30.0f, pw);
     auto depth = number(pe, "forward_full_depth", 0.05f, 10.0f, pw);
     if (!borders) return std::unexpected(borders.error());

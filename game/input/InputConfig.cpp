@@ -48,10 +48,6 @@ std::expected<float, std::string> number(const json& o, const char* key, float l
     return static_cast<float>(*v);
 }
 
-std::expected<void, std::string> onlyKeys(const json& o, std::initializer_list<const char*> allowed, const std::string& where) {
-    return onlyKnownFields(o, allowed, where);
-}
-
 }  // namespace
 
 std::expected<InputConfig, std::string> parseInputConfig(std::string_view text, std::string_view source) {
@@ -60,11 +56,11 @@ std::expected<InputConfig, std::string> parseInputConfig(std::string_view text, 
     if (!parsed) return std::unexpected(parsed.error());
     json& root = *parsed;
     InputConfig c;
-    if (auto r = onlyKeys(root, {"keyboard", "gamepad", "hand_buttons", "gestures"}, src); !r) return std::unexpected(r.error());
+    if (auto r = onlyKnownFields(root, {"keyboard", "gamepad", "hand_buttons", "gestures"}, src); !r) return std::unexpected(r.error());
     if (root.contains("keyboard")) {
         const json& k = root["keyboard"];
         const std::string w = src + ": keyboard";
-        if (auto r = onlyKeys(k, {"steer_rate", "centre_rate", "high_speed_kmh", "high_speed_rate_scale", "high_speed_lock", "keys"}, w); !r)
+        if (auto r = onlyKnownFields(k, {"steer_rate", "centre_rate", "high_speed_kmh", "high_speed_rate_scale", "high_speed_lock", "keys"}, w); !r)
             return std::unexpected(r.error());
         KeyboardSettings& s = c.keyboard;
         auto sr = number(k, "steer_rate", 0.1f, 50.0f, s.steerRatePerS, w);
@@ -82,7 +78,7 @@ std::expected<InputConfig, std::string> parseInputConfig(std::string_view text, 
         if (k.contains("keys")) {
             const json& keys = k["keys"];
             const std::string kw = w + ".keys";
-            if (auto r = onlyKeys(keys, {"left", "right", "throttle", "back", "brake", "reset", "pause", "camera", "fullscreen", "quit"}, kw); !r)
+            if (auto r = onlyKnownFields(keys, {"left", "right", "throttle", "back", "brake", "reset", "pause", "camera", "fullscreen", "quit"}, kw); !r)
                 return std::unexpected(r.error());
             const std::pair<const char*, std::vector<std::string>*> slots[] = {
                 {"left", &c.keys.left},   {"right", &c.keys.right},   {"throttle", &c.keys.throttle}, {"back", &c.keys.back},
@@ -104,7 +100,7 @@ std::expected<InputConfig, std::string> parseInputConfig(std::string_view text, 
     if (root.contains("gamepad")) {
         const json& g = root["gamepad"];
         const std::string w = src + ": gamepad";
-        if (auto r = onlyKeys(g, {"stick_dead_zone", "trigger_dead_zone", "steer_exponent"}, w); !r) return std::unexpected(r.error());
+        if (auto r = onlyKnownFields(g, {"stick_dead_zone", "trigger_dead_zone", "steer_exponent"}, w); !r) return std::unexpected(r.error());
         auto sd = number(g, "stick_dead_zone", 0.0f, 0.9f, c.gamepad.stickDeadZone, w);
         auto td = number(g, "trigger_dead_zone", 0.0f, 0.9f, c.gamepad.triggerDeadZone, w);
         auto ex = number(g, "steer_exponent", 1.0f, 4.0f, c.gamepad.steerExponent, w);
@@ -117,7 +113,7 @@ std::expected<InputConfig, std::string> parseInputConfig(std::string_view text, 
     if (root.contains("hand_buttons")) {
         const json& h = root["hand_buttons"];
         const std::string w = src + ": hand_buttons";
-        if (auto r = onlyKeys(h, {"right_fist", "right_open", "left_fist", "left_open"}, w); !r) return std::unexpected(r.error());
+        if (auto r = onlyKnownFields(h, {"right_fist", "right_open", "left_fist", "left_open"}, w); !r) return std::unexpected(r.error());
         const std::pair<const char*, GameAction*> slots[] = {{"right_fist", &c.handButtons.rightFist},
                                                              {"right_open", &c.handButtons.rightOpen},
                                                              {"left_fist", &c.handButtons.leftFist},
@@ -133,7 +129,7 @@ std::expected<InputConfig, std::string> parseInputConfig(std::string_view text, 
     if (root.contains("gestures")) {
         const json& g = root["gestures"];
         const std::string w = src + ": gestures";
-        if (auto r = onlyKeys(g, {"full_lock_deg", "dead_zone_deg", "zone_hysteresis"}, w); !r) return std::unexpected(r.error());
+        if (auto r = onlyKnownFields(g, {"full_lock_deg", "dead_zone_deg", "zone_hysteresis"}, w); !r) return std::unexpected(r.error());
         auto fl = number(g, "full_lock_deg", 20.0f, 360.0f, c.gestures.fullLockDeg, w);
         auto dz = number(g, "dead_zone_deg", 0.0f, 15.0f, c.gestures.deadZoneDeg, w);
         auto zh = number(g, "zone_hysteresis", 0.0f, 1.0f, c.gestures.zoneHysteresis, w);
