@@ -46,6 +46,31 @@ TEST(InputConfig, BadFilesNameTheFieldInOneLine) {
     EXPECT_NE(missing.error().find("/nonexistent/controls.json"), std::string::npos);
 }
 
+TEST(InputConfig, HandButtonsAndGestures) {
+    // The shipped file's gesture sections are the built-in defaults.
+    auto shipped = loadInputConfig(kSource / "assets/config/controls.json");
+    ASSERT_TRUE(shipped) << shipped.error();
+    EXPECT_EQ(shipped->handButtons.leftFist, HandButtonBindings{}.leftFist);
+    EXPECT_EQ(shipped->handButtons.rightFist, HandButtonBindings{}.rightFist);
+    EXPECT_FLOAT_EQ(shipped->gestures.fullLockDeg, GestureConfig{}.fullLockDeg);
+    EXPECT_FLOAT_EQ(shipped->gestures.zoneHysteresis, GestureConfig{}.zoneHysteresis);
+    auto c = parseInputConfig(R"({"hand_buttons": {"right_open": "reset"}, "gestures": {"full_lock_deg": 90}})", "test");
+    ASSERT_TRUE(c) << c.error();
+    EXPECT_EQ(c->handButtons.rightOpen, GameAction::Reset);
+    EXPECT_EQ(c->handButtons.leftFist, GameAction::Camera);
+    EXPECT_FLOAT_EQ(c->gestures.fullLockDeg, 90.0f);
+    auto bad = [](const char* text) {
+        auto r = parseInputConfig(text, "controls.json");
+        EXPECT_FALSE(r) << text;
+        return r ? std::string() : r.error();
+    };
+    EXPECT_NE(bad(R"({"hand_buttons": {"left_fist": "jump"}})").find("controls.json: hand_buttons.left_fist: expected"), std::string::npos);
+    EXPECT_NE(bad(R"({"hand_buttons": {"left_thumb": "camera"}})").find("unknown field 'left_thumb'"), std::string::npos);
+    EXPECT_NE(bad(R"({"gestures": {"full_lock_deg": 1e400}})").find("controls.json: not valid JSON"), std::string::npos);
+    EXPECT_NE(bad(R"({"gestures": {"full_lock_deg": 5}})").find("controls.json: gestures.full_lock_deg: expected"), std::string::npos);
+    EXPECT_NE(bad(R"({"gestures": {"dead_zone_deg": "small"}})").find("gestures.dead_zone_deg: expected a number"), std::string::npos);
+}
+
 TEST(InputConfig, KeyNames) {
     for (const char* k : {"A", "Z", "0", "F1", "F12", "SPACE", "LEFT_SHIFT", "ESCAPE"}) EXPECT_TRUE(isKnownKeyName(k)) << k;
     for (const char* k : {"a", "F13", "F0", "F01", "", "SPACEBAR"}) EXPECT_FALSE(isKnownKeyName(k)) << k;
