@@ -37,6 +37,8 @@ find_package(TinyGLTF REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+# stb (PNG read/write for screenshots and textures), linked directly rather than through imgui or tinygltf.
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 # Where the run-time data lives; the executable also accepts --data-dir.
 set(HANDDRIVE_DATA_DIR "${CMAKE_SOURCE_DIR}")
@@ -59,7 +61,6 @@ add_subdirectory(game/app)
 if(HANDDRIVE_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
-  find_package(benchmark REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
   add_subdirectory(tools/bench)

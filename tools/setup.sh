@@ -6,9 +6,9 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libbullet-dev libglfw3-dev libglm-dev libopencv-dev opencv-data opencv-doc libtinygltf-dev
-  nlohmann-json3-dev libcli11-dev libepoxy-dev libegl-dev libgl-dev libopengl-dev libgles-dev
+  nlohmann-json3-dev libcli11-dev libstb-dev libepoxy-dev libegl-dev libgl-dev libopengl-dev libgles-dev
   libgl1-mesa-dri libegl-mesa0 xvfb xauth
-  libgtest-dev libgmock-dev libbenchmark-dev libimgui-dev libspdlog-dev
+  libgtest-dev libgmock-dev libimgui-dev
 )
 
 missing=()

@@ -27,5 +27,4 @@ target_include_directories(handdrive_render PUBLIC ${CMAKE_SOURCE_DIR}/game)
 # game/platform (handdrive_platform); nothing in this library calls GLFW directly.
 target_link_libraries(handdrive_render
   PUBLIC handdrive_sim glm::glm
-  PRIVATE handdrive_common TinyGLTF::TinyGLTF PkgConfig::EPOXY PkgConfig::IMGUI glfw handdrive_warnings)
-# Debian's libimgui.a pulls in stb through pkg-config; tinygltf carries its own stb.
+  PRIVATE handdrive_common TinyGLTF::TinyGLTF PkgConfig::EPOXY PkgConfig::IMGUI PkgConfig::STB glfw handdrive_warnings)
