@@ -14,6 +14,14 @@ endif()
 
 option(HANDDRIVE_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 option(HANDDRIVE_BUILD_TESTS "Build the tests and benchmarks" ON)
+option(HANDDRIVE_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (tools/test.sh --sanitize)" OFF)
+
+if(HANDDRIVE_SANITIZE)
+  # Every target, tests and tools included, so a fault anywhere stops the test that hit it:
+  # undefined behaviour aborts instead of printing and going on.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # One warning set for every target of the project. Third-party headers are included as SYSTEM.
 add_library(handdrive_warnings INTERFACE)

@@ -30,3 +30,9 @@ target_link_libraries(tracker_latency PRIVATE handdrive_tracker handdrive_synth 
 add_executable(gesture_latency GestureLatency.cpp)
 target_link_libraries(gesture_latency PRIVATE handdrive_app handdrive_synth handdrive_synth_tools opencv_videoio CLI11::CLI11 handdrive_warnings)
 target_compile_definitions(gesture_latency PRIVATE HANDDRIVE_DATA_DIR="${HANDDRIVE_DATA_DIR}")
+
+# soak (issue 11): an hour's autopilot drive, the tracker on a ten-minute video and a ten-minute
+# rendered drive, each watched for memory growth and non-numbers. It takes many minutes, so it is
+# left out of the default run (tools/test.sh passes -LE soak); run it with `ctest -L soak`.
+add_test(NAME soak COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/soak.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/soak)
+set_tests_properties(soak PROPERTIES LABELS soak TIMEOUT 5400)
