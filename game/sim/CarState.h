@@ -22,6 +22,9 @@ struct WheelState {
     float spinRad = 0.0f;             ///< accumulated roll angle, radians
     float suspensionM = 0.0f;         ///< suspension length, metres
     bool onGround = false;            ///< the wheel's ray touches the ground
+
+    /// Every field equal (floats compared with ==). Defaulted, so a field added later is compared too.
+    bool operator==(const WheelState&) const = default;
 };
 
 struct CarState {
@@ -39,6 +42,10 @@ struct CarState {
     int gear = 0;                           ///< -1 reverse, 0 neutral, 1.. forward gears
     float engineRpm = 0.0f;                 ///< engine speed, rev/min
     std::array<WheelState, 4> wheels{};     ///< front-left, front-right, rear-left, rear-right
+
+    /// Every field equal, wheels included (floats compared with ==: the determinism tests' check).
+    /// Defaulted, so a field added later cannot escape it.
+    bool operator==(const CarState&) const = default;
 };
 
 }  // namespace hd

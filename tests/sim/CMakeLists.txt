@@ -43,3 +43,26 @@ add_test(NAME drive_cli_flat_identical
   COMMAND ${CMAKE_COMMAND} -E compare_files ${CMAKE_CURRENT_BINARY_DIR}/flat_figures_a.csv
           ${CMAKE_CURRENT_BINARY_DIR}/flat_figures_b.csv)
 set_tests_properties(drive_cli_flat_identical PROPERTIES FIXTURES_REQUIRED flat_runs)
+
+# Full precision across processes: sim_drive_trace writes every tick's whole state (StateTrace.h, hexfloats)
+# for a scripted drive and an autopilot drive; each runs twice and the two traces must be byte-identical.
+add_executable(sim_drive_trace DriveTrace.cpp)
+target_link_libraries(sim_drive_trace PRIVATE handdrive_sim CLI11::CLI11 handdrive_warnings)
+target_include_directories(sim_drive_trace PRIVATE ${CMAKE_SOURCE_DIR})
+target_compile_definitions(sim_drive_trace PRIVATE HANDDRIVE_DATA_DIR="${HANDDRIVE_DATA_DIR}")
+foreach(drive script autopilot)
+  if(drive STREQUAL "script")
+    set(how --script ${CMAKE_CURRENT_SOURCE_DIR}/data/lap_mix.json --duration 33)
+  else()
+    set(how --autopilot --duration 30)
+  endif()
+  foreach(run a b)
+    add_test(NAME sim_trace_${drive}_${run}
+      COMMAND sim_drive_trace ${how} --out ${CMAKE_CURRENT_BINARY_DIR}/trace_${drive}_${run}.txt)
+    set_tests_properties(sim_trace_${drive}_${run} PROPERTIES FIXTURES_SETUP trace_${drive})
+  endforeach()
+  add_test(NAME sim_trace_${drive}_identical
+    COMMAND ${CMAKE_COMMAND} -E compare_files ${CMAKE_CURRENT_BINARY_DIR}/trace_${drive}_a.txt
+            ${CMAKE_CURRENT_BINARY_DIR}/trace_${drive}_b.txt)
+  set_tests_properties(sim_trace_${drive}_identical PROPERTIES FIXTURES_REQUIRED trace_${drive})
+endforeach()

@@ -1,11 +1,14 @@
 // Same inputs, same trajectory: two fresh simulations fed the same Controls stream agree exactly on every
-// tick, and their telemetry is byte-identical.
+// tick: CarState's defaulted operator== (every field, wheels included) and a full-precision trace of the
+// whole observable state (StateTrace.h: hexfloats, so even -0 vs +0 would show). The same check across
+// two separate processes is sim_drive_trace, run twice by CTest (tests/sim/CMakeLists.txt).
 
 #include <gtest/gtest.h>
 
 #include <sstream>
 
 #include "SimTestUtil.h"
+#include "StateTrace.h"
 #include "sim/Autopilot.h"
 #include "sim/DriveScript.h"
 #include "sim/Telemetry.h"
@@ -13,21 +16,37 @@
 namespace hd {
 namespace {
 
-bool sameState(const CarState& a, const CarState& b) {
-    bool same = a.tick == b.tick && a.timeS == b.timeS && a.position == b.position && a.orientation == b.orientation &&
-                a.velocity == b.velocity && a.yawRad == b.yawRad && a.speedMps == b.speedMps && a.steerRad == b.steerRad &&
-                a.steerInput == b.steerInput && a.throttle == b.throttle && a.brake == b.brake && a.gear == b.gear &&
-                a.engineRpm == b.engineRpm;
-    for (std::size_t i = 0; i < 4; ++i) {
-        const WheelState& u = a.wheels[i];
-        const WheelState& v = b.wheels[i];
-        same = same && u.position == v.position && u.orientation == v.orientation && u.steerRad == v.steerRad &&
-               u.spinRad == v.spinRad && u.suspensionM == v.suspensionM && u.onGround == v.onGround;
+// Steps a and b in lock step for `seconds`, each with its own driver, and counts the ticks whose state
+// differs; the first difference is reported with both traces.
+template <class DriverA, class DriverB>
+long lockStepMismatches(Simulation& a, Simulation& b, double seconds, DriverA driveA, DriverB driveB) {
+    long mismatches = 0;
+    while (a.time() < seconds) {
+        a.step(driveA(a));
+        b.step(driveB(b));
+        const std::string ta = test::tickTrace(a);
+        const std::string tb = test::tickTrace(b);
+        const bool same = a.car() == b.car() && a.appliedControls() == b.appliedControls() && ta == tb;
+        if (!same && mismatches++ == 0) ADD_FAILURE() << "first difference at tick " << a.tick() << ":\n" << ta << tb;
     }
-    return same;
+    return mismatches;
 }
 
-TEST(Determinism, SameScriptGivesIdenticalStatesAndByteIdenticalTelemetry) {
+TEST(Determinism, CarStateEqualityComparesEveryField) {
+    const CarState base;
+    EXPECT_TRUE(base == CarState{});
+    CarState c = base;
+    c.engineRpm = 1.0f;
+    EXPECT_FALSE(c == base);
+    c = base;
+    c.wheels[3].onGround = true;
+    EXPECT_FALSE(c == base);
+    c = base;
+    c.wheels[2].orientation.w = 0.5f;
+    EXPECT_FALSE(c == base);
+}
+
+TEST(Determinism, ScriptedDriveIsBitIdenticalEveryTickAndItsTelemetryByteIdentical) {
     auto script = DriveScript::load(test::dataDir() / "tests/sim/data/lap_mix.json");
     ASSERT_TRUE(script) << script.error();
     auto track = test::defaultTrack();
@@ -39,39 +58,57 @@ TEST(Determinism, SameScriptGivesIdenticalStatesAndByteIdenticalTelemetry) {
     TelemetryWriter wa(ta, 0.0, a.dt()), wb(tb, 0.0, b.dt());
     wa.writeHeader();
     wb.writeHeader();
-    const double duration = script->lastEntryTime() + 4.0;
-    long mismatches = 0;
-    while (a.time() < duration) {
-        const Controls c = script->at(a.time());
-        a.step(c);
-        b.step(script->at(b.time()));
-        if (!sameState(a.car(), b.car())) ++mismatches;
-        wa.record(a);
-        wb.record(b);
-    }
-    EXPECT_EQ(mismatches, 0);
+    const auto drive = [&](Simulation& sim) { return script->at(sim.time()); };
+    const auto driveAndRecord = [&](TelemetryWriter& w) {
+        return [&, w = &w](Simulation& sim) {
+            w->record(sim);
+            return drive(sim);
+        };
+    };
+    EXPECT_EQ(lockStepMismatches(a, b, script->lastEntryTime() + 4.0, driveAndRecord(wa), driveAndRecord(wb)), 0);
     EXPECT_GT(ta.str().size(), 100000u);
     EXPECT_TRUE(ta.str() == tb.str()) << "telemetry differs";
     // The drive really did something: moved, turned, braked and reversed.
     EXPECT_GT(glm::length(a.car().position - glm::vec3(0, 0, -8)), 50.0f);
 }
 
-TEST(Determinism, AutopilotLapIsRepeatable) {
+TEST(Determinism, AutopilotDriveIsBitIdenticalEveryTick) {
     auto track = test::defaultTrack();
     ASSERT_TRUE(track);
-    auto run = [&] {
-        Simulation sim(track);
-        Autopilot ap(*track, sim.settings().car);
-        std::ostringstream out;
-        TelemetryWriter w(out, 0.1, sim.dt());
-        while (sim.time() < 60.0) {
-            sim.step(ap.drive(sim.car(), sim.trackStatus().projection));
-            w.record(sim);
-        }
-        return out.str();
+    Simulation a(track);
+    Simulation b(track);
+    const Autopilot pa(*track, a.settings().car);
+    const Autopilot pb(*track, b.settings().car);
+    const auto drive = [](const Autopilot& p) {
+        return [&p](Simulation& sim) { return p.drive(sim.car(), sim.trackStatus().projection); };
     };
-    const std::string first = run();
-    const std::string second = run();
+    EXPECT_EQ(lockStepMismatches(a, b, 90.0, drive(pa), drive(pb)), 0);
+    // The autopilot really lapped the circuit at speed.
+    EXPECT_GE(a.laps().lapTimes().size(), 1u);
+}
+
+TEST(Determinism, ASimulationBuiltLaterIsBitIdenticalToOneThatAlreadyRan) {
+    // A fresh world after another one has run in the same process (Bullet keeps no state between worlds).
+    auto track = test::defaultTrack();
+    ASSERT_TRUE(track);
+    std::string first;
+    {
+        Simulation sim(track);
+        const Autopilot p(*track, sim.settings().car);
+        while (sim.time() < 20.0) {
+            sim.step(p.drive(sim.car(), sim.trackStatus().projection));
+            first += test::tickTrace(sim);
+        }
+    }
+    Simulation other(track);
+    test::simulate(other, 5.0, test::throttle(1.0f));
+    Simulation sim(track);
+    const Autopilot p(*track, sim.settings().car);
+    std::string second;
+    while (sim.time() < 20.0) {
+        sim.step(p.drive(sim.car(), sim.trackStatus().projection));
+        second += test::tickTrace(sim);
+    }
     EXPECT_EQ(first.size(), second.size());
     EXPECT_TRUE(first == second);
 }
