@@ -1,7 +1,9 @@
 # Benchmarks: each prints a table. Targets for speed live here, never in timed unit tests.
 # sim_bench (sim): simulation speed, one car on the default circuit driven by the autopilot.
 add_executable(sim_bench SimBench.cpp)
-target_link_libraries(sim_bench PRIVATE handdrive_sim handdrive_warnings)
+# Links no OpenCV: it includes only the header-only command-line conventions of tools/synth/ToolCli.h.
+target_link_libraries(sim_bench PRIVATE handdrive_sim CLI11::CLI11 handdrive_warnings)
+target_include_directories(sim_bench PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(sim_bench PRIVATE HANDDRIVE_DATA_DIR="${HANDDRIVE_DATA_DIR}")
 
 # tracker_accuracy (synth): HandDrive's tracker vs the CamShift baseline on the synthetic set.

@@ -3,21 +3,25 @@
 // real time), next to a baseline in the same run (the same car parked on flat ground, where a step is
 // little more than Bullet's own work).
 //
-// Each scenario runs --repeats times (default 5) from a fresh world and the fastest run is reported:
-// on a shared machine the fastest run is the one least disturbed by other processes.
+// Each scenario runs --repeats times (default 5) from a fresh world and the median run is reported: on a
+// shared machine the fastest run flatters (it is the one that happened to miss every other process),
+// while the median is what a run usually costs. The autopilot must finish every lap it was asked for;
+// a run that does not is a failure (exit status 1), not a fast row.
 //
 // Usage: sim_bench [--data-dir DIR] [--laps N] [--repeats N]
+
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "sim/Autopilot.h"
 #include "sim/Simulation.h"
+#include "tools/synth/ToolCli.h"
 
 namespace {
 
@@ -28,6 +32,7 @@ struct Row {
     double simS = 0;
     double wallS = 0;
     unsigned long long ticks = 0;
+    bool complete = true;  ///< the scenario did what it was asked (every lap finished)
 };
 
 void print(const Row& r, double baselineUs) {
@@ -47,22 +52,41 @@ Row parked(double hz, double seconds) {
     return {"flat ground, parked (baseline), " + std::to_string(static_cast<int>(hz)) + " Hz", sim.time(), wall, ticks};
 }
 
-Row autopilotLaps(const std::shared_ptr<const hd::Track>& track, double hz, int laps, double* lapSum) {
+// The lap times are written to *lapTimes (the same in every run: the simulation is deterministic).
+Row autopilotLaps(const std::shared_ptr<const hd::Track>& track, double hz, int laps, std::vector<double>* lapTimes) {
     hd::SimulationSettings s;
     s.tickRateHz = hz;
     hd::Simulation sim(track, s);
     hd::Autopilot ap(*track, s.car);
     const auto t0 = Clock::now();
     unsigned long long ticks = 0;
-    while (static_cast<int>(sim.laps().lapTimes().size()) < laps && sim.time() < 1200.0) {
+    while (static_cast<int>(sim.laps().lapTimes().size()) < laps && sim.time() < 400.0 * laps) {
         sim.step(ap.drive(sim.car(), sim.trackStatus().projection));
         ++ticks;
     }
     const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-    *lapSum = 0;
-    for (double t : sim.laps().lapTimes()) *lapSum += t;
+    *lapTimes = sim.laps().lapTimes();
     return {"default circuit, autopilot, " + std::to_string(laps) + " laps, " + std::to_string(static_cast<int>(hz)) + " Hz",
-            sim.time(), wall, ticks};
+            sim.time(), wall, ticks, static_cast<int>(lapTimes->size()) >= laps};
+}
+
+// The run with the median wall time of `repeats` fresh runs (the upper one of the middle two for an
+// even count). Every run must be complete; the first one that is not is returned instead.
+template <class Run>
+Row median(int repeats, Run run) {
+    std::vector<Row> rows;
+    for (int r = 0; r < repeats; ++r) {
+        rows.push_back(run());
+        if (!rows.back().complete) return rows.back();
+    }
+    std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.wallS < b.wallS; });
+    return rows[rows.size() / 2];
+}
+
+double sum(const std::vector<double>& v) {
+    double s = 0;
+    for (double x : v) s += x;
+    return s;
 }
 
 }  // namespace
@@ -71,35 +95,34 @@ int main(int argc, char** argv) {
     std::string dataDir = HANDDRIVE_DATA_DIR;
     int laps = 3;
     int repeats = 5;
-    for (int i = 1; i + 1 < argc; i += 2) {
-        if (!std::strcmp(argv[i], "--data-dir")) dataDir = argv[i + 1];
-        else if (!std::strcmp(argv[i], "--laps")) laps = std::max(1, std::atoi(argv[i + 1]));
-        else if (!std::strcmp(argv[i], "--repeats")) repeats = std::max(1, std::atoi(argv[i + 1]));
-    }
+    CLI::App app{"Simulation speed on one core: the autopilot on the default circuit beside a parked car on flat ground"};
+    app.add_option("--data-dir", dataDir, "folder that holds assets/")->capture_default_str();
+    app.add_option("--laps", laps, "autopilot laps per run")->check(CLI::Range(1, 100))->capture_default_str();
+    app.add_option("--repeats", repeats, "fresh runs per scenario; the median is reported")
+        ->check(CLI::Range(1, 101))
+        ->capture_default_str();
+    if (auto rc = hd::tools::parseCommandLine(app, argc, argv, "sim_bench")) return *rc;
+
     auto loaded = hd::Track::load(hd::trackPath(dataDir, "default"));
-    if (!loaded) {
-        std::fprintf(stderr, "%s\n", loaded.error().c_str());
-        return 1;
-    }
+    if (!loaded) return hd::tools::failWith("sim_bench", loaded.error());
     auto track = std::make_shared<const hd::Track>(std::move(*loaded));
 
     const auto b0 = Clock::now();
     hd::Simulation build(track);
     const double buildMs = std::chrono::duration<double, std::milli>(Clock::now() - b0).count();
 
-    auto fastest = [&](auto run) {
-        Row best = run();
-        for (int r = 1; r < repeats; ++r) {
-            Row again = run();
-            if (again.wallS < best.wallS) best = again;
-        }
-        return best;
-    };
-    double lapSum240 = 0, lapSum120 = 0;
-    const Row base = fastest([] { return parked(240.0, 120.0); });
+    std::vector<double> laps240, laps120;
+    const Row base = median(repeats, [] { return parked(240.0, 120.0); });
     const double baseUs = base.wallS * 1e6 / static_cast<double>(base.ticks);
-    const Row ap240 = fastest([&] { return autopilotLaps(track, 240.0, laps, &lapSum240); });
-    const Row ap120 = fastest([&] { return autopilotLaps(track, 120.0, laps, &lapSum120); });
+    const Row ap240 = median(repeats, [&] { return autopilotLaps(track, 240.0, laps, &laps240); });
+    const Row ap120 = median(repeats, [&] { return autopilotLaps(track, 120.0, laps, &laps120); });
+    for (const Row* r : {&ap240, &ap120}) {
+        if (!r->complete) {
+            std::fprintf(stderr, "sim_bench: %s: the autopilot finished %zu of %d laps in %.0f s simulated\n", r->name.c_str(),
+                         (r == &ap240 ? laps240 : laps120).size(), laps, r->simS);
+            return 1;
+        }
+    }
 
     std::printf("| %-44s | %8s | %7s | %8s | %10s | %7s | %6s |\n", "scenario (one core)", "sim s", "wall s", "ticks",
                 "sim/wall", "us/step", "x base");
@@ -109,8 +132,8 @@ int main(int argc, char** argv) {
     print(base, baseUs);
     print(ap240, baseUs);
     print(ap120, baseUs);
-    std::printf("\nfastest of %d runs each; x base = cost of one step relative to the parked baseline\n", repeats);
+    std::printf("\nmedian of %d runs each; x base = cost of one step relative to the parked baseline\n", repeats);
     std::printf("building the world for the default circuit (%zu samples): %.1f ms\n", track->samples().size(), buildMs);
-    std::printf("autopilot lap times summed: %.3f s at 240 Hz, %.3f s at 120 Hz\n", lapSum240, lapSum120);
+    std::printf("autopilot lap times summed: %.3f s at 240 Hz, %.3f s at 120 Hz\n", sum(laps240), sum(laps120));
     return 0;
 }
