@@ -1,7 +1,12 @@
 #pragma once
 // CarSettings: the car as plain data, with in-class defaults for a ~1250 kg front-wheel-drive compact
-// (VW Golf class: 1.5 l turbo petrol, 96 kW, 200 N m, 6-speed automatic, 205/55 R16 tyres; the real
-// car does 0-100 km/h in ~9.1 s and ~205 km/h).
+// (VW Golf class: 1.5 l turbo petrol, 96 kW, 200 N m, 6-speed automatic, 205/55 R16 tyres).
+//
+// The real car's figures, and what these defaults give (tests/sim/PhysicsSanityTest.cpp holds each):
+//   0-100 km/h         ~9.1 s                         model 9.27 s   (test: 9.1 s +-10 %)
+//   top speed          ~205 km/h                      model 204 km/h (test: 190-215 km/h)
+//   100-0 km/h, ABS    ~37 m (Golf 8; class 35-37 m)  model 36.2 m   (test: 34-38 m; dry asphalt mu 1.1, Surface.h)
+//   turning circle     11.1 m kerb to kerb (Golf Mk7) model 10.45 m  (test: 10-11.5 m)
 // Runtime state lives in Car; this struct never changes while driving.
 
 #include <numbers>
@@ -64,7 +69,9 @@ struct CarSettings {
     float reverseSpeedCapMps = 20.0f / 3.6f; ///< 20 km/h
 
     // --- Brakes -----------------------------------------------------------------------------------
-    float maxBrakeForceN = 16000.0f;  ///< total disc-brake force at the contact patches at full pedal, N (> mu*m*g, so ABS limits)
+    float maxBrakeForceN = 18000.0f;  ///< total disc-brake force at the contact patches at full pedal, N; enough that
+                                      ///< the front pair alone (brakeFrontFraction of it) exceeds the front tyres' grip
+                                      ///< under a ~1 g stop (weight transferred forwards), so ABS limits every wheel
     float brakeFrontFraction = 0.65f; ///< brake balance, front share
     float absSlipMargin = 0.97f;      ///< ABS and traction control keep each tyre's force below this share of mu*N
 

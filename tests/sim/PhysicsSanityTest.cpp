@@ -26,12 +26,13 @@ double accelerateTo(Simulation& sim, float targetKmh) {
     return sim.time() - t0;
 }
 
-TEST(PhysicsSanity, ZeroToHundredIn8To13Seconds) {
+TEST(PhysicsSanity, ZeroToHundredWithinTenPercentOfTheCarsOwn9p1Seconds) {
     Simulation sim(nullptr);
     const double t = accelerateTo(sim, 100.0f);
     std::printf("[measured] 0-100 km/h: %.2f s (gear %d at 100 km/h)\n", t, sim.car().gear);
-    EXPECT_GE(t, 8.0);
-    EXPECT_LE(t, 13.0);
+    // The real car's figure (CarSettings.h): 9.1 s.
+    EXPECT_GE(t, 9.1 * 0.9);
+    EXPECT_LE(t, 9.1 * 1.1);
 }
 
 TEST(PhysicsSanity, TopSpeedIsThatOfA96kWCompact) {
@@ -44,22 +45,27 @@ TEST(PhysicsSanity, TopSpeedIsThatOfA96kWCompact) {
     EXPECT_LT(speedKmh(sim), 215.0f);
 }
 
-TEST(PhysicsSanity, HundredToZeroWithin33To45Metres) {
+TEST(PhysicsSanity, HundredToZeroOnDryAsphaltWithin34To38Metres) {
     Simulation sim(nullptr);
     accelerateTo(sim, 100.0f);
     Controls brake;
     brake.brake = 1.0f;
     const glm::vec3 start = sim.car().position;
+    const float fromKmh = speedKmh(sim);
     const double t0 = sim.time();
     ASSERT_TRUE(simulateUntil(sim, 20.0, brake, [](const Simulation& s) { return s.car().speedMps <= 0.01f; }));
-    const float d = horizontalDistance(start, sim.car().position);
-    std::printf("[measured] 100-0 km/h full brake: %.2f m in %.2f s (from %.2f km/h)\n", d, sim.time() - t0,
-                100.0);
-    EXPECT_GE(d, 33.0f);
-    EXPECT_LE(d, 45.0f);
+    // The car crosses 100 km/h part-way through a tick, so it starts braking a few hundredths of a km/h
+    // above it; the distance is scaled to exactly 100 km/h (d ~ v^2 at constant deceleration).
+    const float measured = horizontalDistance(start, sim.car().position);
+    const float d = measured * (100.0f / fromKmh) * (100.0f / fromKmh);
+    std::printf("[measured] 100-0 km/h full brake: %.2f m in %.2f s (%.2f m from %.2f km/h)\n", d, sim.time() - t0, measured,
+                fromKmh);
+    // A modern compact with ABS on dry asphalt: 35-37 m (VW Golf 8: about 37 m).
+    EXPECT_GE(d, 34.0f);
+    EXPECT_LE(d, 38.0f);
 }
 
-TEST(PhysicsSanity, FullLockTurningCircleAt10KmhIs9p5To12Metres) {
+TEST(PhysicsSanity, FullLockTurningCircleAt10KmhIs10To11p5Metres) {
     Simulation sim(nullptr);
     // Creep up to ~10 km/h, then hold it with the Neutral zone's speed hold at full right lock.
     ASSERT_TRUE(simulateUntil(sim, 10.0, test::throttle(0.3f), [](const Simulation& s) { return speedKmh(s) >= 10.0f; }));
@@ -73,8 +79,9 @@ TEST(PhysicsSanity, FullLockTurningCircleAt10KmhIs9p5To12Metres) {
         for (std::size_t j = i; j < path.size(); j += 4) diameter = std::max(diameter, horizontalDistance(path[i], path[j]));
     std::printf("[measured] full-lock turning circle (outer front wheel) at %.1f km/h: %.2f m\n", speedKmh(sim), diameter);
     EXPECT_NEAR(speedKmh(sim), 10.0f, 1.5f);
-    EXPECT_GE(diameter, 9.5f);
-    EXPECT_LE(diameter, 12.0f);
+    // Kerb to kerb; the Golf Mk7's is 11.1 m.
+    EXPECT_GE(diameter, 10.0f);
+    EXPECT_LE(diameter, 11.5f);
 }
 
 TEST(PhysicsSanity, AtRestDriftUnder1cmOver60sAndNoJitter) {
