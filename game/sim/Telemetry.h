@@ -27,6 +27,11 @@ inline constexpr std::string_view kTelemetryHeader =
 /// byte-identical text.
 std::string telemetryRow(const Simulation& sim);
 
+/// Writes v with `decimals` (0..17) digits after the point into [first, last) and returns the end: the
+/// same characters as printf("%.*f", decimals, v) in the C locale ("-0.0000" for -0.00001, "inf", "nan"),
+/// without printf's cost. The caller leaves room (at most 330 characters for any double; 46 for a float).
+char* formatFixed(char* first, char* last, double v, int decimals);
+
 class TelemetryWriter {
 public:
     /// Writes to `out` (which must outlive the writer). intervalS: seconds between rows, 0 = every tick;

@@ -4,11 +4,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 #include <sstream>
+#include <string>
 
 #include "SimTestUtil.h"
+#include "sim/Autopilot.h"
 #include "sim/Telemetry.h"
 
 namespace hd {
@@ -169,6 +173,88 @@ TEST(Telemetry, HeaderIsExactAndRowsFollowTheInterval) {
     EXPECT_EQ(rows, 21);
     EXPECT_NE(last.find(",forward,"), std::string::npos) << last;
     EXPECT_EQ(last.substr(0, 8), "10.0000,");
+}
+
+// The row as it was first written, with printf: the to_chars formatter must print the same bytes.
+std::string printfTelemetryRow(const Simulation& sim) {
+    const CarState& c = sim.car();
+    const double t = sim.time();
+    const double yawDeg = static_cast<double>(c.yawRad) * 180.0 / std::numbers::pi;
+    const std::string_view zone = toString(sim.appliedControls().zone);
+    char buf[320];
+    std::snprintf(buf, sizeof buf, "%.4f,%.4f,%.4f,%.4f,%.3f,%.3f,%.4f,%.4f,%.4f,%.*s,%d,%d,%.4f,%d", t,
+                  static_cast<double>(c.position.x), static_cast<double>(c.position.y),
+                  static_cast<double>(c.position.z), yawDeg, static_cast<double>(c.speedMps) * 3.6,
+                  static_cast<double>(c.steerInput), static_cast<double>(c.throttle), static_cast<double>(c.brake),
+                  static_cast<int>(zone.size()), zone.data(), c.gear, sim.laps().lap(), sim.laps().lapTime(t),
+                  sim.trackStatus().onTrack ? 1 : 0);
+    return buf;
+}
+
+TEST(Telemetry, RowsAreByteIdenticalToPrintfsOverALap) {
+    auto track = test::defaultTrack();
+    ASSERT_TRUE(track);
+    Simulation sim(track);
+    const Autopilot pilot(*track, sim.settings().car);
+    std::ostringstream out;
+    TelemetryWriter w(out, 0.0, sim.dt());
+    std::string expected;
+    long differing = 0;
+    // Past the first lap, so lap and lap time change too; then reverse, for negative speeds and zone names.
+    while (sim.laps().lapTimes().empty() && sim.time() < 200.0) {
+        sim.step(pilot.drive(sim.car(), sim.trackStatus().projection));
+        w.record(sim);
+        expected += printfTelemetryRow(sim) + '\n';
+        if (telemetryRow(sim) != printfTelemetryRow(sim) && differing++ == 0)
+            ADD_FAILURE() << telemetryRow(sim) << "\nprintf:\n" << printfTelemetryRow(sim);
+    }
+    test::simulate(sim, 10.0, test::zone(PedalZone::Reverse, -0.5f), [&](const Simulation& s) {
+        w.record(s);
+        expected += printfTelemetryRow(s) + '\n';
+    });
+    EXPECT_EQ(differing, 0);
+    EXPECT_FALSE(sim.laps().lapTimes().empty());
+    EXPECT_LT(sim.car().speedMps, -1.0f);
+    EXPECT_TRUE(out.str() == expected);
+    EXPECT_EQ(w.rowsWritten(), sim.tick());
+}
+
+TEST(Telemetry, FormatFixedPrintsWhatPrintfPrints) {
+    const auto check = [](double v, int decimals) {
+        char mine[400];
+        char ref[400];
+        const char* end = formatFixed(mine, mine + sizeof mine, v, decimals);
+        std::snprintf(ref, sizeof ref, "%.*f", decimals, v);
+        const std::string got(mine, static_cast<std::size_t>(end - mine));
+        return got == ref ? std::string() : got + " vs printf " + ref;
+    };
+    const double edges[] = {0.0, -0.0, 1e-5, -1e-5, 0.00005, -0.00005, 0.00015, 0.00025, 0.5, 1.5, 2.5, -2.5, 0.125,
+                            9.99995, -9.99995, 99.9995, 123456.78905, 1e15, 4503599627370495.5, 9007199254740993.0, 1e300,
+                            -1e300, std::numeric_limits<double>::max(), std::numeric_limits<double>::denorm_min(),
+                            std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                            std::numeric_limits<double>::quiet_NaN(), static_cast<double>(std::numeric_limits<float>::max())};
+    for (double v : edges)
+        for (int d = 0; d <= 9; ++d) EXPECT_EQ(check(v, d), "") << v << " with " << d << " decimals";
+    // Values of every magnitude a drive writes, many of them ties or near-ties at 3 and 4 decimals.
+    std::uint64_t state = 0x9e3779b97f4a7c15u;
+    const auto next = [&] {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        return state;
+    };
+    long differing = 0;
+    for (int i = 0; i < 200000; ++i) {
+        const double unit = static_cast<double>(next() >> 11) * 0x1p-53;  // [0, 1)
+        const double magnitude = std::pow(10.0, static_cast<double>(next() % 12) - 5.0);
+        double v = (unit - 0.5) * magnitude;
+        if (i % 4 == 1) v = std::round(v * 1e4) / 1e4 + 0.00005;                   // near a tie at 4 decimals
+        if (i % 4 == 2) v = static_cast<double>(static_cast<float>(v));           // a float, as most columns are
+        if (i % 4 == 3) v = static_cast<double>(next() % 2000000) / 2000.0 - 500.0;  // exact halves at 3 decimals
+        for (int d : {3, 4})
+            if (const std::string diff = check(v, d); !diff.empty() && differing++ < 5) ADD_FAILURE() << diff;
+    }
+    EXPECT_EQ(differing, 0);
 }
 
 }  // namespace
