@@ -7,6 +7,7 @@
 
 #include <btBulletDynamicsCommon.h>
 #include <BulletDynamics/Vehicle/btRaycastVehicle.h>
+#include <LinearMath/btAabbUtil2.h>
 
 namespace hd {
 
@@ -37,9 +38,18 @@ public:
             b.setIdentity();
             a.setOrigin(from);
             b.setOrigin(to);
-            for (const btCollisionObject* o : candidates)
+            // A piece whose bounding box the ray's own box misses cannot be hit: skipping it changes no
+            // result (the broadphase box holds every triangle, with a margin) and saves a BVH query for
+            // most of the three pieces on a straight.
+            btVector3 lo = from, hi = from;
+            lo.setMin(to);
+            hi.setMax(to);
+            for (const btCollisionObject* o : candidates) {
+                const btBroadphaseProxy* box = o->getBroadphaseHandle();
+                if (box != nullptr && !TestAabbAgainstAabb2(lo, hi, box->m_aabbMin, box->m_aabbMax)) continue;
                 btCollisionWorld::rayTestSingle(a, b, const_cast<btCollisionObject*>(o), o->getCollisionShape(),
                                                 o->getWorldTransform(), cb);
+            }
         }
         if (!cb.hasHit()) return nullptr;
         result.m_hitPointInWorld = cb.m_hitPointWorld;
