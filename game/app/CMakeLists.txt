@@ -22,6 +22,8 @@ add_library(handdrive_app STATIC
   LiveGame.cpp
   TrackingViews.cpp
   GestureSetup.cpp
+  MotionRecording.cpp MotionRecorder.cpp
+  ReplayCommand.cpp
 )
 target_include_directories(handdrive_app PUBLIC ${CMAKE_SOURCE_DIR}/game ${CMAKE_SOURCE_DIR})
 target_link_libraries(handdrive_app

@@ -67,8 +67,14 @@ Controls DriveSession::plannedControls() const {
 }
 
 void DriveSession::step(const Controls& controls) {
+    if (recorder_) recorder_->controls(sim_->tick(), controls);
     sim_->step(controls);
     if (telemetry_) telemetry_->record(*sim_);
+}
+
+void DriveSession::resetToTrack() {
+    if (recorder_) recorder_->reset(sim_->tick());
+    sim_->resetToTrack();
 }
 
 bool DriveSession::finished() const {

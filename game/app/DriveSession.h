@@ -14,6 +14,7 @@
 #include <string>
 #include <string_view>
 
+#include "app/MotionRecorder.h"
 #include "sim/Autopilot.h"
 #include "sim/DriveScript.h"
 #include "sim/Simulation.h"
@@ -49,6 +50,12 @@ public:
     void step(const Controls& controls);
     /// True once the duration or lap count is reached.
     bool finished() const;
+    /// Puts the car back on the track (Simulation::resetToTrack), noting it in the motion recording.
+    void resetToTrack();
+    /// Records every step's controls and every reset into `recorder` (null: none); it must outlive
+    /// the session's steps. Motion frames are the gesture drive's to record.
+    void setRecorder(MotionRecorder* recorder) { recorder_ = recorder; }
+    MotionRecorder* recorder() const { return recorder_; }
 
     const Simulation& simulation() const { return *sim_; }
     Simulation& simulation() { return *sim_; }
@@ -67,6 +74,7 @@ private:
     std::ofstream telemetryFile_;
     std::optional<TelemetryWriter> telemetry_;
     double durationS_ = 0.0;
+    MotionRecorder* recorder_ = nullptr;
 };
 
 /// Runs the session to its end as fast as possible, calling afterTick (if set) after every tick.

@@ -24,6 +24,7 @@ std::optional<Controls> GestureDrive::controlsFor(const Simulation& sim) {
         const double dt = frames_ == 0 ? 0.0 : f->motion.timeS - lastFrameT_;
         lastFrameT_ = f->motion.timeS;
         ++frames_;
+        if (settings_.onFrame) settings_.onFrame(f->motion);
         const Controls c = gestures_.update(f->motion, dt, sim.car().speedMps);
         events_.insert(events_.end(), gestures_.events().begin(), gestures_.events().end());
         pending_.push_back({f->motion.timeS + settings_.pipelineDelayS, c});

@@ -9,6 +9,7 @@
 // under a millisecond (tools/bench/gesture_latency). Default 40 ms.
 
 #include <deque>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,6 +25,9 @@ inline constexpr double kDefaultPipelineDelayS = 0.040;
 struct GestureDriveSettings {
     double pipelineDelayS = kDefaultPipelineDelayS;  ///< frame timestamp to controls applied, s
     GestureSettings gestures;
+    /// Called with every frame's motion as it is taken, before the controls of the tick then due
+    /// (`--record-motion`). Empty: nothing is called.
+    std::function<void(const MotionFrame&)> onFrame;
 };
 
 class GestureDrive {

@@ -26,6 +26,8 @@ void addGestureOptions(CLI::App* cmd, GestureArgs& a) {
     cmd->add_flag("--no-pip", a.noPictureInPicture, "Hide the camera picture-in-picture (F4 toggles)");
     cmd->add_flag("--no-avatar", a.noVirtualPerson, "Hide the virtual person (F5 toggles)");
     cmd->add_flag("--latency", a.latency, "Show each pipeline stage's latency (F6 toggles)");
+    cmd->add_option("--record-motion", a.recordMotion,
+                    "Record the motion frames and the controls applied, by tick, to FILE for `handdrive replay FILE`");
 }
 
 std::expected<GestureSetup, std::string> prepareGestures(const GestureArgs& a, const InputConfig& config) {
@@ -69,6 +71,9 @@ int runLive(const char* command, DriveSession& s, const GestureSetup& setup, std
             const GameOptions& game, bool window) {
     LivePipelineSettings ls;
     ls.gestures = setup.gestures;
+    ls.reset = [&s] { s.resetToTrack(); };
+    if (MotionRecorder* rec = s.recorder())
+        ls.onMotionApplied = [&s, rec](const MotionFrame& m) { rec->motion(s.simulation().tick(), m); };
     // Capture -> applied of every frame, for the summary (the simulation thread appends).
     std::mutex latencyMutex;
     std::vector<double> captureToAppliedMs;
@@ -120,11 +125,45 @@ int runHandsDrive(const char* command, DriveSession& s, const GestureSetup& setu
         return 2;
     }
     // Cameras run in real time; so does anything shown in a window (a video at its own frame rate).
-    if (setup.spec.live() || window) return runLive(command, s, setup, std::move(*source), game, window);
+    const bool live = setup.spec.live() || window;
+    std::unique_ptr<MotionRecorder> recorder;
+    if (!a.recordMotion.empty()) {
+        MotionRecordingHeader h;
+        h.track = s.options().track;
+        h.car = s.options().car ? s.options().car->string() : std::string();
+        h.tickRateHz = s.options().tickRateHz;
+        if (!live) h.pipelineDelayS = a.delayS;
+        h.input = a.input;
+        h.mode = live ? "live" : "deterministic";
+        h.command = command;
+        auto r = MotionRecorder::open(a.recordMotion, h);
+        if (!r) {
+            std::fprintf(stderr, "%s: --record-motion: %s\n", command, r.error().c_str());
+            return 2;
+        }
+        recorder = std::move(*r);
+        s.setRecorder(recorder.get());
+    }
+    // The end record, once the thread that stepped the simulation has stopped.
+    const auto finishRecording = [&](int rc) {
+        if (!recorder) return rc;
+        s.setRecorder(nullptr);
+        if (auto done = recorder->finish(s.simulation().tick()); !done) {
+            std::fprintf(stderr, "%s: %s\n", command, done.error().c_str());
+            return rc == 0 ? 1 : rc;
+        }
+        std::printf("%s: recorded %llu motion frames and %llu controls records over %llu ticks to %s\n", command,
+                    static_cast<unsigned long long>(recorder->motionRecords()),
+                    static_cast<unsigned long long>(recorder->controlsRecords()),
+                    static_cast<unsigned long long>(s.simulation().tick()), recorder->path().string().c_str());
+        return rc;
+    };
+    if (live) return finishRecording(runLive(command, s, setup, std::move(*source), game, window));
 
     GestureDriveSettings ds;
     ds.pipelineDelayS = a.delayS;
     ds.gestures = setup.gestures;
+    if (MotionRecorder* rec = recorder.get()) ds.onFrame = [&s, rec](const MotionFrame& m) { rec->motion(s.simulation().tick(), m); };
     GestureDrive hands(std::move(*source), ds);
     TrackingViews views;
     const TrackingToggles& toggles = setup.toggles;
@@ -138,7 +177,7 @@ int runHandsDrive(const char* command, DriveSession& s, const GestureSetup& setu
             return stop;
         }
         for (const HandButtonEvent& e : hands.events())
-            if (e.action == GameAction::Reset) s.simulation().resetToTrack();
+            if (e.action == GameAction::Reset) s.resetToTrack();
         return *c;
     };
     const auto tick = [&s, &ended](const Controls& c) {
@@ -164,7 +203,7 @@ int runHandsDrive(const char* command, DriveSession& s, const GestureSetup& setu
     if (ended) std::printf("%s: %s; the drive ends here\n", command, hands.endMessage().c_str());
     std::printf("%s: %lld frames from %s tracked\n", command, static_cast<long long>(hands.framesTaken()), a.input.c_str());
     std::fputs(driveSummary(s, wall).c_str(), stdout);
-    return rc;
+    return finishRecording(rc);
 }
 
 }  // namespace hd

@@ -31,10 +31,11 @@ struct GestureArgs {
     bool noPictureInPicture = false;
     bool noVirtualPerson = false;
     bool latency = false;     ///< show the latency overlay from the start (F6)
+    std::string recordMotion; ///< --record-motion FILE: the motion and controls, for `handdrive replay`; empty = none
 };
 
 /// Registers --input, --size, --mirrored, --pipeline-delay, --profile, --no-pip, --no-avatar,
-/// --latency on `cmd` (--controls is the command's own).
+/// --latency, --record-motion on `cmd` (--controls is the command's own).
 void addGestureOptions(CLI::App* cmd, GestureArgs& args);
 
 struct GestureSetup {

@@ -188,7 +188,10 @@ void LivePipeline::simulationLoop() {
             snapshots_.publish(s);
             continue;
         }
-        if (resetRequested_.exchange(false)) sim_.resetToTrack();
+        if (resetRequested_.exchange(false)) {
+            if (settings_.reset) settings_.reset();
+            else sim_.resetToTrack();
+        }
         int ticks = 0;
         SimSnapshot snap;
         while (due <= now && ticks < maxTicks) {
@@ -207,6 +210,7 @@ void LivePipeline::simulationLoop() {
                 }
                 if (settings_.onApplied)
                     settings_.onApplied(LatencySample{g->frame, g->fromFrame, g->trackMs, g->capturedAt, g->trackedAt, appliedAt});
+                if (settings_.onMotionApplied) settings_.onMotionApplied(g->motion);
             }
             std::optional<Controls> manual;
             {

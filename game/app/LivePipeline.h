@@ -104,6 +104,12 @@ struct LivePipelineSettings {
     /// reserved vector, under the observer's own mutex if another thread reads it while the
     /// pipeline runs). Empty: nothing is recorded.
     std::function<void(const LatencySample&)> onApplied;
+    /// Called on the simulation thread with a gesture sample's motion when a tick first applies it,
+    /// just before that tick's step (`--record-motion`); the same rules as onApplied. Empty: none.
+    std::function<void(const MotionFrame&)> onMotionApplied;
+    /// Puts the car back on the track when a reset is requested, on the simulation thread between
+    /// ticks (a DriveSession passes its own, which records it). Empty: Simulation::resetToTrack.
+    std::function<void()> reset;
 };
 
 class LivePipeline {

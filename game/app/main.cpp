@@ -8,6 +8,7 @@
 #include "app/CalibrateCommand.h"
 #include "app/DriveCommand.h"
 #include "app/PlayCommand.h"
+#include "app/ReplayCommand.h"
 #include "app/ViewCommand.h"
 #include "app/TrackCommand.h"
 
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
     hd::addDriveCommand(app);
     hd::addViewCommand(app);
     hd::addPlayCommand(app);
+    hd::addReplayCommand(app);
     hd::addTrackCommand(app);
     hd::addCalibrateCommand(app);
     try {

@@ -41,8 +41,9 @@ add_test(NAME app_drive_missing_camera_message
 set_tests_properties(app_drive_missing_camera_message PROPERTIES PASS_REGULAR_EXPRESSION "^drive: --input: input 'camera:7': no camera with index 7 could be opened\n$")
 
 # `handdrive drive --input FILE` as a user runs it: a video of a performed drive
-# (`handdrive-synth --perform`), twice for determinism, and the inputs that go wrong.
-add_executable(app_input_file_tests DriveInputFileTest.cpp)
+# (`handdrive-synth --perform`), twice for determinism, and the inputs that go wrong; the same drive
+# recorded with --record-motion and replayed byte for byte, and damaged recordings.
+add_executable(app_input_file_tests DriveInputFileTest.cpp ReplayTest.cpp)
 target_include_directories(app_input_file_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_link_libraries(app_input_file_tests PRIVATE handdrive_synth_perform GTest::gtest_main handdrive_warnings)
 target_compile_definitions(app_input_file_tests PRIVATE
@@ -58,3 +59,8 @@ add_executable(app_live_tests LivePipelineTest.cpp)
 target_link_libraries(app_live_tests PRIVATE handdrive_app GTest::gtest_main handdrive_warnings)
 target_compile_definitions(app_live_tests PRIVATE HANDDRIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(app_live_tests PROPERTIES LABELS live DISCOVERY_TIMEOUT 30)
+
+# The motion recording's text (record and replay): round trips, damage, strict numbers.
+add_executable(app_motion_recording_tests MotionRecordingTest.cpp)
+target_link_libraries(app_motion_recording_tests PRIVATE handdrive_app GTest::gtest_main handdrive_warnings)
+gtest_discover_tests(app_motion_recording_tests)
