@@ -24,6 +24,7 @@ add_library(handdrive_app STATIC
   GestureSetup.cpp
   MotionRecording.cpp MotionRecorder.cpp
   ReplayCommand.cpp
+  PeerReplay.cpp
 )
 target_include_directories(handdrive_app PUBLIC ${CMAKE_SOURCE_DIR}/game ${CMAKE_SOURCE_DIR})
 target_link_libraries(handdrive_app

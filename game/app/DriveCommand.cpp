@@ -31,6 +31,7 @@ struct RenderArgs {
     int height = 720;
     std::string camera = "chase";
     bool debugDraw = false;
+    std::string peerReplay;  // telemetry CSV of another drive, shown as the peer car
 };
 
 /// Runs a drive whose controls come from the hands in `a.input`.
@@ -84,6 +85,14 @@ int runDrive(const DriveOptions& options, bool headless, const RenderArgs& r, co
         g.screenshots.push_back(*shot);
     }
     if (!r.record.empty()) g.video = r.record;
+    if (!r.peerReplay.empty()) {
+        auto peer = loadPeerReplay(r.peerReplay);
+        if (!peer) {
+            std::fprintf(stderr, "drive: --peer-replay: %s\n", peer.error().c_str());
+            return 2;
+        }
+        g.peerReplay = std::move(*peer);
+    }
     if (!headless && !std::getenv("DISPLAY")) {
         std::fputs("drive: no display (DISPLAY is unset); expected --headless\n", stderr);
         return 2;
@@ -117,6 +126,7 @@ int runDrive(const DriveOptions& options, bool headless, const RenderArgs& r, co
     } else {
         const double wall = runHeadless(s);
         std::fputs(driveSummary(s, wall).c_str(), stdout);
+        if (g.peerReplay) std::printf("drive: %s\n", peerSummaryLine(g.peerReplay, s.simulation()).c_str());
         return 0;
     }
     std::fputs(driveSummary(s, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()).c_str(), stdout);
@@ -159,6 +169,8 @@ void addDriveCommand(CLI::App& app) {
     cmd->add_option("--height", render->height, "Rendered frame height, pixels")->check(CLI::Range(64, 8192))->capture_default_str();
     cmd->add_option("--camera", render->camera, "chase, cockpit or orbit")->check(CLI::IsMember({"chase", "cockpit", "orbit"}));
     cmd->add_flag("--debug-draw", render->debugDraw, "Overlay the simulation's debug lines on rendered frames");
+    cmd->add_option("--peer-replay", render->peerReplay,
+                    "Another drive's telemetry CSV shown as the peer car (blue), its lap and gap in the HUD: a ghost, or the peer without a network");
     auto hands = std::make_shared<GestureArgs>();
     addGestureOptions(cmd, *hands);
     cmd->add_option("--controls", hands->controls, "Controls file (hand buttons, gesture settings); default: built in");

@@ -47,6 +47,27 @@ HudData hudFor(const Simulation& sim, const CarState& car, const Controls& appli
     return h;
 }
 
+/// `extras` with the --peer-replay ghost as its peer when it has none (`ghost` holds it).
+FrameExtras withGhost(const FrameExtras& extras, const GameOptions& o, const Simulation& sim, std::optional<PeerGhost>& ghost) {
+    FrameExtras e = extras;
+    if (e.peer || !o.peerReplay) return e;
+    ghost.emplace(o.peerReplay);
+    e.peer = [&sim, g = &*ghost](double t) { return g->at(sim, t); };
+    return e;
+}
+
+/// The frame's overlays with the peer car added when `extras` has one: `peer` and `scratch` hold
+/// what the returned pointer refers to; the HUD gets the peer's line.
+const SceneOverlays* withPeer(const FrameExtras& extras, double timeS, HudData& hud, PeerDisplay& peer, SceneOverlays& scratch) {
+    const SceneOverlays* base = extras.overlays ? extras.overlays() : nullptr;
+    if (!extras.peer) return base;
+    peer = extras.peer(timeS);
+    scratch = base ? *base : SceneOverlays{};
+    scratch.peerCar = peer.visible ? &peer.car : nullptr;
+    hud.peerLine = peer.hudLine;
+    return &scratch;
+}
+
 }  // namespace
 
 // The world model: the committed .glb for the track if there is one, else built now from the same
@@ -131,7 +152,9 @@ ControlPlanner autopilotPlanner(const Simulation& sim) {
 }
 
 int runRenderedDrive(const GameOptions& o, Simulation& sim, const ControlPlanner& planner, const TickFunction& tick,
-                     const FinishedFunction& finished, const FrameExtras& extras) {
+                     const FinishedFunction& finished, const FrameExtras& given) {
+    std::optional<PeerGhost> ghost;
+    const FrameExtras extras = withGhost(given, o, sim, ghost);
     auto ctx = EglContext::create(o.width, o.height);
     if (!ctx) {
         std::fprintf(stderr, "drive: %s\n", ctx.error().c_str());
@@ -158,6 +181,7 @@ int runRenderedDrive(const GameOptions& o, Simulation& sim, const ControlPlanner
     const double frameDt = o.videoFps > 0.0 ? 1.0 / o.videoFps : 1.0;
     double lastHudT = 0.0;
     ImageData img;
+    SceneOverlays peerOverlays;
     auto step = [&](const Controls& c) {
         if (tick) tick(c);
         else sim.step(c);
@@ -168,8 +192,10 @@ int runRenderedDrive(const GameOptions& o, Simulation& sim, const ControlPlanner
         if (extras.message)
             if (std::string m = extras.message(); !m.empty()) hud.message = m;
         if (o.debugDraw) sim.drawDebug((*scene)->debugLines());
+        PeerDisplay peer;
+        const SceneOverlays* overlays = withPeer(extras, t, hud, peer, peerOverlays);
         (*scene)->render(car, ctx->get()->framebufferSize(), ctx->get()->targetFramebuffer(), o.hud ? &hud : nullptr,
-                         static_cast<float>(std::max(t - lastHudT, 1e-3)), extras.overlays ? extras.overlays() : nullptr);
+                         static_cast<float>(std::max(t - lastHudT, 1e-3)), overlays);
         lastHudT = t;
         ctx->get()->readPixels(img);
     };
@@ -207,7 +233,9 @@ int runRenderedDrive(const GameOptions& o, Simulation& sim, const ControlPlanner
 }
 
 int runWindowedGame(const GameOptions& o, Simulation& sim, const ControlPlanner& planner, const TickFunction& tick,
-                    const FinishedFunction& finished, const FrameExtras& extras) {
+                    const FinishedFunction& finished, const FrameExtras& given) {
+    std::optional<PeerGhost> ghost;
+    const FrameExtras extras = withGhost(given, o, sim, ghost);
     auto win = openGameWindow(o, sim);
     if (!win) {
         std::fprintf(stderr, "play: %s\n", win.error().c_str());
@@ -230,6 +258,7 @@ int runWindowedGame(const GameOptions& o, Simulation& sim, const ControlPlanner&
     float fps = 60.0f;
     int frames = 0;
     Controls live;
+    SceneOverlays peerOverlays;
     auto reset = [&] {
         sim.resetToTrack();
         keyboard.reset();
@@ -276,8 +305,10 @@ int runWindowedGame(const GameOptions& o, Simulation& sim, const ControlPlanner&
         if (extras.message)
             if (std::string m = extras.message(); !m.empty()) hud.message = m;
         if (debugDraw) sim.drawDebug((*scene)->debugLines());
-        const HudAction action = (*scene)->render(car, window.framebufferSize(), 0, &hud, static_cast<float>(frameDt),
-                                                  extras.overlays ? extras.overlays() : nullptr);
+        // The peer at the interpolated moment shown, like the player's car.
+        PeerDisplay peer;
+        const SceneOverlays* overlays = withPeer(extras, sim.time() - sim.dt() * (1.0 - static_cast<double>(alpha)), hud, peer, peerOverlays);
+        const HudAction action = (*scene)->render(car, window.framebufferSize(), 0, &hud, static_cast<float>(frameDt), overlays);
         switch (action) {
             case HudAction::Resume: paused = false; break;
             case HudAction::Reset: reset(); paused = false; break;

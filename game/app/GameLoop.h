@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/PeerReplay.h"
 #include "input/InputConfig.h"
 #include "render/Camera.h"
 #include "render/SceneOverlays.h"
@@ -43,6 +44,9 @@ struct GameOptions {
     bool debugDraw = false;          ///< overlay the simulation's DebugDraw lines (F3 toggles in the window)
     InputConfig input;               ///< keys, keyboard steering feel, gamepad dead zones
     int maxFrames = 0;               ///< window: close after this many frames (0 = never; for automated runs)
+    /// --peer-replay: another drive's telemetry shown as the peer car, with its lap and gap in the
+    /// HUD (null = none; FrameExtras::peer, when set, wins).
+    std::shared_ptr<const PeerReplay> peerReplay;
 };
 
 /// Controls for the next tick when nobody is at the keyboard (autopilot, script).
@@ -57,6 +61,8 @@ using FinishedFunction = std::function<bool()>;
 struct FrameExtras {
     std::function<const SceneOverlays*()> overlays;
     std::function<std::string()> message;
+    /// The peer car of a shared world (or a ghost) at the simulated time being drawn, s; null = none.
+    std::function<PeerDisplay(double timeS)> peer;
 };
 
 /// Windowed game. `planner` null = the player drives (keyboard, gamepad if one is connected); set =

@@ -203,6 +203,7 @@ int runHandsDrive(const char* command, DriveSession& s, const GestureSetup& setu
     if (ended) std::printf("%s: %s; the drive ends here\n", command, hands.endMessage().c_str());
     std::printf("%s: %lld frames from %s tracked\n", command, static_cast<long long>(hands.framesTaken()), a.input.c_str());
     std::fputs(driveSummary(s, wall).c_str(), stdout);
+    if (game.peerReplay) std::printf("%s: %s\n", command, peerSummaryLine(game.peerReplay, s.simulation()).c_str());
     return finishRecording(rc);
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "app/TrackingViews.h"
 #include "gesture/Calibration.h"
@@ -59,6 +60,8 @@ int runLiveGame(const GameOptions& o, Simulation& sim, LivePipeline& pipeline, T
         return 1;
     }
     GlfwWindow& window = **win;
+    std::optional<PeerGhost> peer;  // --peer-replay
+    if (o.peerReplay) peer.emplace(o.peerReplay);
     auto scene = makeScene(o, sim, window.handle());  // before the simulation thread owns `sim`
     if (!scene) {
         std::fprintf(stderr, "play: %s\n", scene.error().c_str());
@@ -189,8 +192,20 @@ int runLiveGame(const GameOptions& o, Simulation& sim, LivePipeline& pipeline, T
         hud.message = message;
         if (toggles.latency) hud.debugText = latencyText(pipeline.latency(), 30.0);
         if (debugDraw && snap.debug) (*scene)->debugLines().append(*snap.debug);
-        const HudAction action = (*scene)->render(car, window.framebufferSize(), 0, &hud, static_cast<float>(frameDt),
-                                                  views.overlays(toggles.pictureInPicture, toggles.virtualPerson));
+        const SceneOverlays* overlays = views.overlays(toggles.pictureInPicture, toggles.virtualPerson);
+        SceneOverlays withPeer;
+        PeerDisplay peerNow;
+        if (peer) {
+            // The render thread may not touch the Simulation: the gap comes from the snapshot.
+            const double t = snap.previous.timeS + (snap.current.timeS - snap.previous.timeS) * static_cast<double>(alpha);
+            peer->deliverUntil(t);
+            peerNow = peerDisplay(peer->car(), sim.track(), snap.lap, snap.where.s, snap.current.speedMps, t);
+            withPeer = overlays ? *overlays : SceneOverlays{};
+            withPeer.peerCar = peerNow.visible ? &peerNow.car : nullptr;
+            hud.peerLine = peerNow.hudLine;
+            overlays = &withPeer;
+        }
+        const HudAction action = (*scene)->render(car, window.framebufferSize(), 0, &hud, static_cast<float>(frameDt), overlays);
         switch (action) {
             case HudAction::Resume:
                 if (paused) togglePause();

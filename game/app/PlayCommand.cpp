@@ -28,6 +28,7 @@ struct PlayArgs {
     bool noVsync = false;
     bool noHud = false;
     std::string controls;
+    std::string peerReplay;
     GestureArgs hands;
 };
 
@@ -48,6 +49,14 @@ int runPlay(PlayArgs& a) {
         o.screenshots.push_back(*spec);
     }
     if (!a.record.empty()) o.video = a.record;
+    if (!a.peerReplay.empty()) {
+        auto peer = loadPeerReplay(a.peerReplay);
+        if (!peer) {
+            std::fprintf(stderr, "play: --peer-replay: %s\n", peer.error().c_str());
+            return 2;
+        }
+        o.peerReplay = std::move(*peer);
+    }
     {
         // Keys and sensitivity: --controls FILE, else the defaults shipped in assets/config/controls.json.
         const std::filesystem::path file = a.controls.empty() ? o.dataDir / "assets/config/controls.json" : std::filesystem::path(a.controls);
@@ -122,6 +131,8 @@ void addPlayCommand(CLI::App& app) {
     cmd->add_flag("--debug-draw", a->game.debugDraw, "overlay the simulation's debug lines (wheel rays, velocity; F3 toggles)");
     cmd->add_option("--controls", a->controls, "JSON file with key bindings and steering sensitivity (default assets/config/controls.json)");
     addGestureOptions(cmd, a->hands);
+    cmd->add_option("--peer-replay", a->peerReplay,
+                    "Another drive's telemetry CSV shown as the peer car (a ghost), its lap and gap in the HUD");
     cmd->add_option("--max-frames", a->game.maxFrames, "window: quit after this many frames (automated runs)");
     cmd->add_option("--data-dir", a->dataDir, "folder holding shaders/ and assets/");
     cmd->callback([a] {

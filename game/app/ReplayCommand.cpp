@@ -34,6 +34,8 @@ struct ReplayArgs {
     int width = 1280;
     int height = 720;
     std::string camera = "chase";
+    std::string peerReplay;
+    int maxFrames = 0;
 };
 
 /// Walks the recording alongside the simulation: the controls, resets and motion due at each tick.
@@ -97,6 +99,7 @@ int runReplay(const ReplayArgs& a) {
     g.width = a.width;
     g.height = a.height;
     g.videoFps = a.fps;
+    g.maxFrames = a.maxFrames;
     g.camera = a.camera == "cockpit" ? CameraMode::Cockpit : a.camera == "orbit" ? CameraMode::Orbit : CameraMode::Chase;
     for (const auto& spec : a.screenshots) {
         auto shot = parseScreenshotSpec(spec);
@@ -107,6 +110,14 @@ int runReplay(const ReplayArgs& a) {
         g.screenshots.push_back(*shot);
     }
     if (!a.record.empty()) g.video = a.record;
+    if (!a.peerReplay.empty()) {
+        auto peer = loadPeerReplay(a.peerReplay);
+        if (!peer) {
+            std::fprintf(stderr, "replay: --peer-replay: %s\n", peer.error().c_str());
+            return 2;
+        }
+        g.peerReplay = std::move(*peer);
+    }
     const bool rendered = !g.screenshots.empty() || g.video;
     const bool window = !a.headless && !rendered && std::getenv("DISPLAY");
 
@@ -131,6 +142,7 @@ int runReplay(const ReplayArgs& a) {
                 static_cast<unsigned long long>(s.simulation().tick()), r.motion.size(), r.controls.size(), r.header.mode.c_str(),
                 r.header.input.empty() ? "?" : r.header.input.c_str());
     std::fputs(driveSummary(s, wall).c_str(), stdout);
+    if (g.peerReplay) std::printf("replay: %s\n", peerSummaryLine(g.peerReplay, s.simulation()).c_str());
     std::fflush(stdout);
     if (!r.damage.empty()) std::fprintf(stderr, "replay: %s\n", damageMessage(r, a.file).c_str());
     return rc;
@@ -154,6 +166,8 @@ void addReplayCommand(CLI::App& app) {
     cmd->add_option("--width", a->width, "Rendered frame width, pixels")->check(CLI::Range(64, 8192))->capture_default_str();
     cmd->add_option("--height", a->height, "Rendered frame height, pixels")->check(CLI::Range(64, 8192))->capture_default_str();
     cmd->add_option("--camera", a->camera, "chase, cockpit or orbit")->check(CLI::IsMember({"chase", "cockpit", "orbit"}));
+    cmd->add_option("--peer-replay", a->peerReplay, "Another drive's telemetry CSV shown as the peer car (a ghost), its lap and gap in the HUD");
+    cmd->add_option("--max-frames", a->maxFrames, "Window: quit after this many frames (automated runs)");
     cmd->callback([a] {
         const int rc = runReplay(*a);
         if (rc != 0) {

@@ -42,6 +42,14 @@ std::expected<std::unique_ptr<GameScene>, std::string> GameScene::create(const G
     scene->car_ = std::move(*car);
     if (glm::vec3 lo, hi; carData->bounds(lo, hi)) scene->groundBelowOriginM_ = std::max(0.0f, -lo.y);
     scene->poser_ = std::make_unique<CarPoser>(*scene->car_);
+    // The peer car: the same model with its body repainted (a second upload, about 1 MB).
+    ModelData peerData = *carData;
+    for (Material& m : peerData.materials)
+        if (m.name == "paint") m.baseColor = kPeerPaint;
+    auto peer = GpuModel::upload(peerData);
+    if (!peer) return std::unexpected(peer.error());
+    scene->peerCar_ = std::move(*peer);
+    scene->peerPoser_ = std::make_unique<CarPoser>(*scene->peerCar_);
     if (!scene->poser_->complete())
         scene->warnings_.push_back(carPath.string() + ": no wheel_fl/fr/rl/rr or steering_wheel nodes; they will not move");
 
@@ -112,6 +120,10 @@ HudAction GameScene::render(const CarState& car, glm::ivec2 size, std::uint32_t 
     items_.clear();
     items_.push_back({car_.get(), poser_->root(car), &locals_, true});
     items_.push_back({world_.get(), glm::mat4(1.0f), nullptr, true});
+    if (overlays && overlays->peerCar) {
+        peerPoser_->pose(*overlays->peerCar, peerLocals_);
+        items_.push_back({peerCar_.get(), peerPoser_->root(*overlays->peerCar), &peerLocals_, true});
+    }
     if (overlays && overlays->avatar) avatar_->appendItems(*overlays->avatar, avatarRoot(car, view), items_);
     renderer_->render(view, items_, size, target, car.position);
     if (!debug_.empty()) {

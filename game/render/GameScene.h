@@ -22,6 +22,9 @@ struct GLFWwindow;
 
 namespace hd {
 
+/// Linear RGBA of the peer car's body ("paint" material), told apart from the player's red at a glance.
+inline constexpr glm::vec4 kPeerPaint{0.03f, 0.22f, 0.75f, 1.0f};
+
 struct GameSceneSettings {
     std::filesystem::path dataDir;        ///< holds shaders/ and assets/
     std::filesystem::path carModel;       ///< default: <dataDir>/assets/models/car.glb
@@ -65,6 +68,9 @@ private:
     std::unique_ptr<Renderer> renderer_;
     std::unique_ptr<GpuModel> car_, world_;
     std::unique_ptr<CarPoser> poser_;
+    std::unique_ptr<GpuModel> peerCar_;       ///< the car model repainted kPeerPaint
+    std::unique_ptr<CarPoser> peerPoser_;
+    std::vector<glm::mat4> peerLocals_;
     std::unique_ptr<Hud> hud_;
     std::unique_ptr<PictureInPicture> pip_;
     std::unique_ptr<VirtualPerson> avatar_;

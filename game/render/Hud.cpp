@@ -94,7 +94,8 @@ HudAction Hud::draw(const HudData& d, glm::ivec2 size, float dtS) {
     // Auto-sized ImGui windows measure themselves during their first frame and are hidden in it; a
     // headless screenshot may be that frame, so whenever a window appears (first frame, pause menu,
     // a message), lay the frame out once without drawing.
-    const int shape = (d.paused ? 1 : 0) | (d.message.empty() ? 0 : 2) | (d.checkpointCount > 0 ? 4 : 0) | (d.debugText.empty() ? 0 : 8);
+    const int shape = (d.paused ? 1 : 0) | (d.message.empty() ? 0 : 2) | (d.checkpointCount > 0 ? 4 : 0) | (d.debugText.empty() ? 0 : 8) |
+                      (d.peerLine.empty() ? 0 : 16);
     if (!warmedUp_ || shape != lastShape_) {
         warmedUp_ = true;
         lastShape_ = shape;
@@ -134,6 +135,8 @@ HudAction Hud::layout(const HudData& d, glm::ivec2 size, float dtS) {
     ImGui::Begin("##laps", nullptr, fixed);
     ImGui::Text("LAP %d   %s", d.lap, formatLapTime(d.lapTimeS).c_str());
     ImGui::Text("BEST     %s", d.bestLapS ? formatLapTime(*d.bestLapS).c_str() : "--:--.---");
+    // In the peer car's paint, so the line reads as that car's.
+    if (!d.peerLine.empty()) ImGui::TextColored(ImVec4(0.45f, 0.65f, 1.0f, 1.0f), "%s", d.peerLine.c_str());
     if (d.checkpointCount > 0) {
         char label[32];
         std::snprintf(label, sizeof label, "CP %d/%d", d.checkpoint, d.checkpointCount);

@@ -32,6 +32,7 @@ struct HudData {
     bool paused = false;              ///< shows the pause menu
     CameraMode camera = CameraMode::Chase;
     std::string message;              ///< one-line notice (e.g. "no gamepad: keyboard"), empty = none
+    std::string peerLine;             ///< the peer car's lap and gap (PeerCar.h peerHudLine), under the lap times; empty = no peer
     std::string debugText;            ///< multi-line debug panel, bottom left (the pipeline's latencies), empty = none
 };
 

@@ -4,12 +4,16 @@
 
 #include "render/AvatarPose.h"
 #include "render/ImageView.h"
+#include "sim/CarState.h"
 
 namespace hd {
 
 struct SceneOverlays {
     const ImageView* pip = nullptr;      ///< camera picture with the gesture overlay, top-right corner
     const AvatarPose* avatar = nullptr;  ///< the virtual person beside the road (cockpit: ahead, right)
+    /// The other car of a shared world (game/sim/PeerCar.h), drawn in the peer paint (kPeerPaint);
+    /// only position and orientation are used (its wheels sit at the model's rest places).
+    const CarState* peerCar = nullptr;
 };
 
 }  // namespace hd

@@ -12,6 +12,7 @@ add_library(handdrive_sim
   Autopilot.cpp
   DriveScript.cpp
   Telemetry.cpp
+  PeerCar.cpp
 )
 target_include_directories(handdrive_sim PUBLIC ${CMAKE_SOURCE_DIR}/game)
 target_link_libraries(handdrive_sim

@@ -60,7 +60,18 @@ target_link_libraries(app_live_tests PRIVATE handdrive_app GTest::gtest_main han
 target_compile_definitions(app_live_tests PRIVATE HANDDRIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(app_live_tests PROPERTIES LABELS live DISCOVERY_TIMEOUT 30)
 
-# The motion recording's text (record and replay): round trips, damage, strict numbers.
-add_executable(app_motion_recording_tests MotionRecordingTest.cpp)
+# The motion recording's text (record and replay): round trips, damage, strict numbers; the peer
+# car fed from another drive's telemetry (PeerReplay, peerDisplay).
+add_executable(app_motion_recording_tests MotionRecordingTest.cpp PeerReplayTest.cpp)
 target_link_libraries(app_motion_recording_tests PRIVATE handdrive_app GTest::gtest_main handdrive_warnings)
+target_compile_definitions(app_motion_recording_tests PRIVATE HANDDRIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(app_motion_recording_tests)
+
+# --peer-replay through the executable: the peer's lap and gap, the peer car in a headless
+# screenshot, a bad file.
+add_executable(app_peer_tests PeerDriveTest.cpp)
+target_include_directories(app_peer_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(app_peer_tests PRIVATE handdrive_app GTest::gtest_main handdrive_warnings)
+target_compile_definitions(app_peer_tests PRIVATE HANDDRIVE_EXE="$<TARGET_FILE:handdrive>" HANDDRIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(app_peer_tests handdrive)
+gtest_discover_tests(app_peer_tests PROPERTIES LABELS headless)

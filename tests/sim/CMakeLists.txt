@@ -8,6 +8,7 @@ add_executable(sim_tests
   UnitTests.cpp
   SimulationTest.cpp
   CarSettingsFileTest.cpp
+  PeerCarTest.cpp
 )
 target_link_libraries(sim_tests PRIVATE handdrive_sim GTest::gtest_main handdrive_warnings)
 target_compile_definitions(sim_tests PRIVATE HANDDRIVE_DATA_DIR="${HANDDRIVE_DATA_DIR}")
