@@ -104,6 +104,11 @@ int runDrive(const DriveOptions& options, bool headless, const RenderArgs& r, co
         }
         return runGestureDrive(options, headless, g, hands);
     }
+    if (!hands.recordMotion.empty()) {
+        // Scripts and the autopilot are deterministic already: the script or the autopilot is the recording.
+        std::fputs("drive: --record-motion records drives with the hands (--input SOURCE); a --script or --autopilot drive replays as it is\n", stderr);
+        return 2;
+    }
     if (options.script.has_value() == options.autopilot) {
         std::fputs("drive: expected exactly one of --input SOURCE, --script FILE or --autopilot\n", stderr);
         return 2;

@@ -89,6 +89,10 @@ int runPlay(PlayArgs& a) {
         }
         return runHandsDrive("play", **session, *setup, a.hands, o, !headless);
     }
+    if (!a.hands.recordMotion.empty()) {
+        std::fputs("play: --record-motion records the gesture game (--input SOURCE); the keyboard game is not recorded yet\n", stderr);
+        return 2;
+    }
     auto track = Track::load(trackPath(o.dataDir, o.trackName));
     if (!track) {
         std::fprintf(stderr, "play: %s\n", track.error().c_str());

@@ -75,3 +75,8 @@ target_link_libraries(app_peer_tests PRIVATE handdrive_app GTest::gtest_main han
 target_compile_definitions(app_peer_tests PRIVATE HANDDRIVE_EXE="$<TARGET_FILE:handdrive>" HANDDRIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(app_peer_tests handdrive)
 gtest_discover_tests(app_peer_tests PROPERTIES LABELS headless)
+
+# --record-motion records drives with the hands; elsewhere it says so in one line instead of ignoring it.
+add_test(NAME app_record_motion_needs_hands
+  COMMAND handdrive drive --headless --autopilot --duration 1 --record-motion ${app_out}/autopilot.rec)
+set_tests_properties(app_record_motion_needs_hands PROPERTIES PASS_REGULAR_EXPRESSION "^drive: --record-motion records drives with the hands")
