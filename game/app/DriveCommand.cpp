@@ -86,7 +86,7 @@ int runDrive(const DriveOptions& options, bool headless, const RenderArgs& r, co
     }
     if (!r.record.empty()) g.video = r.record;
     if (!r.peerReplay.empty()) {
-        auto peer = loadPeerReplay(r.peerReplay);
+        auto peer = loadPeerReplay(r.peerReplay, options.dataDir);
         if (!peer) {
             std::fprintf(stderr, "drive: --peer-replay: %s\n", peer.error().c_str());
             return 2;
@@ -175,7 +175,7 @@ void addDriveCommand(CLI::App& app) {
     cmd->add_option("--camera", render->camera, "chase, cockpit or orbit")->check(CLI::IsMember({"chase", "cockpit", "orbit"}));
     cmd->add_flag("--debug-draw", render->debugDraw, "Overlay the simulation's debug lines on rendered frames");
     cmd->add_option("--peer-replay", render->peerReplay,
-                    "Another drive's telemetry CSV shown as the peer car (blue), its lap and gap in the HUD: a ghost, or the peer without a network");
+                    "Another drive's telemetry CSV or motion recording (--record-motion) shown as the peer car (blue), its lap and gap in the HUD: a ghost, or the peer without a network");
     auto hands = std::make_shared<GestureArgs>();
     addGestureOptions(cmd, *hands);
     cmd->add_option("--controls", hands->controls, "Controls file (hand buttons, gesture settings); default: built in");

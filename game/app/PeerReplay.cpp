@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "app/DriveSession.h"
+#include "app/ReplayCursor.h"
 #include "common/TextFile.h"
 #include "sim/Telemetry.h"
 
@@ -83,8 +85,53 @@ std::expected<PeerReplay, std::string> PeerReplay::load(const std::filesystem::p
     return fromText(*text, file.string(), packetIntervalS, latencyS);
 }
 
-std::expected<std::shared_ptr<const PeerReplay>, std::string> loadPeerReplay(const std::filesystem::path& file) {
-    auto r = PeerReplay::load(file);
+std::expected<PeerReplay, std::string> PeerReplay::fromRecording(const MotionRecording& r, const std::filesystem::path& dataDir,
+                                                                 double packetIntervalS, double latencyS) {
+    DriveOptions o;
+    o.dataDir = dataDir;
+    o.track = r.header.track;
+    if (!r.header.car.empty()) o.car = r.header.car;
+    o.tickRateHz = r.header.tickRateHz;
+    auto session = DriveSession::create(o);
+    if (!session) return std::unexpected(session.error());
+    DriveSession& s = **session;
+    ReplayCursor cursor(r, s);
+    PeerReplay out;
+    double nextSendS = 0.0;
+    const auto sample = [&] {
+        const Simulation& sim = s.simulation();
+        if (sim.time() + 1e-9 < nextSendS) return;
+        nextSendS += packetIntervalS > 0.0 ? packetIntervalS : sim.dt();
+        PeerCarSample p;
+        p.sequence = static_cast<std::uint32_t>(out.samples_.size());
+        p.sentTimeS = sim.time();
+        p.receivedTimeS = sim.time() + latencyS;
+        p.position = sim.car().position;
+        p.yawRad = sim.car().yawRad;
+        p.speedMps = sim.car().speedMps;
+        p.lap = sim.laps().lap();
+        out.samples_.push_back(p);
+    };
+    sample();
+    while (!cursor.finished()) {
+        s.step(cursor.next());
+        sample();
+    }
+    return out;
+}
+
+std::expected<std::shared_ptr<const PeerReplay>, std::string> loadPeerReplay(const std::filesystem::path& file, const std::filesystem::path& dataDir) {
+    auto text = readTextFile(file, "cannot open the peer's drive");
+    if (!text) return std::unexpected(text.error());
+    std::expected<PeerReplay, std::string> r = std::unexpected(std::string());
+    if (std::string_view(*text).starts_with(kMotionRecordingMagic)) {
+        std::string error;
+        const auto recording = parseMotionRecording(*text, file.string(), &error);
+        if (!recording) return std::unexpected(error);
+        r = PeerReplay::fromRecording(*recording, dataDir);
+    } else {
+        r = PeerReplay::fromText(*text, file.string());
+    }
     if (!r) return std::unexpected(r.error());
     return std::make_shared<const PeerReplay>(std::move(*r));
 }

@@ -2,7 +2,7 @@
 // PeerReplay and PeerDisplay: the consumer side of the shared world without a network.
 //
 // PeerReplay plays another drive's telemetry CSV (game/sim/Telemetry.h; `drive --telemetry`,
-// `replay --telemetry`) as the peer's stream: one PeerCarSample per packet interval of its
+// `replay --telemetry`), or a motion recording replayed, as the peer's stream: one PeerCarSample per packet interval of its
 // simulated time (default 30 Hz), "received" at that same local time plus a fixed latency. Fed to a
 // PeerCar, it is a ghost car, and the stand-in for the network in tests (`--peer-replay FILE`).
 //
@@ -18,6 +18,7 @@
 #include <string_view>
 #include <vector>
 
+#include "app/MotionRecording.h"
 #include "sim/PeerCar.h"
 #include "sim/Simulation.h"
 
@@ -34,6 +35,11 @@ public:
     static std::expected<PeerReplay, std::string> fromText(std::string_view text, std::string_view name, double packetIntervalS = 1.0 / 30.0,
                                                            double latencyS = 0.0);
 
+    /// A motion recording (MOTION_RECORDING.md) replayed headless into its own simulation, sampled
+    /// the same way; the track and car come from `dataDir` and the header. Damage ends it early.
+    static std::expected<PeerReplay, std::string> fromRecording(const MotionRecording& recording, const std::filesystem::path& dataDir,
+                                                                double packetIntervalS = 1.0 / 30.0, double latencyS = 0.0);
+
     /// By receive time.
     const std::vector<PeerCarSample>& samples() const { return samples_; }
 
@@ -41,8 +47,9 @@ private:
     std::vector<PeerCarSample> samples_;
 };
 
-/// PeerReplay::load, shared (the game loops and the summary read the same samples).
-std::expected<std::shared_ptr<const PeerReplay>, std::string> loadPeerReplay(const std::filesystem::path& file);
+/// A telemetry CSV (PeerReplay::load) or a motion recording (fromRecording, told by its first line),
+/// shared (the game loops and the summary read the same samples).
+std::expected<std::shared_ptr<const PeerReplay>, std::string> loadPeerReplay(const std::filesystem::path& file, const std::filesystem::path& dataDir);
 
 /// What the scene and the HUD show of the peer at one moment.
 struct PeerDisplay {

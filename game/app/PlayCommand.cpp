@@ -50,7 +50,7 @@ int runPlay(PlayArgs& a) {
     }
     if (!a.record.empty()) o.video = a.record;
     if (!a.peerReplay.empty()) {
-        auto peer = loadPeerReplay(a.peerReplay);
+        auto peer = loadPeerReplay(a.peerReplay, o.dataDir);
         if (!peer) {
             std::fprintf(stderr, "play: --peer-replay: %s\n", peer.error().c_str());
             return 2;
@@ -136,7 +136,7 @@ void addPlayCommand(CLI::App& app) {
     cmd->add_option("--controls", a->controls, "JSON file with key bindings and steering sensitivity (default assets/config/controls.json)");
     addGestureOptions(cmd, a->hands);
     cmd->add_option("--peer-replay", a->peerReplay,
-                    "Another drive's telemetry CSV shown as the peer car (a ghost), its lap and gap in the HUD");
+                    "Another drive's telemetry CSV or motion recording (--record-motion) shown as the peer car (a ghost), its lap and gap in the HUD");
     cmd->add_option("--max-frames", a->game.maxFrames, "window: quit after this many frames (automated runs)");
     cmd->add_option("--data-dir", a->dataDir, "folder holding shaders/ and assets/");
     cmd->callback([a] {

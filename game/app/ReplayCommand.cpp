@@ -12,6 +12,7 @@
 #include "app/DriveSession.h"
 #include "app/GameLoop.h"
 #include "app/MotionRecording.h"
+#include "app/ReplayCursor.h"
 #include "common/TextFile.h"
 
 #ifndef HANDDRIVE_DATA_DIR
@@ -36,33 +37,6 @@ struct ReplayArgs {
     std::string camera = "chase";
     std::string peerReplay;
     int maxFrames = 0;
-};
-
-/// Walks the recording alongside the simulation: the controls, resets and motion due at each tick.
-class ReplayCursor {
-public:
-    ReplayCursor(const MotionRecording& r, DriveSession& s) : r_(r), s_(s) { current_.zone = PedalZone::Neutral; }
-
-    /// The controls for the tick about to run, after the resets recorded before it.
-    Controls next() {
-        const std::uint64_t tick = s_.simulation().tick();
-        while (reset_ < r_.resets.size() && r_.resets[reset_] <= tick) {
-            if (r_.resets[reset_++] == tick) s_.resetToTrack();
-        }
-        while (controls_ < r_.controls.size() && r_.controls[controls_].tick <= tick) current_ = r_.controls[controls_++].controls;
-        while (motion_ < r_.motion.size() && r_.motion[motion_].tick <= tick) lastMotion_ = &r_.motion[motion_++].motion;
-        return current_;
-    }
-    bool finished() const { return s_.simulation().tick() >= r_.playableTicks; }
-    /// The motion frame taken last (null before the first).
-    const MotionFrame* lastMotion() const { return lastMotion_; }
-
-private:
-    const MotionRecording& r_;
-    DriveSession& s_;
-    std::size_t controls_ = 0, motion_ = 0, reset_ = 0;
-    Controls current_;
-    const MotionFrame* lastMotion_ = nullptr;
 };
 
 int runReplay(const ReplayArgs& a) {
@@ -111,7 +85,7 @@ int runReplay(const ReplayArgs& a) {
     }
     if (!a.record.empty()) g.video = a.record;
     if (!a.peerReplay.empty()) {
-        auto peer = loadPeerReplay(a.peerReplay);
+        auto peer = loadPeerReplay(a.peerReplay, a.dataDir);
         if (!peer) {
             std::fprintf(stderr, "replay: --peer-replay: %s\n", peer.error().c_str());
             return 2;
@@ -166,7 +140,7 @@ void addReplayCommand(CLI::App& app) {
     cmd->add_option("--width", a->width, "Rendered frame width, pixels")->check(CLI::Range(64, 8192))->capture_default_str();
     cmd->add_option("--height", a->height, "Rendered frame height, pixels")->check(CLI::Range(64, 8192))->capture_default_str();
     cmd->add_option("--camera", a->camera, "chase, cockpit or orbit")->check(CLI::IsMember({"chase", "cockpit", "orbit"}));
-    cmd->add_option("--peer-replay", a->peerReplay, "Another drive's telemetry CSV shown as the peer car (a ghost), its lap and gap in the HUD");
+    cmd->add_option("--peer-replay", a->peerReplay, "Another drive's telemetry CSV or motion recording (--record-motion) shown as the peer car (a ghost), its lap and gap in the HUD");
     cmd->add_option("--max-frames", a->maxFrames, "Window: quit after this many frames (automated runs)");
     cmd->callback([a] {
         const int rc = runReplay(*a);

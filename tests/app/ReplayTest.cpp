@@ -72,6 +72,14 @@ TEST_F(Replay, AGestureDriveFromAVideoReplaysByteForByte) {
     EXPECT_EQ(linesNaming(r.output, "271 motion frames"), 1) << r.output;
 }
 
+TEST_F(Replay, ARecordingIsAlsoAPeerCar) {
+    // The recording as its own ghost (--peer-replay takes a recording as well as telemetry): shown
+    // 100 ms back, so 0.1 s behind at the end.
+    const CliRun r = replay(*dir_, *dir_ / "drive.rec", "--peer-replay " + (*dir_ / "drive.rec").string());
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(linesNaming(r.output, "replay: peer: lap 1, -0.1 s"), 1) << r.output;
+}
+
 TEST_F(Replay, ACutShortRecordingPlaysToTheCutAndSaysWhere) {
     const std::string text = readAll(*dir_ / "drive.rec");
     const auto cut = *dir_ / "cut.rec";
