@@ -2,15 +2,9 @@
 
 #include <cmath>
 
-namespace hd {
+#include "common/JsonFile.h"
 
-std::expected<nlohmann::json, std::string> parseJson(std::string_view text, const std::string& source) {
-    try {
-        return nlohmann::json::parse(text);
-    } catch (const nlohmann::json::exception& e) {
-        return std::unexpected(source + ": not valid JSON (" + std::string(e.what()) + ")");
-    }
-}
+namespace hd {
 
 std::expected<double, std::string> requiredNumber(const nlohmann::json& o, const char* key, double lo, double hi,
                                                   const std::string& where) {
@@ -35,7 +29,7 @@ std::expected<void, std::string> onlyKnownFields(const nlohmann::json& o, std::i
     for (auto it = o.begin(); it != o.end(); ++it) {
         bool ok = false;
         for (const char* a : allowed) ok = ok || it.key() == a;
-        if (!ok) return std::unexpected(where + ": unknown field '" + it.key() + "'");
+        if (!ok) return std::unexpected(where + ": unknown field " + quotedKey(it.key()));
     }
     return {};
 }

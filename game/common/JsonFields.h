@@ -1,6 +1,7 @@
 #pragma once
 // JsonFields: the checks every JSON data-file loader makes of its fields, each failing with one
-// line that names where (file and entry), the field and what was expected.
+// line that names where (file and entry), the field and what was expected. The text itself is
+// parsed by common/JsonFile.h, the one guarded JSON parser.
 
 #include <expected>
 #include <initializer_list>
@@ -11,9 +12,6 @@
 
 namespace hd {
 
-/// Parses a whole JSON text; a syntax error or a number that does not fit a double is one line
-/// "<source>: not valid JSON (...)". Never throws.
-std::expected<nlohmann::json, std::string> parseJson(std::string_view text, const std::string& source);
 /// `object[key]`: a finite number within [lo, hi]. Missing is an error.
 std::expected<double, std::string> requiredNumber(const nlohmann::json& object, const char* key, double lo, double hi,
                                                   const std::string& where);

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/JsonFields.h"
+#include "common/JsonFile.h"
 #include "common/TextFile.h"
 
 namespace hd {

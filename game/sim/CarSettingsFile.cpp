@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/JsonFile.h"
 #include "common/TextFile.h"
 
 namespace hd {
@@ -92,8 +93,9 @@ std::expected<CarSettings, std::string> parseCarSettings(std::string_view text, 
     using nlohmann::json;
     const std::string src(source);
     auto fail = [&](const std::string& why) { return std::unexpected(src + ": " + why); };
-    const json j = json::parse(text.begin(), text.end(), nullptr, false);
-    if (j.is_discarded()) return fail("malformed JSON (expected an object of car settings)");
+    auto parsed = parseJson(text, src);
+    if (!parsed) return std::unexpected(parsed.error());
+    const json& j = *parsed;
     if (!j.is_object()) return fail("expected a JSON object of car settings");
     CarSettings s = base;
     for (auto it = j.begin(); it != j.end(); ++it) {
@@ -135,7 +137,7 @@ std::expected<CarSettings, std::string> parseCarSettings(std::string_view text, 
                 s.gearRatios.push_back(static_cast<float>(r));
             }
         }
-        if (!known) return fail("unknown field '" + key + "' (see carSettingsKeys() in game/sim/CarSettingsFile.h)");
+        if (!known) return fail("unknown field " + quotedKey(key) + " (see carSettingsKeys() in game/sim/CarSettingsFile.h)");
     }
     if (s.cogHeightM <= s.bodyGroundClearanceM + 0.1f)
         return fail("field 'cog_height_m': expected at least 0.1 m above body_ground_clearance_m");

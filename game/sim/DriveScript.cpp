@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/JsonFile.h"
 #include "common/TextFile.h"
 
 namespace hd {
@@ -29,15 +30,9 @@ std::expected<DriveScript, std::string> DriveScript::load(const std::filesystem:
 std::expected<DriveScript, std::string> DriveScript::parse(std::string_view text, std::string_view source) {
     using nlohmann::json;
     const std::string src(source);
-    json doc;
-    try {
-        doc = json::parse(text.begin(), text.end());
-    } catch (const json::parse_error& e) {
-        // nlohmann's message carries the line and column; keep only its text after "parse error".
-        std::string what = e.what();
-        const auto at = what.find("parse error");
-        return std::unexpected(src + ": malformed JSON: " + (at == std::string::npos ? what : what.substr(at)));
-    }
+    auto parsed = parseJson(text, src);
+    if (!parsed) return std::unexpected(parsed.error());
+    const json& doc = *parsed;
     if (!doc.is_array())
         return std::unexpected(src + ": expected a JSON array of entries like {\"t\": 0, \"zone\": \"forward\"}");
     if (doc.empty()) return std::unexpected(src + ": expected at least one entry");
@@ -88,11 +83,11 @@ std::expected<DriveScript, std::string> DriveScript::parse(std::string_view text
                     return std::unexpected(where + "field 'zone': expected one of \"none\", \"forward\", \"neutral\", \"brake\", \"reverse\"");
                 current.zone = *z;
             } else {
-                return std::unexpected(where + "unknown field '" + key +
-                                       "' (expected t, zone, steer, throttle, brake, reverse)");
+                return std::unexpected(where + "unknown field " + quotedKey(key) +
+                                       " (expected t, zone, steer, throttle, brake, reverse)");
             }
         }
-        script.entries_.push_back({e["t"].get<double>(), current});
+        script.entries_.push_back({e.at("t").get<double>(), current});
     }
     return script;
 }

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/JsonFile.h"
 #include "common/TextFile.h"
 
 namespace hd {
@@ -69,8 +70,9 @@ std::expected<Track, std::string> Track::fromJson(std::string_view text, std::st
     using nlohmann::json;
     const std::string src(source);
     auto fail = [&](const std::string& why) { return std::unexpected(src + ": " + why); };
-    json j = json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
-    if (j.is_discarded()) return fail("malformed JSON (expected a track object, see assets/tracks/README.md)");
+    auto parsed = parseJson(text, src);
+    if (!parsed) return std::unexpected(parsed.error());
+    const json& j = *parsed;
     if (!j.is_object()) return fail("expected a JSON object at the top level");
 
     TrackDefinition def;
@@ -129,8 +131,8 @@ std::expected<Track, std::string> Track::fromJson(std::string_view text, std::st
                 }
             }
         } else {
-            err = "unknown field '" + key +
-                  "' (expected name, width, kerb_width, grass_width, barrier_height, sample_spacing, checkpoints, points)";
+            err = "unknown field " + quotedKey(key) +
+                  " (expected name, width, kerb_width, grass_width, barrier_height, sample_spacing, checkpoints, points)";
         }
         if (err) return fail(*err);
     }

@@ -49,7 +49,12 @@ TEST(GestureProfile, BadFieldsAreOneLineErrorsNamingTheField) {
     EXPECT_NE(nan.error().find("p.json: wheel.radius: expected a number"), std::string::npos);
     auto huge = replace("\"radius\": 1.38", "\"radius\": 1e400");
     ASSERT_FALSE(huge.has_value());
-    EXPECT_NE(huge.error().find("p.json"), std::string::npos);
+    EXPECT_NE(huge.error().find("p.json: wheel.radius (line "), std::string::npos) << huge.error();
+    EXPECT_NE(huge.error().find("1e400 does not fit a double (expected a finite number)"), std::string::npos) << huge.error();
+    auto twice = replace("\"radius\": 1.38", "\"radius\": 1.38, \"radius\": 1.5");
+    ASSERT_FALSE(twice.has_value());
+    EXPECT_NE(twice.error().find("p.json: wheel (line "), std::string::npos) << twice.error();
+    EXPECT_NE(twice.error().find("field 'radius' appears twice"), std::string::npos) << twice.error();
     auto order = replace("3.06", "6.0");
     ASSERT_FALSE(order.has_value());
     EXPECT_NE(order.error().find("pedals.borders: expected three increasing heights"), std::string::npos);

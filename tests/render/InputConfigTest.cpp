@@ -33,7 +33,7 @@ TEST(InputConfig, BadFilesNameTheFieldInOneLine) {
         EXPECT_FALSE(c) << text;
         return c ? std::string() : c.error();
     };
-    EXPECT_NE(bad("{not json").find("controls.json: not valid JSON"), std::string::npos);
+    EXPECT_NE(bad("{not json").find("controls.json: line 1, column 3: not valid JSON"), std::string::npos);
     EXPECT_NE(bad(R"({"keyboard": {"steer_rate": -1}})").find("keyboard.steer_rate"), std::string::npos);
     EXPECT_NE(bad(R"({"keyboard": {"steer_rate": "fast"}})").find("expected a number"), std::string::npos);
     EXPECT_NE(bad(R"({"keyboard": {"keys": {"left": ["NOPE"]}}})").find("unknown key \"NOPE\""), std::string::npos);
@@ -66,7 +66,10 @@ TEST(InputConfig, HandButtonsAndGestures) {
     };
     EXPECT_NE(bad(R"({"hand_buttons": {"left_fist": "jump"}})").find("controls.json: hand_buttons.left_fist: expected"), std::string::npos);
     EXPECT_NE(bad(R"({"hand_buttons": {"left_thumb": "camera"}})").find("unknown field 'left_thumb'"), std::string::npos);
-    EXPECT_NE(bad(R"({"gestures": {"full_lock_deg": 1e400}})").find("controls.json: not valid JSON"), std::string::npos);
+    EXPECT_EQ(bad(R"({"gestures": {"full_lock_deg": 1e400}})"),
+              "controls.json: gestures.full_lock_deg (line 1, column 32): 1e400 does not fit a double (expected a finite number)");
+    EXPECT_NE(bad(R"({"gamepad": {"steer_exponent": 2, "steer_exponent": 3}})").find("controls.json: gamepad (line 1, column 50): field 'steer_exponent' appears twice"),
+              std::string::npos);
     EXPECT_NE(bad(R"({"gestures": {"full_lock_deg": 5}})").find("controls.json: gestures.full_lock_deg: expected"), std::string::npos);
     EXPECT_NE(bad(R"({"gestures": {"dead_zone_deg": "small"}})").find("gestures.dead_zone_deg: expected a number"), std::string::npos);
 }

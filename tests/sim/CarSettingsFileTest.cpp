@@ -45,7 +45,13 @@ TEST(CarSettingsFile, ErrorsNameFileAndField) {
     EXPECT_NE(bad(R"({"torque_curve": [[3000, 100], [2000, 100]]})").find("torque_curve[1]"), std::string::npos);
     EXPECT_NE(bad(R"({"gear_ratios": [3, 3.5]})").find("gear_ratios[1]"), std::string::npos);
     EXPECT_NE(bad("[1, 2]").find("expected a JSON object"), std::string::npos);
-    EXPECT_NE(bad("{").find("malformed JSON"), std::string::npos);
+    EXPECT_NE(bad("{").find("car.json: line 1, column 2: not valid JSON"), std::string::npos);
+    // Issue 11: overflow and repeated fields.
+    EXPECT_EQ(bad(R"({"mass_kg": 1e400})"), "car.json: mass_kg (line 1, column 13): 1e400 does not fit a double (expected a finite number)");
+    EXPECT_NE(bad(R"({"torque_curve": [[1000, 100], [2000, -1e999]]})").find("car.json: torque_curve[1][1] "), std::string::npos);
+    EXPECT_NE(bad(R"({"mass_kg": 1200, "mass_kg": 1300})").find("car.json: line 1, column 27: field 'mass_kg' appears twice"),
+              std::string::npos)
+        << bad(R"({"mass_kg": 1200, "mass_kg": 1300})");
     auto missing = loadCarSettings("/no/car.json");
     ASSERT_FALSE(missing);
     EXPECT_NE(missing.error().find("/no/car.json: cannot open"), std::string::npos);

@@ -51,8 +51,29 @@ TEST(DriveScript, MissingFileNamesTheFile) {
 
 TEST(DriveScript, MalformedJsonSaysWhere) {
     const std::string e = parseError(R"([{"t":0, "zone": "forward"},)");
-    EXPECT_TRUE(contains(e, "drive.json: malformed JSON")) << e;
+    EXPECT_TRUE(contains(e, "drive.json: [1] (line 1, column 29): not valid JSON: syntax error")) << e;
     EXPECT_TRUE(contains(e, "line")) << e;
+}
+
+// Issue 11: a number that does not fit a double used to abort the program (nlohmann's out_of_range.406
+// escaped, exit 134). Now it is one line naming the file, the entry and the field.
+TEST(DriveScript, ANumberThatDoesNotFitADoubleIsOneLine) {
+    const std::string steer = parseError(R"([{"t":0,"steer":1e400}])");
+    EXPECT_EQ(steer, "drive.json: [0].steer (line 1, column 17): 1e400 does not fit a double (expected a finite number)");
+    const std::string t = parseError(R"([{"t":0},{"t":1e400,"zone":"forward"}])");
+    EXPECT_TRUE(contains(t, "drive.json: [1].t (line 1, column 15): 1e400 does not fit a double")) << t;
+    EXPECT_TRUE(contains(parseError(R"([{"t":0,"throttle":-1e999}])"), "[0].throttle")) ;
+}
+
+TEST(DriveScript, AFieldGivenTwiceIsAnError) {
+    const std::string e = parseError(R"([{"t":0,"steer":0.5,"steer":-0.5}])");
+    EXPECT_TRUE(contains(e, "drive.json: [0] (line 1, column 27): field 'steer' appears twice (expected each field once)")) << e;
+}
+
+TEST(DriveScript, AKeyWithANewlineStaysOneLine) {
+    const std::string e = parseError(R"([{"t":0,"a\nb":1}])");
+    EXPECT_TRUE(contains(e, "unknown field 'a\\x0ab'")) << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
 }
 
 TEST(DriveScript, UnknownFieldNamesEntryAndField) {

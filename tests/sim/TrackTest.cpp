@@ -126,13 +126,20 @@ TEST(Track, JsonErrorsNameTheFileAndField) {
     EXPECT_NE(e1.error().find("t.json: unknown field 'widht'"), std::string::npos) << e1.error();
     auto e2 = Track::fromJson("{", "t.json");
     ASSERT_FALSE(e2);
-    EXPECT_NE(e2.error().find("t.json: malformed JSON"), std::string::npos);
+    EXPECT_NE(e2.error().find("t.json: line 1, column 2: not valid JSON"), std::string::npos) << e2.error();
     auto e3 = Track::fromJson(R"({"points": [[0,0],[0,"a"]]})", "t.json");
     ASSERT_FALSE(e3);
     EXPECT_NE(e3.error().find("'points[1].z': expected a number"), std::string::npos) << e3.error();
     auto e4 = Track::fromJson(R"({"width": 10})", "t.json");
     ASSERT_FALSE(e4);
     EXPECT_NE(e4.error().find("missing field 'points'"), std::string::npos);
+    // Issue 11: overflow and repeated fields, each one line naming the file and the field.
+    auto e6 = Track::fromJson(R"({"points": [[0,0],[0,1e400]]})", "t.json");
+    ASSERT_FALSE(e6);
+    EXPECT_EQ(e6.error(), "t.json: points[1][1] (line 1, column 22): 1e400 does not fit a double (expected a finite number)");
+    auto e7 = Track::fromJson(R"({"width": 10, "width": 12, "points": []})", "t.json");
+    ASSERT_FALSE(e7);
+    EXPECT_NE(e7.error().find("t.json: line 1, column 21: field 'width' appears twice"), std::string::npos) << e7.error();
     auto e5 = Track::load("/no/such/track.json");
     ASSERT_FALSE(e5);
     EXPECT_NE(e5.error().find("/no/such/track.json: cannot open"), std::string::npos);
