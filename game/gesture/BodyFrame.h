@@ -12,6 +12,7 @@ namespace hd {
 struct BodyPoint {
     float x = 0.0f;  ///< face radii towards the person's right
     float y = 0.0f;  ///< face radii downwards
+    bool operator==(const BodyPoint&) const = default;
 };
 
 struct BodyFrame {

@@ -24,6 +24,8 @@ struct WheelGeometry {
     float restAngleRad = 0.0f;        ///< the hand's angle about the hub at rest (0: level with the hub, on the person's right)
     float fullRightRad = 120.0f * kDegToRad;  ///< hand travel for full right lock, rad (> 0)
     float fullLeftRad = 120.0f * kDegToRad;   ///< hand travel for full left lock, rad (> 0)
+    // GestureProfile's defaulted == needs it (GCC let the deleted one pass; clang rejects it).
+    bool operator==(const WheelGeometry&) const = default;
 };
 
 struct SteeringSettings {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <set>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -336,38 +337,31 @@ std::expected<void, std::string> convertNodes(const tinygltf::Model& m, ModelDat
     return {};
 }
 
+bool isBinary(std::string_view bytes) { return bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0; }
+
 bool isBinaryFile(const std::filesystem::path& path) {
     std::ifstream f(path, std::ios::binary);
     char magic[4] = {};
     f.read(magic, 4);
-    return f.gcount() == 4 && std::memcmp(magic, "glTF", 4) == 0;
+    return f.gcount() == 4 && isBinary(std::string_view(magic, 4));
 }
 
-}  // namespace
+// In-memory loads have no directory: a file's external buffers and images are reported missing
+// rather than looked up relative to wherever the process happens to run.
+bool noFileExists(const std::string&, void*) { return false; }
+std::string keepPath(const std::string& path, void*) { return path; }
+bool noFileRead(std::vector<unsigned char>*, std::string* err, const std::string& path, void*) {
+    if (err) *err += "external file '" + path + "' is not read when loading from memory\n";
+    return false;
+}
+bool noFileWrite(std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; }
 
-std::expected<ModelData, std::string> loadGltf(const std::filesystem::path& path, const GltfLoadOptions& options) {
-    const std::string file = path.string();
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) return std::unexpected(file + ": no such file");
-
+// HandDrive's own checks of what tinygltf loaded (extensions, accessors, indices, node links), the
+// same for a file and for bytes in memory.
+std::expected<ModelData, std::string> convertModel(const tinygltf::Model& model, const std::string& file,
+                                                   const GltfLoadOptions& options) {
     // Extensions we understand enough to draw correctly; anything else that is *required* fails.
     static const std::set<std::string> kSupported = {"KHR_materials_emissive_strength"};
-
-    tinygltf::Model model;
-    tinygltf::TinyGLTF ctx;
-    std::string err, warn;
-    bool ok = false;
-    try {
-        ok = isBinaryFile(path) ? ctx.LoadBinaryFromFile(&model, &err, &warn, file)
-                                : ctx.LoadASCIIFromFile(&model, &err, &warn, file);
-    } catch (const std::exception& e) {
-        return std::unexpected(file + ": " + e.what());
-    }
-    if (!ok) {
-        std::string reason = firstLine(err.empty() ? warn : err);
-        if (reason.empty()) reason = "not a valid glTF 2.0 file";
-        return std::unexpected(file + ": " + reason);
-    }
     ModelData out;
     for (const auto& ext : model.extensionsRequired)
         if (!kSupported.count(ext)) return std::unexpected(file + ": requires unsupported extension " + ext);
@@ -381,6 +375,54 @@ std::expected<ModelData, std::string> loadGltf(const std::filesystem::path& path
     if (auto r = convertNodes(model, out); !r) return fail(r.error());
     for (auto& w : out.warnings) w = file + ": " + w;
     return out;
+}
+
+std::expected<ModelData, std::string> finishLoad(bool ok, const std::string& err, const std::string& warn,
+                                                 const tinygltf::Model& model, const std::string& file,
+                                                 const GltfLoadOptions& options) {
+    if (!ok) {
+        std::string reason = firstLine(err.empty() ? warn : err);
+        if (reason.empty()) reason = "not a valid glTF 2.0 file";
+        return std::unexpected(file + ": " + reason);
+    }
+    return convertModel(model, file, options);
+}
+
+}  // namespace
+
+std::expected<ModelData, std::string> loadGltf(const std::filesystem::path& path, const GltfLoadOptions& options) {
+    const std::string file = path.string();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return std::unexpected(file + ": no such file");
+    try {
+        tinygltf::Model model;
+        tinygltf::TinyGLTF ctx;
+        std::string err, warn;
+        const bool ok = isBinaryFile(path) ? ctx.LoadBinaryFromFile(&model, &err, &warn, file)
+                                           : ctx.LoadASCIIFromFile(&model, &err, &warn, file);
+        return finishLoad(ok, err, warn, model, file, options);
+    } catch (const std::exception& e) {
+        return std::unexpected(file + ": " + firstLine(e.what()));
+    }
+}
+
+std::expected<ModelData, std::string> loadGltfFromMemory(std::string_view bytes, const std::string& source,
+                                                         const GltfLoadOptions& options) {
+    if (bytes.size() > std::numeric_limits<unsigned int>::max())
+        return std::unexpected(source + ": larger than 4 GiB (expected a glTF file tinygltf can index)");
+    try {
+        tinygltf::Model model;
+        tinygltf::TinyGLTF ctx;
+        ctx.SetFsCallbacks({&noFileExists, &keepPath, &noFileRead, &noFileWrite, nullptr});
+        std::string err, warn;
+        const auto n = static_cast<unsigned int>(bytes.size());
+        const bool ok = isBinary(bytes)
+                            ? ctx.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()), n, "")
+                            : ctx.LoadASCIIFromString(&model, &err, &warn, bytes.data(), n, "");
+        return finishLoad(ok, err, warn, model, source, options);
+    } catch (const std::exception& e) {
+        return std::unexpected(source + ": " + firstLine(e.what()));
+    }
 }
 
 }  // namespace hd

@@ -7,6 +7,7 @@
 #include <expected>
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 #include "render/ModelData.h"
 
@@ -17,5 +18,11 @@ struct GltfLoadOptions {
 };
 
 std::expected<ModelData, std::string> loadGltf(const std::filesystem::path& path, const GltfLoadOptions& options = {});
+
+/// The same from a file's bytes (.gltf text or .glb, told apart by the "glTF" magic); `source`
+/// names it in messages. Nothing is read from disk: a buffer or image in an external file counts
+/// as missing (data: URIs and the .glb's own buffer work). The fuzz target tests/fuzz/gltf uses it.
+std::expected<ModelData, std::string> loadGltfFromMemory(std::string_view bytes, const std::string& source,
+                                                         const GltfLoadOptions& options = {});
 
 }  // namespace hd

@@ -72,17 +72,22 @@ std::optional<Controls> deserialize(std::string_view text, std::string* error) {
     std::istringstream in{std::string(text)};
     std::string token;
     int seen = 0;
+    std::string keys;  // the keys read so far, space-separated, to refuse one given twice
     while (in >> token) {
         const auto eq = token.find('=');
         if (eq == std::string::npos) return fail("expected key=value, got '" + token + "'");
         const std::string key = token.substr(0, eq);
         const std::string value = token.substr(eq + 1);
+        if ((" " + keys + " ").find(" " + key + " ") != std::string::npos)
+            return fail("key '" + key + "' appears twice (expected each of tick steer throttle brake reverse zone once)");
+        keys += (keys.empty() ? "" : " ") + key;
         const char* first = value.data();
         const char* last = value.data() + value.size();
         auto parseFloat = [&](float& out) {
-            // std::from_chars for float is available in GCC 11+.
+            // std::from_chars for float is available in GCC 11+. It reads "nan" and "inf" too, which
+            // no driver produces: a record with them is corrupt, not a request for NaN steering.
             auto [p, ec] = std::from_chars(first, last, out);
-            return ec == std::errc{} && p == last;
+            return ec == std::errc{} && p == last && std::isfinite(out);
         };
         bool ok = true;
         if (key == "tick") {

@@ -249,3 +249,61 @@ TEST(GltfLoader, CarHasAnimatedNodesWhereTheSimulationExpects) {
 
 }  // namespace
 }  // namespace hd
+
+namespace hd {
+namespace {
+
+std::string readBytes(const std::filesystem::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+}
+
+const std::filesystem::path kFuzzCorpus = std::filesystem::path(HANDDRIVE_SOURCE_DIR) / "tests/fuzz/gltf/corpus";
+
+// loadGltfFromMemory is what tests/fuzz/gltf fuzzes; its seeds load as they do from a file.
+TEST(GltfFromMemory, LoadsTheFuzzSeedsLikeTheFileLoader) {
+    for (const char* name : {"quad.glb", "quad_embedded.gltf", "quad_no_image.gltf"}) {
+        const auto path = kFuzzCorpus / name;
+        auto mem = loadGltfFromMemory(readBytes(path), name);
+        ASSERT_TRUE(mem) << mem.error();
+        auto file = loadGltf(path);
+        ASSERT_TRUE(file) << file.error();
+        EXPECT_EQ(mem->triangleCount(), 2u) << name;
+        EXPECT_EQ(mem->triangleCount(), file->triangleCount()) << name;
+        EXPECT_EQ(mem->findNode("wheel_fl"), 1) << name;
+        EXPECT_EQ(mem->nodes.size(), file->nodes.size()) << name;
+    }
+    auto textured = loadGltfFromMemory(readBytes(kFuzzCorpus / "quad_embedded.gltf"), "quad_embedded.gltf");
+    ASSERT_TRUE(textured);
+    ASSERT_EQ(textured->images.size(), 1u);
+    EXPECT_EQ(textured->images[0].width, 2);
+}
+
+TEST(GltfFromMemory, TheLoadersOwnChecksApply) {
+    auto oob = loadGltfFromMemory(readBytes(kFuzzCorpus / "accessor_out_of_bounds.gltf"), "m.gltf");
+    ASSERT_FALSE(oob);
+    EXPECT_NE(oob.error().find("m.gltf: mesh 0 ('quad') primitive 0: POSITION accessor 0 (1000 elements"), std::string::npos) << oob.error();
+    auto cycle = loadGltfFromMemory(readBytes(kFuzzCorpus / "node_cycle.gltf"), "m.gltf");
+    ASSERT_FALSE(cycle);
+    EXPECT_NE(cycle.error().find("m.gltf: node"), std::string::npos) << cycle.error();
+    auto empty = loadGltfFromMemory("", "m.gltf");
+    ASSERT_FALSE(empty);
+    EXPECT_EQ(empty.error().find('\n'), std::string::npos) << empty.error();
+    EXPECT_EQ(empty.error().rfind("m.gltf: ", 0), 0u) << empty.error();
+}
+
+TEST(GltfFromMemory, ExternalFilesAreNotRead) {
+    // A buffer in an external file (here one that exists beside the test) is not looked up from memory.
+    std::string text = readBytes(kFuzzCorpus / "quad_no_image.gltf");
+    const auto at = text.find("data:application/octet-stream;base64,");
+    ASSERT_NE(at, std::string::npos);
+    const auto end = text.find('"', at);
+    text.replace(at, end - at, (kFuzzCorpus / "quad.glb").string());
+    auto r = loadGltfFromMemory(text, "m.gltf");
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().rfind("m.gltf: ", 0), 0u) << r.error();
+    EXPECT_EQ(r.error().find('\n'), std::string::npos) << r.error();
+}
+
+}  // namespace
+}  // namespace hd

@@ -60,6 +60,19 @@ TEST(Controls, DeserializeRejectsMalformedText) {
     EXPECT_FALSE(deserialize("garbage", &error));
 }
 
+// Issue 11 (found by reading what tests/fuzz/controls_text feeds it): from_chars accepts "nan" and
+// "inf", and six fields with one repeated passed the count while leaving another field unset.
+TEST(Controls, DeserializeRejectsNonFiniteAndRepeatedFields) {
+    std::string error;
+    EXPECT_FALSE(deserialize("tick=1 steer=nan throttle=0 brake=0 reverse=0 zone=none", &error));
+    EXPECT_EQ(error, "bad value for 'steer': 'nan'");
+    EXPECT_FALSE(deserialize("tick=1 steer=0 throttle=inf brake=0 reverse=0 zone=none", &error));
+    EXPECT_EQ(error, "bad value for 'throttle': 'inf'");
+    EXPECT_FALSE(deserialize("tick=1 steer=0 throttle=0 brake=1e39 reverse=0 zone=none", &error));
+    EXPECT_FALSE(deserialize("tick=1 steer=0.5 steer=-0.5 brake=0 reverse=0 zone=none", &error));
+    EXPECT_EQ(error, "key 'steer' appears twice (expected each of tick steer throttle brake reverse zone once)");
+}
+
 TEST(Controls, ResetRestoresDefaults) {
     Controls c;
     c.steer = 0.5f;

@@ -85,6 +85,15 @@ TEST(TelemetryCsv, ErrorsNameTheFileLineAndColumn) {
                        "drive.csv:3: column 1 (t): time 0.5 is before the previous row's");
 }
 
+// Issue 11: overflow, a repeated column and control characters inside a field.
+TEST(TelemetryCsv, OverflowRepeatedColumnsAndControlCharactersAreOneLine) {
+    expectOneLineError(std::string(kHeader) + "0,0,0,0,0,1e400,0,0,0,none,1,0,0,1\n",
+                       "drive.csv:2: column 6 (speed_kmh): '1e400' does not fit a double (expected a finite number)");
+    expectOneLineError("t,speed_kmh,steer,throttle,brake,zone,steer\n0,0,0,0,0,none,1\n",
+                       "drive.csv:1: column 'steer' appears twice in the header (columns 3 and 7; expected each column once)");
+    expectOneLineError(std::string(kHeader) + "0,0,0,0,0,0,0,0,0,no\rne,1,0,0,1\n", "column 10 (zone): 'no\\x0dne'");
+}
+
 TEST(TelemetryCsv, MissingFileIsOneLine) {
     const auto r = readTelemetryCsv("/nonexistent/drive.csv");
     ASSERT_FALSE(r.has_value());

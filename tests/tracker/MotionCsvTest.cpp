@@ -65,6 +65,19 @@ TEST(MotionCsv, BadInputGivesOneLineErrorWithFileAndLine) {
     EXPECT_NE(errorOf(header + "0,0,face,1,2,1,3,tracking,open,0\n").find("field 'shape'"), std::string::npos);
     EXPECT_NE(errorOf(header + "1,0,face,1,2,1,3,tracking,,0\n0,0,face,1,2,1,3,tracking,,0\n").find("backwards"),
               std::string::npos);
+    // Issue 11: from_chars reads "nan" and "inf"; they, and numbers that overflow, are refused.
+    EXPECT_NE(errorOf(header + "0,nan,face,1,2,1,3,tracking,,0\n").find("bad.csv:2: field 'time_s': expected a finite number"),
+              std::string::npos);
+    EXPECT_NE(errorOf(header + "0,0,face,inf,2,1,3,tracking,,0\n").find("bad.csv:2: field 'x_px': expected a finite number"),
+              std::string::npos);
+    EXPECT_NE(errorOf(header + "0,0,face,1,2,1,1e400,tracking,,0\n").find("field 'radius_px': expected a finite number"),
+              std::string::npos);
+    EXPECT_NE(errorOf(header + "0,0,face,1,2,1,3,tracking,,-nan\n").find("field 'roll_deg'"), std::string::npos);
+    // A second row for one part of one frame would silently replace the first.
+    EXPECT_NE(errorOf(header + "0,0,face,1,2,1,3,tracking,,0\n0,0,right_hand,1,2,1,3,tracking,open,\n0,0,face,1,2,1,3,lost,,0\n")
+                  .find("bad.csv:4: field 'part': a second face row for frame 0 (expected one row per part and frame)"),
+              std::string::npos);
+    EXPECT_EQ(errorOf(header + "0,0,face,1,2,1,3,tracking,,0\n1,0,face,1,2,1,3,tracking,,0\n"), "") << "one face per frame is fine";
     auto missing = readMotionCsv("/nonexistent/dir/x.csv");
     ASSERT_FALSE(missing.has_value());
     EXPECT_NE(missing.error().find("cannot open"), std::string::npos);

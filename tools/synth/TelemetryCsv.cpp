@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <fstream>
 #include <optional>
@@ -29,6 +30,23 @@ std::string_view trimmed(std::string_view s) {
     return s;
 }
 
+// A field as an error message quotes it: control characters (a stray '\r' inside a row) as \xNN,
+// so that the message stays one line.
+std::string shown(std::string_view s) {
+    std::string out;
+    for (const char c : s) {
+        const auto u = static_cast<unsigned char>(c);
+        if (u < 0x20 || u == 0x7f) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\x%02x", u);
+            out += buf;
+        } else {
+            out += c;
+        }
+    }
+    return out;
+}
+
 // The columns the performer reads; gear is optional (reverse only).
 enum Column { kT, kSpeed, kSteer, kThrottle, kBrake, kZone, kGear, kColumnCount };
 constexpr std::array<std::string_view, kColumnCount> kNames = {"t",     "speed_kmh", "steer", "throttle",
@@ -45,7 +63,14 @@ std::expected<std::vector<TelemetrySample>, std::string> parseTelemetryCsv(std::
     const auto header = splitFields(line);
     for (std::size_t i = 0; i < header.size(); ++i)
         for (int c = 0; c < kColumnCount; ++c)
-            if (trimmed(header[i]) == kNames[c] && !at[c]) at[c] = i;
+            if (trimmed(header[i]) == kNames[c]) {
+                // Which of two 'steer' columns is meant cannot be known: refuse, as a repeated JSON key.
+                if (at[c])
+                    return std::unexpected(name + ":1: column '" + std::string(kNames[c]) + "' appears twice in the header " +
+                                           "(columns " + std::to_string(*at[c] + 1) + " and " + std::to_string(i + 1) +
+                                           "; expected each column once)");
+                at[c] = i;
+            }
     for (int c = 0; c < kGear; ++c)
         if (!at[c])
             return std::unexpected(name + ":1: no '" + std::string(kNames[c]) +
@@ -74,10 +99,12 @@ std::expected<std::vector<TelemetrySample>, std::string> parseTelemetryCsv(std::
             const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
             const std::string col = where + std::to_string(*at[c] + 1) + " (" + std::string(kNames[c]) + ")";
             if (text.empty()) return std::unexpected(col + " is empty: expected a number");
+            if (ec == std::errc::result_out_of_range && end == text.data() + text.size())
+                return std::unexpected(col + ": '" + shown(text) + "' does not fit a double (expected a finite number)");
             if (ec != std::errc() || end != text.data() + text.size())
-                return std::unexpected(col + ": '" + std::string(text) + "' is not a number");
+                return std::unexpected(col + ": '" + shown(text) + "' is not a number");
             if (!std::isfinite(v))
-                return std::unexpected(col + ": '" + std::string(text) + "': expected a finite number");
+                return std::unexpected(col + ": '" + shown(text) + "': expected a finite number");
             return v;
         };
         TelemetrySample s;
@@ -95,7 +122,7 @@ std::expected<std::vector<TelemetrySample>, std::string> parseTelemetryCsv(std::
         const std::string_view zoneText = trimmed(fields[*at[kZone]]);
         const auto zone = parsePedalZone(zoneText);
         if (!zone)
-            return std::unexpected(where + std::to_string(*at[kZone] + 1) + " (zone): '" + std::string(zoneText) +
+            return std::unexpected(where + std::to_string(*at[kZone] + 1) + " (zone): '" + shown(zoneText) +
                                    "': expected none, forward, neutral, brake or reverse");
         s.controls.zone = *zone;
         if (at[kGear]) {
@@ -105,7 +132,7 @@ std::expected<std::vector<TelemetrySample>, std::string> parseTelemetryCsv(std::
         }
         if (!rows.empty() && s.timeS < rows.back().timeS)
             return std::unexpected(where + std::to_string(*at[kT] + 1) + " (t): time " +
-                                   std::string(trimmed(fields[*at[kT]])) +
+                                   shown(trimmed(fields[*at[kT]])) +
                                    " is before the previous row's (expected rows in time order)");
         rows.push_back(s);
     }
