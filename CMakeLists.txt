@@ -14,12 +14,31 @@ endif()
 
 option(HANDDRIVE_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 option(HANDDRIVE_BUILD_TESTS "Build the tests and benchmarks" ON)
+option(HANDDRIVE_FUZZ "Build only the libFuzzer targets of tests/fuzz (clang++-19; tools/fuzz.sh sets this up)" OFF)
 
 # One warning set for every target of the project. Third-party headers are included as SYSTEM.
 add_library(handdrive_warnings INTERFACE)
 target_compile_options(handdrive_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(HANDDRIVE_WERROR)
   target_compile_options(handdrive_warnings INTERFACE -Werror)
+endif()
+
+# ---------------------------------------------------------------------------------------------
+# Fuzz build (tests/fuzz/README.md): only the loaders the fuzz targets need, every file instrumented
+# for libFuzzer with ASan and UBSan. It stops here, before the game's own dependencies.
+# ---------------------------------------------------------------------------------------------
+if(HANDDRIVE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HANDDRIVE_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++-19, or run tools/fuzz.sh")
+  endif()
+  find_package(glm REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  add_compile_options(-g -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(game/common)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+  return()
 endif()
 
 # ---------------------------------------------------------------------------------------------
