@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -294,6 +295,12 @@ std::expected<void, std::string> convertNodes(const tinygltf::Model& m, ModelDat
         if (src.mesh >= static_cast<int>(out.meshes.size()))
             return std::unexpected("node " + std::to_string(i) + " names mesh " + std::to_string(src.mesh) + ", which does not exist");
         d.mesh = src.mesh;
+        // The transform is stored as floats: a 1e300 or NaN there would put the node at infinity.
+        for (const std::vector<double>* v : {&src.matrix, &src.translation, &src.rotation, &src.scale})
+            for (double x : *v)
+                if (!(std::abs(x) <= static_cast<double>(std::numeric_limits<float>::max())))
+                    return std::unexpected("node " + std::to_string(i) + " ('" + src.name +
+                                           "') has a transform that is not finite as a float");
         if (src.matrix.size() == 16) {
             glm::dmat4 dm = glm::make_mat4(src.matrix.data());
             glm::vec3 skew;
@@ -356,6 +363,23 @@ bool noFileRead(std::vector<unsigned char>*, std::string* err, const std::string
 }
 bool noFileWrite(std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; }
 
+// Names and URIs in a glTF may hold any character, "\n" included; a message quotes them with
+// control characters as \xNN so that it stays one line.
+std::string printableLine(const std::string& s) {
+    std::string out;
+    for (const char c : s) {
+        const auto u = static_cast<unsigned char>(c);
+        if (u < 0x20 || u == 0x7f) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\x%02x", u);
+            out += buf;
+        } else {
+            out += c;
+        }
+    }
+    return out;
+}
+
 // HandDrive's own checks of what tinygltf loaded (extensions, accessors, indices, node links), the
 // same for a file and for bytes in memory.
 std::expected<ModelData, std::string> convertModel(const tinygltf::Model& model, const std::string& file,
@@ -364,16 +388,16 @@ std::expected<ModelData, std::string> convertModel(const tinygltf::Model& model,
     static const std::set<std::string> kSupported = {"KHR_materials_emissive_strength"};
     ModelData out;
     for (const auto& ext : model.extensionsRequired)
-        if (!kSupported.count(ext)) return std::unexpected(file + ": requires unsupported extension " + ext);
+        if (!kSupported.count(ext)) return std::unexpected(printableLine(file + ": requires unsupported extension " + ext));
     for (const auto& ext : model.extensionsUsed)
         if (!kSupported.count(ext)) out.warnings.push_back("optional extension " + ext + " is ignored");
 
-    auto fail = [&](const std::string& e) { return std::unexpected(file + ": " + e); };
+    auto fail = [&](const std::string& e) { return std::unexpected(printableLine(file + ": " + e)); };
     if (auto r = convertImages(model, out, options); !r) return fail(r.error());
     if (auto r = convertMaterials(model, out); !r) return fail(r.error());
     if (auto r = convertMeshes(model, out); !r) return fail(r.error());
     if (auto r = convertNodes(model, out); !r) return fail(r.error());
-    for (auto& w : out.warnings) w = file + ": " + w;
+    for (auto& w : out.warnings) w = printableLine(file + ": " + w);
     return out;
 }
 

@@ -15,6 +15,8 @@ namespace hd {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+constexpr double kMaxCoordinateM = 10000.0;  ///< control points within +-10 km of the origin
+constexpr double kMaxLapM = 100000.0;        ///< a lap of at most 100 km (sample count stays bounded)
 
 double wrapAngle(double a) {
     while (a > kPi) a -= 2.0 * kPi;
@@ -122,6 +124,11 @@ std::expected<Track, std::string> Track::fromJson(std::string_view text, std::st
                     TrackControlPoint cp;
                     err = number(p[0], field + ".x", cp.xz.x);
                     if (!err) err = number(p[1], field + ".z", cp.xz.y);
+                    // The samples are floats and the lap is resampled every few metres: coordinates
+                    // of 1e200 m gave an infinite lap that was accepted.
+                    if (!err && (std::abs(cp.xz.x) > kMaxCoordinateM || std::abs(cp.xz.y) > kMaxCoordinateM))
+                        err = "field '" + field + "': expected x and z within -" + fmt(kMaxCoordinateM) + ".." +
+                              fmt(kMaxCoordinateM) + " m";
                     if (!err && p.size() == 3) {
                         double deg = 0;
                         err = number(p[2], field + ".banking_deg", deg);
@@ -198,6 +205,9 @@ std::expected<Track, std::string> Track::fromDefinition(TrackDefinition def) {
         cum[i] = cum[i - 1] + std::sqrt(d.x * d.x + d.y * d.y);
     }
 
+    if (!(cum.back() <= kMaxLapM))
+        return std::unexpected("field 'points': the lap is " + fmt(std::round(cum.back())) + " m long (expected at most " +
+                               fmt(kMaxLapM) + " m)");
     Track t;
     t.length_ = cum.back();
     const auto count = static_cast<std::size_t>(std::max(16.0, std::round(t.length_ / def.sampleSpacing)));

@@ -292,6 +292,14 @@ TEST(GltfFromMemory, TheLoadersOwnChecksApply) {
     EXPECT_EQ(empty.error().rfind("m.gltf: ", 0), 0u) << empty.error();
 }
 
+// A node transform of 1e300 became an infinite float translation; a name with "\n" broke the
+// one-line message (corpus: regression_huge_translation.gltf).
+TEST(GltfFromMemory, ANodeTransformThatDoesNotFitAFloatIsRefusedInOneLine) {
+    auto r = loadGltfFromMemory(readBytes(kFuzzCorpus / "regression_huge_translation.gltf"), "m.gltf");
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error(), "m.gltf: node 1 ('wheel\\x0afl') has a transform that is not finite as a float");
+}
+
 TEST(GltfFromMemory, ExternalFilesAreNotRead) {
     // A buffer in an external file (here one that exists beside the test) is not looked up from memory.
     std::string text = readBytes(kFuzzCorpus / "quad_no_image.gltf");

@@ -140,6 +140,15 @@ TEST(Track, JsonErrorsNameTheFileAndField) {
     auto e7 = Track::fromJson(R"({"width": 10, "width": 12, "points": []})", "t.json");
     ASSERT_FALSE(e7);
     EXPECT_NE(e7.error().find("t.json: line 1, column 21: field 'width' appears twice"), std::string::npos) << e7.error();
+    // Found probing the float-overflow class the telemetry fuzzer found (corpus:
+    // regression_huge_coordinates.json): coordinates of 1e300 m made an infinite lap that was accepted.
+    auto e8 = Track::fromJson(R"({"points":[[0,0],[0,1e300],[1e300,1e300],[1e300,0]]})", "t.json");
+    ASSERT_FALSE(e8);
+    EXPECT_EQ(e8.error(), "t.json: field 'points[1]': expected x and z within -10000..10000 m");
+    auto e9 = Track::fromJson(R"({"points":[[-10000,-10000],[-10000,10000],[10000,10000],[10000,-10000],[9000,-10000],[9000,9000],[-9000,9000],[-9000,-10000]],"width":10})", "t.json");
+    ASSERT_FALSE(e9);
+    EXPECT_NE(e9.error().find("t.json: field 'points': the lap is "), std::string::npos) << e9.error();
+    EXPECT_NE(e9.error().find("m long (expected at most 100000 m)"), std::string::npos) << e9.error();
     auto e5 = Track::load("/no/such/track.json");
     ASSERT_FALSE(e5);
     EXPECT_NE(e5.error().find("/no/such/track.json: cannot open"), std::string::npos);

@@ -94,6 +94,15 @@ TEST(TelemetryCsv, OverflowRepeatedColumnsAndControlCharactersAreOneLine) {
     expectOneLineError(std::string(kHeader) + "0,0,0,0,0,0,0,0,0,no\rne,1,0,0,1\n", "column 10 (zone): 'no\\x0dne'");
 }
 
+// Found by tests/fuzz/telemetry_csv in its 10-minute run (now in its corpus as
+// regression_float_overflow_1e40.csv): 1e40 km/h is a finite double but an infinite float.
+TEST(TelemetryCsv, AValueThatDoesNotFitAFloatIsRefused) {
+    expectOneLineError("t,speed_kmh,steer,throttle,brake,zone\n0,1e40,00,0,0,none\n",
+                       "drive.csv:2: column 2 (speed_kmh): '1e40' does not fit a float (expected a finite number)");
+    expectOneLineError("t,speed_kmh,steer,throttle,brake,zone\n0,0,-3.5e38,0,0,none\n", "column 3 (steer): '-3.5e38' does not fit a float");
+    EXPECT_TRUE(parse("t,speed_kmh,steer,throttle,brake,zone\n1e300,0,0,0,0,none\n").has_value()) << "t is a double";
+}
+
 TEST(TelemetryCsv, MissingFileIsOneLine) {
     const auto r = readTelemetryCsv("/nonexistent/drive.csv");
     ASSERT_FALSE(r.has_value());

@@ -4,6 +4,7 @@
 #include <array>
 #include <charconv>
 #include <cstdio>
+#include <limits>
 #include <cmath>
 #include <fstream>
 #include <optional>
@@ -105,6 +106,10 @@ std::expected<std::vector<TelemetrySample>, std::string> parseTelemetryCsv(std::
                 return std::unexpected(col + ": '" + shown(text) + "' is not a number");
             if (!std::isfinite(v))
                 return std::unexpected(col + ": '" + shown(text) + "': expected a finite number");
+            // Every column but t is kept as a float: 1e40 is a finite double but an infinite float
+            // (found by tests/fuzz/telemetry_csv).
+            if (c != kT && std::abs(v) > static_cast<double>(std::numeric_limits<float>::max()))
+                return std::unexpected(col + ": '" + shown(text) + "' does not fit a float (expected a finite number)");
             return v;
         };
         TelemetrySample s;
