@@ -28,6 +28,14 @@ add_test(NAME drive_cli_bad_script_message
   COMMAND handdrive drive --headless --script ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_range.json)
 set_tests_properties(drive_cli_bad_script_message PROPERTIES
   PASS_REGULAR_EXPRESSION "bad_range.json: entry 1: field 'steer': expected -1..1")
+# Issue 11: this file used to abort the program (nlohmann's out_of_range.406 escaped, exit 134).
+add_test(NAME drive_cli_overflow_script
+  COMMAND handdrive drive --headless --script ${CMAKE_CURRENT_SOURCE_DIR}/data/overflow_steer.json)
+set_tests_properties(drive_cli_overflow_script PROPERTIES PASS_REGULAR_EXPRESSION
+  "overflow_steer.json: \\[0\\]\\.steer \\(line 1, column 17\\): 1e400 does not fit a double \\(expected a finite number\\)")
+add_test(NAME drive_cli_overflow_script_exit
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:handdrive> -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/data/overflow_steer.json
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/ExitCodeIsOne.cmake)
 add_test(NAME drive_cli_missing_track
   COMMAND handdrive drive --headless --autopilot --track no_such_track)
 set_tests_properties(drive_cli_missing_track PROPERTIES PASS_REGULAR_EXPRESSION "no_such_track.json: cannot open the track file")
