@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds everything with warnings as errors, and runs every test with CTest
-# (all but the long soak runs, which `ctest -L soak` runs on demand).
+# (all but the long soak runs, which `ctest -L soak` runs on demand); then builds the fuzz targets
+# (clang-19, build-fuzz/) and fuzzes each briefly from its committed corpus, under CTest too
+# (tools/fuzz.sh --brief; HANDDRIVE_FUZZ_SECONDS per target, default 5).
 #
 #   tools/test.sh [--sanitize] [CTEST ARGS...]
 #
@@ -17,6 +19,7 @@ done
 "$root/tools/setup.sh"
 "$root/tools/build.sh" -DHANDDRIVE_WERROR=ON -DHANDDRIVE_BUILD_TESTS=ON
 (cd "$root/build" && ctest --output-on-failure --parallel "$(nproc)" -LE soak "${ctest_args[@]}")
+"$root/tools/fuzz.sh" --brief "${HANDDRIVE_FUZZ_SECONDS:-5}"
 
 if ((sanitize)); then
   echo "test: the same tests under AddressSanitizer and UndefinedBehaviorSanitizer (build-sanitize/)"

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/JsonFile.h"
 #include "common/TextFile.h"
 
 namespace hd {
@@ -14,6 +15,8 @@ namespace hd {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+constexpr double kMaxCoordinateM = 10000.0;  ///< control points within +-10 km of the origin
+constexpr double kMaxLapM = 100000.0;        ///< a lap of at most 100 km (sample count stays bounded)
 
 double wrapAngle(double a) {
     while (a > kPi) a -= 2.0 * kPi;
@@ -69,8 +72,9 @@ std::expected<Track, std::string> Track::fromJson(std::string_view text, std::st
     using nlohmann::json;
     const std::string src(source);
     auto fail = [&](const std::string& why) { return std::unexpected(src + ": " + why); };
-    json j = json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
-    if (j.is_discarded()) return fail("malformed JSON (expected a track object, see assets/tracks/README.md)");
+    auto parsed = parseJson(text, src);
+    if (!parsed) return std::unexpected(parsed.error());
+    const json& j = *parsed;
     if (!j.is_object()) return fail("expected a JSON object at the top level");
 
     TrackDefinition def;
@@ -120,6 +124,11 @@ std::expected<Track, std::string> Track::fromJson(std::string_view text, std::st
                     TrackControlPoint cp;
                     err = number(p[0], field + ".x", cp.xz.x);
                     if (!err) err = number(p[1], field + ".z", cp.xz.y);
+                    // The samples are floats and the lap is resampled every few metres: coordinates
+                    // of 1e200 m gave an infinite lap that was accepted.
+                    if (!err && (std::abs(cp.xz.x) > kMaxCoordinateM || std::abs(cp.xz.y) > kMaxCoordinateM))
+                        err = "field '" + field + "': expected x and z within -" + fmt(kMaxCoordinateM) + ".." +
+                              fmt(kMaxCoordinateM) + " m";
                     if (!err && p.size() == 3) {
                         double deg = 0;
                         err = number(p[2], field + ".banking_deg", deg);
@@ -129,8 +138,8 @@ std::expected<Track, std::string> Track::fromJson(std::string_view text, std::st
                 }
             }
         } else {
-            err = "unknown field '" + key +
-                  "' (expected name, width, kerb_width, grass_width, barrier_height, sample_spacing, checkpoints, points)";
+            err = "unknown field " + quotedKey(key) +
+                  " (expected name, width, kerb_width, grass_width, barrier_height, sample_spacing, checkpoints, points)";
         }
         if (err) return fail(*err);
     }
@@ -196,6 +205,9 @@ std::expected<Track, std::string> Track::fromDefinition(TrackDefinition def) {
         cum[i] = cum[i - 1] + std::sqrt(d.x * d.x + d.y * d.y);
     }
 
+    if (!(cum.back() <= kMaxLapM))
+        return std::unexpected("field 'points': the lap is " + fmt(std::round(cum.back())) + " m long (expected at most " +
+                               fmt(kMaxLapM) + " m)");
     Track t;
     t.length_ = cum.back();
     const auto count = static_cast<std::size_t>(std::max(16.0, std::round(t.length_ / def.sampleSpacing)));
