@@ -37,12 +37,13 @@ find_package(TinyGLTF REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(LIBLO REQUIRED IMPORTED_TARGET liblo)  # Open Sound Control (game/net)
 
 # Where the run-time data lives; the executable also accepts --data-dir.
 set(HANDDRIVE_DATA_DIR "${CMAKE_SOURCE_DIR}")
 
 # ---------------------------------------------------------------------------------------------
-# Modules (dependency direction: common -> sim -> input, render -> platform -> app; tracker, synth -> app; never back)
+# Modules (dependency direction: common -> sim -> input, render -> platform -> app; tracker, synth, net -> app; never back)
 # ---------------------------------------------------------------------------------------------
 add_subdirectory(tracker)
 add_subdirectory(synth)
@@ -50,6 +51,7 @@ add_subdirectory(game/common)
 add_subdirectory(game/sim)
 add_subdirectory(game/input)
 add_subdirectory(game/gesture)
+add_subdirectory(game/net)
 add_subdirectory(game/render)
 add_subdirectory(game/platform)
 add_subdirectory(tools/synth)

@@ -9,6 +9,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libepoxy-dev libegl-dev libgl-dev libopengl-dev libgles-dev
   libgl1-mesa-dri libegl-mesa0 xvfb xauth
   libgtest-dev libgmock-dev libbenchmark-dev libimgui-dev libspdlog-dev
+  liblo-dev liblo-tools
 )
 
 missing=()

@@ -22,11 +22,12 @@ add_library(handdrive_app STATIC
   LiveGame.cpp
   TrackingViews.cpp
   GestureSetup.cpp
+  NetworkDrive.cpp
 )
 target_include_directories(handdrive_app PUBLIC ${CMAKE_SOURCE_DIR}/game ${CMAKE_SOURCE_DIR})
 target_link_libraries(handdrive_app
   PUBLIC handdrive_sim handdrive_tracker handdrive_gesture handdrive_synth handdrive_input handdrive_render handdrive_platform
-         handdrive_app_overlay opencv_core opencv_imgproc opencv_videoio PkgConfig::EPOXY glfw CLI11::CLI11
+         handdrive_app_overlay handdrive_net opencv_core opencv_imgproc opencv_videoio PkgConfig::EPOXY glfw CLI11::CLI11
   PRIVATE handdrive_warnings)
 target_compile_definitions(handdrive_app PRIVATE HANDDRIVE_DATA_DIR="${HANDDRIVE_DATA_DIR}")
 

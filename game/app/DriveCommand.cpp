@@ -12,6 +12,7 @@
 #include "app/DriveSession.h"
 #include "app/GameLoop.h"
 #include "app/GestureSetup.h"
+#include "app/NetworkDrive.h"
 #include "input/InputConfig.h"
 
 #ifndef HANDDRIVE_DATA_DIR
@@ -105,8 +106,23 @@ int runDrive(const DriveOptions& options, bool headless, const RenderArgs& r, co
         return 1;
     }
     DriveSession& s = **session;
+    auto sender = openOscSender(hands.osc);
+    if (!sender) {
+        std::fprintf(stderr, "drive: %s\n", sender.error().c_str());
+        return 2;
+    }
+    if (*sender) std::fprintf(stderr, "drive: OSC: sending the controls and the car to %s, 30 bundles per simulated second\n", (*sender)->destination().c_str());
+    // --osc without tracking: a bundle every 1/30 simulated second (every part Lost).
+    std::int64_t bundles = 0;
+    const auto send = [&](const Simulation& sim, const Controls& c) {
+        if (!*sender || sim.time() + 0.5 * sim.dt() < static_cast<double>(bundles) / 30.0) return;
+        (*sender)->sendFrame(oscFrameOf(bundles++, c, sim));
+    };
     const auto planner = [&s](const Simulation&) { return s.plannedControls(); };
-    const auto tick = [&s](const Controls& c) { s.step(c); };
+    const auto tick = [&s, &send](const Controls& c) {
+        s.step(c);
+        send(s.simulation(), s.simulation().appliedControls());
+    };
     const auto finished = [&s] { return s.finished(); };
     const auto start = std::chrono::steady_clock::now();
     int rc = 0;
@@ -115,7 +131,7 @@ int runDrive(const DriveOptions& options, bool headless, const RenderArgs& r, co
     } else if (!g.screenshots.empty() || g.video) {
         rc = runRenderedDrive(g, s.simulation(), planner, tick, finished);
     } else {
-        const double wall = runHeadless(s);
+        const double wall = runHeadless(s, [&](const Simulation& sim) { send(sim, sim.appliedControls()); });
         std::fputs(driveSummary(s, wall).c_str(), stdout);
         return 0;
     }

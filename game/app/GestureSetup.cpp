@@ -10,13 +10,15 @@
 #include <vector>
 
 #include "app/DriveSession.h"
+#include "app/NetworkDrive.h"
 #include "app/TrackingViews.h"
 #include "gesture/GestureProfile.h"
 
 namespace hd {
 
 void addGestureOptions(CLI::App* cmd, GestureArgs& a) {
-    cmd->add_option("--input", a.input, "Drive with your hands: camera, camera:N, a video FILE, or demo (a synthetic driver)");
+    cmd->add_option("--input", a.input, "Drive with your hands: camera, camera:N, a video FILE, or demo (a synthetic driver); "
+                                        "osc:PORT: from the network (another HandDrive, or /handdrive/controls from any OSC tool)");
     cmd->add_option("--size", a.size, "Resize --input frames to WxH first, e.g. 640x480");
     cmd->add_flag("--mirrored", a.mirrored, "The --input image is mirrored (selfie view)");
     cmd->add_option("--pipeline-delay", a.delayS, "Files and the demo: seconds from a frame's timestamp to its controls applied")
@@ -26,6 +28,8 @@ void addGestureOptions(CLI::App* cmd, GestureArgs& a) {
     cmd->add_flag("--no-pip", a.noPictureInPicture, "Hide the camera picture-in-picture (F4 toggles)");
     cmd->add_flag("--no-avatar", a.noVirtualPerson, "Hide the virtual person (F5 toggles)");
     cmd->add_flag("--latency", a.latency, "Show each pipeline stage's latency (F6 toggles)");
+    cmd->add_option("--osc", a.osc, "Send each frame's OSC bundle (motion, controls, car; README 'OSC address space v1') to HOST:PORT");
+    cmd->add_option("--osc-bind", a.oscBind, "--input osc:PORT listens on this address (default: loopback only)");
 }
 
 std::expected<GestureSetup, std::string> prepareGestures(const GestureArgs& a, const InputConfig& config) {
@@ -66,9 +70,15 @@ namespace {
 
 /// A live (real-time) drive: the pipeline's threads, in a window or headless.
 int runLive(const char* command, DriveSession& s, const GestureSetup& setup, std::unique_ptr<GestureSource> source,
-            const GameOptions& game, bool window) {
+            const GameOptions& game, bool window, OscSender* sender) {
     LivePipelineSettings ls;
     ls.gestures = setup.gestures;
+    if (sender)
+        ls.onTracked = [sender](const GestureSample& g, const std::vector<ShapeEvent>& events, const std::optional<SimSnapshot>& snap) {
+            std::vector<OscShapeEvent> shapes;
+            for (const ShapeEvent& e : events) shapes.push_back({e.hand, e.kind == ShapeEvent::Kind::Press, 0});
+            sender->sendFrame(oscFrameOf(g.motion, g.image.size(), g.controls, snap ? snap->current : CarState{}, snap ? snap->lap : 0), shapes);
+        };
     // Capture -> applied of every frame, for the summary (the simulation thread appends).
     std::mutex latencyMutex;
     std::vector<double> captureToAppliedMs;
@@ -78,6 +88,7 @@ int runLive(const char* command, DriveSession& s, const GestureSetup& setup, std
         if (captureToAppliedMs.size() < 1'000'000) captureToAppliedMs.push_back(std::chrono::duration<double, std::milli>(l.appliedAt - l.capturedAt).count());
     };
     LivePipeline pipeline(std::move(source), s.simulation(), ls, [&s](const Controls& c) { s.step(c); }, [&s] { return s.finished(); });
+    if (sender) std::fprintf(stderr, "%s: OSC: sending each frame to %s\n", command, sender->destination().c_str());
     const auto start = std::chrono::steady_clock::now();
     int rc = 0;
     if (window) {
@@ -112,6 +123,12 @@ int runLive(const char* command, DriveSession& s, const GestureSetup& setup, std
 int runHandsDrive(const char* command, DriveSession& s, const GestureSetup& setup, const GestureArgs& a, const GameOptions& game,
                   bool window) {
     if (!setup.notice.empty()) std::fprintf(stderr, "%s: %s\n", command, setup.notice.c_str());
+    if (setup.spec.kind == InputSpec::Kind::Osc) return runNetworkDrive(command, s, setup, a, game, window);
+    auto sender = openOscSender(a.osc);
+    if (!sender) {
+        std::fprintf(stderr, "%s: %s\n", command, sender.error().c_str());
+        return 2;
+    }
     GestureSourceSettings gs = setup.source;
     gs.demo.durationS = std::min(s.durationS(), 3600.0);
     auto source = GestureSource::open(setup.spec, s.simulation(), gs);
@@ -120,8 +137,9 @@ int runHandsDrive(const char* command, DriveSession& s, const GestureSetup& setu
         return 2;
     }
     // Cameras run in real time; so does anything shown in a window (a video at its own frame rate).
-    if (setup.spec.live() || window) return runLive(command, s, setup, std::move(*source), game, window);
+    if (setup.spec.live() || window) return runLive(command, s, setup, std::move(*source), game, window, sender->get());
 
+    if (*sender) std::fprintf(stderr, "%s: OSC: sending each frame to %s\n", command, (*sender)->destination().c_str());
     GestureDriveSettings ds;
     ds.pipelineDelayS = a.delayS;
     ds.gestures = setup.gestures;
@@ -129,8 +147,16 @@ int runHandsDrive(const char* command, DriveSession& s, const GestureSetup& setu
     TrackingViews views;
     const TrackingToggles& toggles = setup.toggles;
     bool ended = false;
+    std::int64_t sentFrames = 0;
     const auto planner = [&](const Simulation& sim) {
         auto c = hands.controlsFor(sim);
+        // --osc: the bundle of each frame as it is taken, with the controls it gave.
+        if (*sender && c && hands.framesTaken() != sentFrames && hands.lastFrame()) {
+            sentFrames = hands.framesTaken();
+            std::vector<OscShapeEvent> shapes;
+            for (const ShapeEvent& e : hands.source().tracker().shapeEvents()) shapes.push_back({e.hand, e.kind == ShapeEvent::Kind::Press, 0});
+            (*sender)->sendFrame(oscFrameOf(hands.lastFrame()->motion, hands.lastFrame()->image.size(), hands.gestures().controls(), sim), shapes);
+        }
         if (!c) {
             ended = true;
             Controls stop;

@@ -22,7 +22,7 @@ namespace hd {
 class DriveSession;
 
 struct GestureArgs {
-    std::string input;        ///< "demo", "camera", "camera:N" or a video file; empty = not the hands
+    std::string input;        ///< "demo", "camera", "camera:N", "osc:PORT" or a video file; empty = not the hands
     std::string size;         ///< resize camera and file frames to WxH
     bool mirrored = false;    ///< the image is a selfie view
     double delayS = kDefaultPipelineDelayS;  ///< deterministic drives: frame timestamp to controls applied
@@ -31,10 +31,12 @@ struct GestureArgs {
     bool noPictureInPicture = false;
     bool noVirtualPerson = false;
     bool latency = false;     ///< show the latency overlay from the start (F6)
+    std::string osc;          ///< --osc HOST:PORT: send each frame's bundle there; empty = do not send
+    std::string oscBind;      ///< --osc-bind ADDRESS for --input osc:PORT; empty = loopback
 };
 
 /// Registers --input, --size, --mirrored, --pipeline-delay, --profile, --no-pip, --no-avatar,
-/// --latency on `cmd` (--controls is the command's own).
+/// --latency, --osc, --osc-bind on `cmd` (--controls is the command's own).
 void addGestureOptions(CLI::App* cmd, GestureArgs& args);
 
 struct GestureSetup {

@@ -7,7 +7,7 @@ namespace hd {
 
 std::expected<InputSpec, std::string> InputSpec::parse(const std::string& text) {
     InputSpec s;
-    if (text.empty()) return std::unexpected(std::string("--input: expected demo, camera, camera:N or a video file"));
+    if (text.empty()) return std::unexpected(std::string("--input: expected demo, camera, camera:N, osc:PORT or a video file"));
     if (text == "demo") return s;
     if (text == "camera") {
         s.kind = Kind::Camera;
@@ -23,6 +23,16 @@ std::expected<InputSpec, std::string> InputSpec::parse(const std::string& text) 
         s.cameraIndex = static_cast<int>(v);
         return s;
     }
+    if (text.rfind("osc:", 0) == 0) {
+        const std::string n = text.substr(4);
+        char* end = nullptr;
+        const long v = std::strtol(n.c_str(), &end, 10);
+        if (n.empty() || end != n.c_str() + n.size() || v < 1 || v > 65535)
+            return std::unexpected("--input '" + text + "': expected osc:PORT with PORT a UDP port 1..65535");
+        s.kind = Kind::Osc;
+        s.oscPort = static_cast<int>(v);
+        return s;
+    }
     s.kind = Kind::File;
     s.path = text;
     return s;
@@ -36,6 +46,8 @@ std::expected<std::unique_ptr<FrameSource>, std::string> openFirstCamera(std::op
 
 std::expected<std::unique_ptr<GestureSource>, std::string> GestureSource::open(const InputSpec& spec, const Simulation& sim,
                                                                                 const GestureSourceSettings& settings) {
+    if (spec.kind == InputSpec::Kind::Osc)
+        return std::unexpected("--input osc:" + std::to_string(spec.oscPort) + ": the network has no frames to track (expected a camera, a video file or demo here)");
     std::unique_ptr<GestureSource> g(new GestureSource());
     g->spec_ = spec;
     TrackerSettings ts;

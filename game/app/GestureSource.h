@@ -2,6 +2,8 @@
 // GestureSource: where the driver's frames come from, for `--input`, and what the tracker makes of
 // them: `camera:N` (a webcam), `camera` (the first webcam that opens), a video FILE, or `demo` (the
 // DemoDriver, a synthetic person driving). Each frame is tracked (hd::Tracker) as it is taken.
+// `osc:PORT` (another HandDrive or any OSC tool over the network) is parsed here too, but has no
+// frames: app/NetworkDrive drives from it instead.
 //
 // The frame's timestamp is its source's: index / fps for files and the demo, the capture time for
 // cameras. Nothing here reads a clock except a camera's own driver.
@@ -23,14 +25,17 @@
 namespace hd {
 
 struct InputSpec {
-    enum class Kind { Demo, File, Camera };
+    enum class Kind { Demo, File, Camera, Osc };
     Kind kind = Kind::Demo;
     std::string path;     ///< File: the video
     int cameraIndex = -1; ///< Camera: N, or -1 for the first that opens
-    /// "demo", "camera", "camera:N" or a path. One-line error for "camera:x" and an empty spec.
+    int oscPort = 0;      ///< Osc: the UDP port to listen on, 1..65535
+    /// "demo", "camera", "camera:N", "osc:PORT" or a path. One-line error for "camera:x",
+    /// "osc:x" and an empty spec.
     static std::expected<InputSpec, std::string> parse(const std::string& text);
-    /// Live inputs run in real time; files and the demo run in simulated time, deterministically.
-    bool live() const { return kind == Kind::Camera; }
+    /// Live inputs (a camera, the network) run in real time; files and the demo run in simulated
+    /// time, deterministically.
+    bool live() const { return kind == Kind::Camera || kind == Kind::Osc; }
 };
 
 /// The first webcam that opens (camera:0 .. camera:9), frames resized to `size` if given; the

@@ -161,6 +161,7 @@ void LivePipeline::trackingLoop() {
             events_.insert(events_.end(), gestures_.events().begin(), gestures_.events().end());
             if (f) ++latency_.framesTracked;
         }
+        if (settings_.onTracked && f) settings_.onTracked(s, source_->tracker().shapeEvents(), snap);
         samples_.publish(std::move(s));
     }
 }

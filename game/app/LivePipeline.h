@@ -104,6 +104,10 @@ struct LivePipelineSettings {
     /// reserved vector, under the observer's own mutex if another thread reads it while the
     /// pipeline runs). Empty: nothing is recorded.
     std::function<void(const LatencySample&)> onApplied;
+    /// Called on the tracking thread for every tracked frame, before its sample is published, with
+    /// the tracker's hand-shape events of that frame and the newest simulation snapshot (none
+    /// before the first tick): `--osc` sends the frame's bundle here. Must be quick (a UDP send).
+    std::function<void(const GestureSample&, const std::vector<ShapeEvent>&, const std::optional<SimSnapshot>&)> onTracked;
 };
 
 class LivePipeline {

@@ -1,4 +1,5 @@
 // handdrive track --input VIDEO|camera:N [--size WxH] --csv out.csv [--overlay out.mp4] [--mirrored]
+//                 [--osc HOST:PORT]
 //
 // Every failure is one line on stderr naming the input, the file or the option, and a non-zero
 // exit status: 2 for bad arguments or an input that cannot be opened, 1 when reading stopped
@@ -18,6 +19,7 @@
 
 #include <opencv2/videoio.hpp>
 
+#include "app/NetworkDrive.h"
 #include "tracker/FrameSource.h"
 #include "tracker/MotionCsv.h"
 #include "tracker/Tracker.h"
@@ -34,6 +36,7 @@ struct TrackOptions {
     std::string overlay;
     bool mirrored = false;
     long long maxFrames = 0;
+    std::string osc;  ///< HOST:PORT to send each frame's bundle to; empty = none
 };
 
 int runTrack(const TrackOptions& o) {
@@ -51,6 +54,12 @@ int runTrack(const TrackOptions& o) {
         std::cerr << "handdrive track: " << source.error() << '\n';
         return 2;
     }
+    auto sender = openOscSender(o.osc);
+    if (!sender) {
+        std::cerr << "handdrive track: " << sender.error() << '\n';
+        return 2;
+    }
+    if (*sender) std::cerr << "handdrive track: OSC: sending each frame to " << (*sender)->destination() << '\n';
     std::ofstream csv(o.csv);
     if (!csv) {
         std::cerr << "handdrive track: cannot write --csv '" << o.csv << "' (expected a writable file path)\n";
@@ -71,6 +80,15 @@ int runTrack(const TrackOptions& o) {
         trackS += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         for (const hd::ShapeEvent& e : tracker.shapeEvents()) (e.kind == hd::ShapeEvent::Kind::Press ? presses : releases)++;
         hd::writeMotionCsvRows(csv, m);
+        if (*sender) {
+            hd::OscFrame frame;
+            frame.motion = m;
+            frame.imageWidth = f->image.cols;
+            frame.imageHeight = f->image.rows;
+            std::vector<hd::OscShapeEvent> shapes;
+            for (const hd::ShapeEvent& e : tracker.shapeEvents()) shapes.push_back({e.hand, e.kind == hd::ShapeEvent::Kind::Press, 0});
+            (*sender)->sendFrame(frame, shapes);
+        }
         if (!o.overlay.empty()) {
             if (!overlay.isOpened()) {
                 const int fourcc = o.overlay.size() >= 4 && o.overlay.substr(o.overlay.size() - 4) == ".avi"
@@ -120,6 +138,7 @@ void addTrackCommand(CLI::App& app) {
     cmd->add_option("--overlay", opts->overlay, "also write a video with parts, rings and chains drawn (.mp4 or .avi)");
     cmd->add_flag("--mirrored", opts->mirrored, "the camera image is mirrored (selfie view)");
     cmd->add_option("--max-frames", opts->maxFrames, "stop after this many frames (0 = all)");
+    cmd->add_option("--osc", opts->osc, "also send each frame's OSC bundle to HOST:PORT (README 'OSC address space v1')");
     cmd->callback([opts]() {
         const int rc = runTrack(*opts);
         if (rc != 0) throw CLI::RuntimeError(rc);
