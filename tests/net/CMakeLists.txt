@@ -2,3 +2,11 @@
 add_executable(net_tests OscCodecTest.cpp OscReceiverTest.cpp)
 target_link_libraries(net_tests PRIVATE handdrive_net GTest::gtest_main handdrive_warnings)
 gtest_discover_tests(net_tests PROPERTIES LABELS net)
+
+# With the real tools (liblo-tools: oscdump, oscsend) through the executable; skipped without them.
+add_executable(net_interop_tests OscInteropTest.cpp)
+target_include_directories(net_interop_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(net_interop_tests PRIVATE GTest::gtest_main handdrive_warnings)
+target_compile_definitions(net_interop_tests PRIVATE HANDDRIVE_EXE="$<TARGET_FILE:handdrive>" HANDDRIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(net_interop_tests handdrive)
+gtest_discover_tests(net_interop_tests PROPERTIES LABELS "net;interop" RUN_SERIAL TRUE)

@@ -181,7 +181,9 @@ TEST(OscDecoder, RejectsMalformedPackets) {
         std::vector<std::uint8_t> cut(good.begin(), good.begin() + static_cast<long>(n));
         auto r = decodeOscPacket(cut.data(), cut.size());
         const bool boundary = std::find(boundaries.begin(), boundaries.end(), n) != boundaries.end();
-        if (!boundary) EXPECT_FALSE(r) << "accepted a bundle cut to " << n << " bytes";
+        if (!boundary) {
+            EXPECT_FALSE(r) << "accepted a bundle cut to " << n << " bytes";
+        }
     }
     // The cut just after the header is an empty bundle: valid, and carries nothing.
     auto empty = decodeOscPacket(good.data(), 16);
