@@ -29,7 +29,9 @@ constexpr std::size_t kMaxDatagram = 8192;   // HandDrive's bundles are about 40
 constexpr std::size_t kKeptPerWake = 64;     // the newest datagrams of one drain that may be decoded
 constexpr std::size_t kMaxDrainPerWake = 4096;
 constexpr int kPollMs = 50;                  // how often the thread looks at stop_
-constexpr int kReceiveBufferBytes = 256 * 1024;  // bounds how stale the oldest queued datagram can be
+// Room for a burst while the thread is not scheduled (about 2 KB of kernel memory per datagram);
+// staleness is no concern, as every wake drains the socket and keeps the newest.
+constexpr int kReceiveBufferBytes = 1024 * 1024;
 
 std::string numericName(const sockaddr* a, socklen_t len, std::uint16_t port) {
     char host[INET6_ADDRSTRLEN] = {};

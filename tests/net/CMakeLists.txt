@@ -10,3 +10,11 @@ target_link_libraries(net_interop_tests PRIVATE GTest::gtest_main handdrive_warn
 target_compile_definitions(net_interop_tests PRIVATE HANDDRIVE_EXE="$<TARGET_FILE:handdrive>" HANDDRIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(net_interop_tests handdrive)
 gtest_discover_tests(net_interop_tests PROPERTIES LABELS "net;interop" RUN_SERIAL TRUE)
+
+# The gesture game's window with the network as its input (xvfb): it says where it listens.
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME net_play_osc_window_xvfb
+    COMMAND ${XVFB_RUN} -a $<TARGET_FILE:handdrive> play --input osc:39414 --max-frames 20 --width 320 --height 180 --no-vsync)
+  set_tests_properties(net_play_osc_window_xvfb PROPERTIES PASS_REGULAR_EXPRESSION "OSC: listening on UDP 127.0.0.1:39414" TIMEOUT 90 LABELS "net")
+endif()

@@ -19,6 +19,11 @@
 #include <thread>
 #include <vector>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include "common/CliRun.h"
 
 namespace hd {
@@ -149,6 +154,34 @@ TEST(OscInterop, OscsendDrivesTheCarAndItsSilenceTriggersTheFailsafe) {
     }
     EXPECT_TRUE(steered) << "steer 0.3 in zone forward never reached the simulation";
     EXPECT_TRUE(braked) << "the silence after oscsend stopped never braked";
+}
+
+TEST(OscCli, APortInUseIsOneLineNamingIt) {
+    // Hold the port the way another receiver would.
+    const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+    ASSERT_GE(fd, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    a.sin_port = htons(39413);
+    ASSERT_EQ(::bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a), 0);
+    const auto run = test::runCli(HANDDRIVE_EXE, "drive --headless --input osc:39413 --duration 1 --data-dir " HANDDRIVE_SOURCE_DIR);
+    ::close(fd);
+    EXPECT_EQ(WEXITSTATUS(run.status), 2);
+    EXPECT_EQ(run.output, "drive: --input osc:39413: UDP port 39413 on 127.0.0.1:39413 is already in use (another receiver? pick another port)\n");
+}
+
+TEST(OscCli, AHostThatDoesNotResolveIsOneLineNamingIt) {
+    const auto run = test::runCli(HANDDRIVE_EXE, "drive --headless --autopilot --duration 1 --osc nosuch.invalid:9000 --data-dir " HANDDRIVE_SOURCE_DIR);
+    EXPECT_EQ(WEXITSTATUS(run.status), 2);
+    EXPECT_EQ(run.output.rfind("drive: --osc: host 'nosuch.invalid' in nosuch.invalid:9000 does not resolve: ", 0), 0u) << run.output;
+    EXPECT_EQ(test::countLines(run.output), 1) << run.output;
+}
+
+TEST(OscCli, AnOscInputThatIsNotAPortIsOneLine) {
+    const auto run = test::runCli(HANDDRIVE_EXE, "drive --headless --input osc:nine --duration 1 --data-dir " HANDDRIVE_SOURCE_DIR);
+    EXPECT_EQ(WEXITSTATUS(run.status), 2);
+    EXPECT_EQ(run.output, "drive: --input 'osc:nine': expected osc:PORT with PORT a UDP port 1..65535\n");
 }
 
 }  // namespace

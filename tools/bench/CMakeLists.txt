@@ -30,3 +30,8 @@ target_link_libraries(tracker_latency PRIVATE handdrive_tracker handdrive_synth 
 add_executable(gesture_latency GestureLatency.cpp)
 target_link_libraries(gesture_latency PRIVATE handdrive_app handdrive_synth handdrive_synth_tools opencv_videoio CLI11::CLI11 handdrive_warnings)
 target_compile_definitions(gesture_latency PRIVATE HANDDRIVE_DATA_DIR="${HANDDRIVE_DATA_DIR}")
+
+# osc_bench (net, issue 10): OSC loopback latency (send -> kept, send -> applied in a 240 Hz
+# simulation tick; median, p95) and the bundle rate held without loss, on one core.
+add_executable(osc_bench OscBench.cpp)
+target_link_libraries(osc_bench PRIVATE handdrive_net handdrive_sim CLI11::CLI11 handdrive_warnings)
