@@ -18,3 +18,8 @@ if(XVFB_RUN)
     COMMAND ${XVFB_RUN} -a $<TARGET_FILE:handdrive> play --input osc:39414 --max-frames 20 --width 320 --height 180 --no-vsync)
   set_tests_properties(net_play_osc_window_xvfb PROPERTIES PASS_REGULAR_EXPRESSION "OSC: listening on UDP 127.0.0.1:39414" TIMEOUT 90 LABELS "net")
 endif()
+
+# The application's side: what the receiver holds turned into a tick's controls.
+add_executable(net_app_tests NetworkControlsTest.cpp)
+target_link_libraries(net_app_tests PRIVATE handdrive_app GTest::gtest_main handdrive_warnings)
+gtest_discover_tests(net_app_tests PROPERTIES LABELS net DISCOVERY_TIMEOUT 30)

@@ -65,30 +65,23 @@ std::vector<std::string> words(const std::string& line) {
     return w;
 }
 
-TEST(OscInterop, OscdumpReceivesWhatHandDriveSendsAsTheReadmeTableSays) {
-    if (!haveTool("oscdump") || !haveTool("stdbuf")) GTEST_SKIP() << "oscdump (liblo-tools) is not installed";
-    const auto table = readmeTable();
-    ASSERT_GE(table.size(), 6u) << "README.md has no 'OSC address space v1' table";
-    const fs::path dump = outDir() / "oscdump.txt";
-    const int port = 39411;
-    // oscdump block-buffers into a file; -oL makes it write each line as it comes. It runs for a
-    // fixed 12 s, long enough for the drive below to start and finish.
-    ASSERT_EQ(std::system(("timeout 12 stdbuf -oL oscdump " + std::to_string(port) + " > " + dump.string() + " 2>&1 &").c_str()), 0);
-    std::this_thread::sleep_for(1s);
-    const auto run = test::runCli(HANDDRIVE_EXE, "drive --headless --input demo --duration 2 --osc localhost:" + std::to_string(port) +
-                                                     " --data-dir " HANDDRIVE_SOURCE_DIR);
-    ASSERT_EQ(WEXITSTATUS(run.status), 0) << run.output;
-    EXPECT_NE(run.output.find("OSC: sending each frame to"), std::string::npos) << run.output;
-    std::this_thread::sleep_for(1s);
+/// Reads oscdump's output and checks every line against the README's table; counts per address.
+std::map<std::string, int> checkDump(const fs::path& dump, const std::map<std::string, std::string>& table) {
     std::ifstream in(dump);
     std::map<std::string, int> seen;
     std::string line;
     int lines = 0;
     while (std::getline(in, line)) {
         const auto w = words(line);
-        ASSERT_GE(w.size(), 3u) << line;
+        if (w.size() < 3) {
+            ADD_FAILURE() << "not an oscdump line: " << line;
+            continue;
+        }
         const auto it = table.find(w[1]);
-        ASSERT_NE(it, table.end()) << "oscdump saw an address the README does not list: " << line;
+        if (it == table.end()) {
+            ADD_FAILURE() << "oscdump saw an address the README does not list: " << line;
+            continue;
+        }
         EXPECT_EQ(w[2], it->second) << line;
         EXPECT_EQ(w.size(), 3 + it->second.size()) << "argument count differs from the type tags: " << line;
         for (std::size_t k = 0; k < it->second.size() && 3 + k < w.size(); ++k) {
@@ -107,11 +100,48 @@ TEST(OscInterop, OscdumpReceivesWhatHandDriveSendsAsTheReadmeTableSays) {
     std::printf("oscdump printed %d lines:", lines);
     for (const auto& [address, n] : seen) std::printf(" %s x%d", address.c_str(), n);
     std::printf("\n");
+    return seen;
+}
+
+TEST(OscInterop, OscdumpReceivesWhatHandDriveSendsAsTheReadmeTableSays) {
+    if (!haveTool("oscdump") || !haveTool("stdbuf")) GTEST_SKIP() << "oscdump (liblo-tools) is not installed";
+    const auto table = readmeTable();
+    ASSERT_GE(table.size(), 6u) << "README.md has no 'OSC address space v1' table";
+    const fs::path dump = outDir() / "oscdump.txt";
+    const int port = 39411;
+    // oscdump block-buffers into a file; -oL makes it write each line as it comes. It runs for a
+    // fixed 12 s, long enough for the drive below to start and finish.
+    ASSERT_EQ(std::system(("timeout 12 stdbuf -oL oscdump " + std::to_string(port) + " > " + dump.string() + " 2>&1 &").c_str()), 0);
+    std::this_thread::sleep_for(1s);
+    const auto run = test::runCli(HANDDRIVE_EXE, "drive --headless --input demo --duration 2 --osc localhost:" + std::to_string(port) +
+                                                     " --data-dir " HANDDRIVE_SOURCE_DIR);
+    ASSERT_EQ(WEXITSTATUS(run.status), 0) << run.output;
+    EXPECT_NE(run.output.find("OSC: sending each frame to"), std::string::npos) << run.output;
+    std::this_thread::sleep_for(1s);
+    auto seen = checkDump(dump, table);
     // 2 s of the demo at its 30 fps: one bundle per frame, three parts each.
     EXPECT_GE(seen["/handdrive/frame"], 30);
     EXPECT_EQ(seen["/handdrive/part"], 3 * seen["/handdrive/frame"]);
     EXPECT_EQ(seen["/handdrive/face"], seen["/handdrive/frame"]);
     EXPECT_EQ(seen["/handdrive/controls"], seen["/handdrive/frame"]);
+    EXPECT_EQ(seen["/handdrive/car"], seen["/handdrive/frame"]);
+}
+
+// The live pipeline's threads (a window, xvfb) send from the tracking thread.
+TEST(OscInterop, OscdumpReceivesWhatTheWindowedGameSends) {
+    if (!haveTool("oscdump") || !haveTool("stdbuf") || !haveTool("xvfb-run")) GTEST_SKIP() << "oscdump or xvfb-run is not installed";
+    const auto table = readmeTable();
+    const fs::path dump = outDir() / "oscdump_play.txt";
+    const int port = 39415;
+    ASSERT_EQ(std::system(("timeout 20 stdbuf -oL oscdump " + std::to_string(port) + " > " + dump.string() + " 2>&1 &").c_str()), 0);
+    std::this_thread::sleep_for(1s);
+    const auto run = test::runCli("xvfb-run -a " HANDDRIVE_EXE, "play --input demo --max-frames 40 --width 320 --height 180 --no-vsync --osc localhost:" +
+                                                                 std::to_string(port) + " --data-dir " HANDDRIVE_SOURCE_DIR);
+    ASSERT_EQ(WEXITSTATUS(run.status), 0) << run.output;
+    std::this_thread::sleep_for(1s);
+    auto seen = checkDump(dump, table);
+    EXPECT_GE(seen["/handdrive/frame"], 1) << run.output;
+    EXPECT_EQ(seen["/handdrive/part"], 3 * seen["/handdrive/frame"]);
     EXPECT_EQ(seen["/handdrive/car"], seen["/handdrive/frame"]);
 }
 
