@@ -57,6 +57,23 @@ std::map<std::string, std::string> readmeTable() {
     return table;
 }
 
+/// Starts `oscdump PORT` in the background for at most `seconds`, its output line-buffered into
+/// `dump`; returns the id of its `timeout` wrapper (0 on failure) for stopDump.
+long startDump(int port, const fs::path& dump, int seconds) {
+    const fs::path pid = dump.string() + ".pid";
+    const std::string cmd = "timeout " + std::to_string(seconds) + " stdbuf -oL oscdump " + std::to_string(port) + " > " + dump.string() +
+                            " 2>&1 & echo $! > " + pid.string();
+    if (std::system(cmd.c_str()) != 0) return 0;
+    long id = 0;
+    std::ifstream(pid) >> id;
+    return id;
+}
+
+/// Stops the oscdump started by startDump (timeout passes the signal on), so its port is free again.
+void stopDump(long id) {
+    if (id > 0) std::system(("kill " + std::to_string(id) + " 2>/dev/null").c_str());
+}
+
 /// Splits an oscdump line: "TIMETAG /address tags arg arg ..." (strings quoted, no spaces in ours).
 std::vector<std::string> words(const std::string& line) {
     std::istringstream s(line);
@@ -109,15 +126,17 @@ TEST(OscInterop, OscdumpReceivesWhatHandDriveSendsAsTheReadmeTableSays) {
     ASSERT_GE(table.size(), 6u) << "README.md has no 'OSC address space v1' table";
     const fs::path dump = outDir() / "oscdump.txt";
     const int port = 39411;
-    // oscdump block-buffers into a file; -oL makes it write each line as it comes. It runs for a
-    // fixed 12 s, long enough for the drive below to start and finish.
-    ASSERT_EQ(std::system(("timeout 12 stdbuf -oL oscdump " + std::to_string(port) + " > " + dump.string() + " 2>&1 &").c_str()), 0);
+    // oscdump block-buffers into a file; -oL makes it write each line as it comes. At most 30 s,
+    // long enough for the drive below to start and finish.
+    const long dumper = startDump(port, dump, 30);
+    ASSERT_GT(dumper, 0);
     std::this_thread::sleep_for(1s);
     const auto run = test::runCli(HANDDRIVE_EXE, "drive --headless --input demo --duration 2 --osc localhost:" + std::to_string(port) +
                                                      " --data-dir " HANDDRIVE_SOURCE_DIR);
     ASSERT_EQ(WEXITSTATUS(run.status), 0) << run.output;
     EXPECT_NE(run.output.find("OSC: sending each frame to"), std::string::npos) << run.output;
     std::this_thread::sleep_for(1s);
+    stopDump(dumper);
     auto seen = checkDump(dump, table);
     // 2 s of the demo at its 30 fps: one bundle per frame, three parts each.
     EXPECT_GE(seen["/handdrive/frame"], 30);
@@ -133,12 +152,14 @@ TEST(OscInterop, OscdumpReceivesWhatTheWindowedGameSends) {
     const auto table = readmeTable();
     const fs::path dump = outDir() / "oscdump_play.txt";
     const int port = 39415;
-    ASSERT_EQ(std::system(("timeout 20 stdbuf -oL oscdump " + std::to_string(port) + " > " + dump.string() + " 2>&1 &").c_str()), 0);
+    const long dumper = startDump(port, dump, 60);
+    ASSERT_GT(dumper, 0);
     std::this_thread::sleep_for(1s);
     const auto run = test::runCli("xvfb-run -a " HANDDRIVE_EXE, "play --input demo --max-frames 40 --width 320 --height 180 --no-vsync --osc localhost:" +
                                                                  std::to_string(port) + " --data-dir " HANDDRIVE_SOURCE_DIR);
     ASSERT_EQ(WEXITSTATUS(run.status), 0) << run.output;
     std::this_thread::sleep_for(1s);
+    stopDump(dumper);
     auto seen = checkDump(dump, table);
     EXPECT_GE(seen["/handdrive/frame"], 1) << run.output;
     EXPECT_EQ(seen["/handdrive/part"], 3 * seen["/handdrive/frame"]);

@@ -118,7 +118,14 @@ int main(int argc, char** argv) {
     done = true;
     sim.join();
 
-    std::printf("HandDrive OSC over loopback, %s\n\n", pinned ? "the process pinned to one core" : "NOT pinned (sched_setaffinity failed)");
+    std::string load = "?";
+    if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {
+        char buf[64] = {};
+        if (std::fgets(buf, sizeof buf, f)) load = std::string(buf).substr(0, std::string(buf).find(' '));
+        std::fclose(f);
+    }
+    std::printf("HandDrive OSC over loopback, %s (sender, receiver thread and simulation share it); load average %s on %u cores\n\n",
+                pinned ? "the process pinned to one core" : "NOT pinned (sched_setaffinity failed)", load.c_str(), std::thread::hardware_concurrency());
     std::printf("| latency (%d bundles, one every 10 ms, 240 Hz simulation) | median ms | p95 ms | max ms |\n|---|---|---|---|\n", packets);
     std::printf("| send -> kept by the receiver thread | %.3f | %.3f | %.3f |\n", quantile(toKept, 0.5), quantile(toKept, 0.95), quantile(toKept, 1.0));
     std::printf("| send -> controls applied in a simulation tick | %.3f | %.3f | %.3f |\n", quantile(toApplied, 0.5), quantile(toApplied, 0.95),
@@ -132,7 +139,7 @@ int main(int argc, char** argv) {
         std::stringstream s(ratesText);
         for (std::string x; std::getline(s, x, ',');) rates.push_back(std::stod(x));
     }
-    std::printf("| send rate, bundles/s (1 s each) | sent | accepted | lost | receiver CPU-bound? |\n|---|---|---|---|---|\n");
+    std::printf("| send rate, bundles/s (1 s each) | sent | accepted | lost | of which rate-limited |\n|---|---|---|---|---|\n");
     double held = 0.0;
     for (double rate : rates) {
         hd::OscReceiverSettings ts;
@@ -155,8 +162,9 @@ int main(int argc, char** argv) {
         std::this_thread::sleep_for(20ms);
         const hd::OscCounters c = (*r)->counters();
         const std::uint64_t lost = static_cast<std::uint64_t>(n) - std::min<std::uint64_t>(c.accepted, static_cast<std::uint64_t>(n));
-        std::printf("| %.0f | %d | %llu | %llu | %s |\n", rate, n, static_cast<unsigned long long>(c.accepted), static_cast<unsigned long long>(lost),
-                    lost ? "yes" : "no");
+        // Lost and not rate-limited: dropped by the kernel while the one core ran the sender.
+        std::printf("| %.0f | %d | %llu | %llu | %llu |\n", rate, n, static_cast<unsigned long long>(c.accepted), static_cast<unsigned long long>(lost),
+                    static_cast<unsigned long long>(c.rateLimited));
         if (lost == 0) held = std::max(held, rate);
     }
     std::printf("\nheld without loss on one core: %.0f bundles/s (each %zu bytes)\n", held,
