@@ -25,8 +25,11 @@ std::string OscCounters::text() const {
 
 namespace {
 
-constexpr std::size_t kMaxDatagram = 8192;   // HandDrive's bundles are about 400 bytes
-constexpr std::size_t kKeptPerWake = 64;     // the newest datagrams of one drain that may be decoded
+constexpr std::size_t kMaxDatagram = 4096;   // HandDrive's bundles are about 480 bytes; longer ones count as malformed
+// The newest datagrams of one drain that may be decoded; older ones of the same drain are
+// superseded (counted in rateLimited). Room for a quarter second at 1000 bundles/s while the
+// thread is not scheduled (1 MB of buffers).
+constexpr std::size_t kKeptPerWake = 256;
 constexpr std::size_t kMaxDrainPerWake = 4096;
 constexpr int kPollMs = 50;                  // how often the thread looks at stop_
 // Room for a burst while the thread is not scheduled (about 2 KB of kernel memory per datagram);

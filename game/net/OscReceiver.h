@@ -50,7 +50,7 @@ struct OscCounters {
     std::uint64_t outOfRange = 0;      ///< NaN, infinite or out-of-range values
     std::uint64_t duplicate = 0;       ///< a bundle with the newest sequence number again
     std::uint64_t outOfOrder = 0;      ///< a bundle older than the newest
-    std::uint64_t rateLimited = 0;     ///< drained under a flood without being decoded
+    std::uint64_t rateLimited = 0;     ///< drained unread: over the rate limit, or superseded by 256 newer ones of one drain
     std::uint64_t missed = 0;          ///< gaps in the sequence numbers (packet loss, or rate limiting)
     /// Every packet ignored for what it contained (not the rate-limited ones).
     std::uint64_t ignored() const { return malformed + wrongTypes + unknownAddress + outOfRange + duplicate + outOfOrder; }
