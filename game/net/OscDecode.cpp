@@ -50,7 +50,7 @@ bool finiteIn(double v, double lo, double hi) { return std::isfinite(v) && v >= 
 /// The arguments of one message, checked against its address's type tags.
 class Args {
 public:
-    Args(lo_message m, std::string_view path) : argv_(lo_message_get_argv(m)), path_(path) {
+    explicit Args(lo_message m) : argv_(lo_message_get_argv(m)) {
         const char* t = lo_message_get_types(m);
         types_ = t ? t : "";
     }
@@ -63,7 +63,6 @@ public:
 
 private:
     lo_arg** argv_;
-    std::string_view path_;
     std::string types_;
 };
 
@@ -191,7 +190,7 @@ std::expected<void, OscError> decodeMessage(Builder& b, const std::uint8_t* data
     if (!owner.m) return fail(OscReject::Malformed, "a message liblo cannot parse (error " + std::to_string(result) + ")");
     // liblo checked that the address is a terminated, padded string inside the buffer.
     const std::string_view path(reinterpret_cast<const char*>(copy.data()), strnlen(reinterpret_cast<const char*>(copy.data()), copy.size()));
-    return applyMessage(b, path, Args(owner.m, path));
+    return applyMessage(b, path, Args(owner.m));
 }
 
 std::expected<void, OscError> decodeElement(Builder& b, const std::uint8_t* data, std::size_t size, int depth, std::size_t& elements);
