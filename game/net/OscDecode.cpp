@@ -56,12 +56,21 @@ public:
     }
     bool typesAre(std::string_view expected) const { return types_ == expected; }
     const std::string& types() const { return types_; }
-    float f(int i) const { return argv_[i]->f; }
-    double d(int i) const { return argv_[i]->d; }
-    std::int32_t i(int i) const { return argv_[i]->i; }
-    std::string_view s(int i) const { return &argv_[i]->s; }
+    // liblo's argv points into the message's 4-byte aligned OSC data, but lo_arg is a union with
+    // 8-byte members: reading a member through it is a misaligned access (UBSan says so), so the
+    // bytes are copied out instead.
+    float f(int i) const { return read<float>(i); }
+    double d(int i) const { return read<double>(i); }
+    std::int32_t i(int i) const { return read<std::int32_t>(i); }
+    std::string_view s(int i) const { return reinterpret_cast<const char*>(argv_[i]); }
 
 private:
+    template <typename T>
+    T read(int i) const {
+        T v;
+        std::memcpy(&v, static_cast<const void*>(argv_[i]), sizeof v);
+        return v;
+    }
     lo_arg** argv_;
     std::string types_;
 };

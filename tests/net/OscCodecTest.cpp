@@ -141,9 +141,13 @@ TEST(OscCodec, NormalisedCoordinatesAreOverTheImageSize) {
         LoMessage m(lo_message_deserialise(el.data(), el.size(), &rc));
         ASSERT_TRUE(m);
         lo_arg** argv = lo_message_get_argv(m.get());
-        if (std::string(&argv[0]->s) != "right_hand") continue;
-        EXPECT_FLOAT_EQ(argv[3]->f, 0.5f);
-        EXPECT_FLOAT_EQ(argv[4]->f, 0.5f);
+        if (std::string(reinterpret_cast<const char*>(argv[0])) != "right_hand") continue;
+        // Copied out: liblo's arguments are 4-byte aligned, its lo_arg union wants 8.
+        float x = 0.0f, y = 0.0f;
+        std::memcpy(&x, static_cast<const void*>(argv[3]), sizeof x);
+        std::memcpy(&y, static_cast<const void*>(argv[4]), sizeof y);
+        EXPECT_FLOAT_EQ(x, 0.5f);
+        EXPECT_FLOAT_EQ(y, 0.5f);
         return;
     }
     FAIL() << "no right_hand part in the bundle";

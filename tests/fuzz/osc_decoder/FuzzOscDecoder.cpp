@@ -3,7 +3,7 @@
 // holds only finite, in-range values (what the receiver would hand to the game).
 //
 // By hand:
-//   clang++-19 -std=c++23 -g -O1 -fsanitize=fuzzer,address,undefined -Igame -I. \
+//   clang++-19 -std=c++23 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -Igame -I. \
 //     tests/fuzz/osc_decoder/FuzzOscDecoder.cpp game/net/OscDecode.cpp tracker/MotionFrame.cpp \
 //     game/sim/Controls.cpp $(pkg-config --cflags --libs liblo) -o build-fuzz/fuzz_osc_decoder
 //   build-fuzz/fuzz_osc_decoder -max_total_time=60 tests/fuzz/osc_decoder/corpus
