@@ -14,6 +14,14 @@ endif()
 
 option(HANDDRIVE_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 option(HANDDRIVE_BUILD_TESTS "Build the tests and benchmarks" ON)
+option(HANDDRIVE_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (tools/test.sh --sanitize)" OFF)
+
+if(HANDDRIVE_SANITIZE)
+  # Every target, tests and tools included, so a fault anywhere stops the test that hit it:
+  # undefined behaviour aborts instead of printing and going on.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # One warning set for every target of the project. Third-party headers are included as SYSTEM.
 add_library(handdrive_warnings INTERFACE)
@@ -38,6 +46,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(LIBLO REQUIRED IMPORTED_TARGET liblo)  # Open Sound Control (game/net)
+# stb (PNG read/write for screenshots and textures), linked directly rather than through imgui or tinygltf.
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 # Where the run-time data lives; the executable also accepts --data-dir.
 set(HANDDRIVE_DATA_DIR "${CMAKE_SOURCE_DIR}")
@@ -61,7 +71,6 @@ add_subdirectory(game/app)
 if(HANDDRIVE_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
-  find_package(benchmark REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
   add_subdirectory(tools/bench)

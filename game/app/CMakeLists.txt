@@ -23,6 +23,9 @@ add_library(handdrive_app STATIC
   TrackingViews.cpp
   GestureSetup.cpp
   NetworkDrive.cpp
+  MotionRecording.cpp MotionRecorder.cpp
+  ReplayCommand.cpp
+  PeerReplay.cpp
 )
 target_include_directories(handdrive_app PUBLIC ${CMAKE_SOURCE_DIR}/game ${CMAKE_SOURCE_DIR})
 target_link_libraries(handdrive_app

@@ -32,6 +32,7 @@ struct RenderArgs {
     int height = 720;
     std::string camera = "chase";
     bool debugDraw = false;
+    std::string peerReplay;  // telemetry CSV of another drive, shown as the peer car
 };
 
 /// Runs a drive whose controls come from the hands in `a.input`.
@@ -85,6 +86,14 @@ int runDrive(const DriveOptions& options, bool headless, const RenderArgs& r, co
         g.screenshots.push_back(*shot);
     }
     if (!r.record.empty()) g.video = r.record;
+    if (!r.peerReplay.empty()) {
+        auto peer = loadPeerReplay(r.peerReplay, options.dataDir);
+        if (!peer) {
+            std::fprintf(stderr, "drive: --peer-replay: %s\n", peer.error().c_str());
+            return 2;
+        }
+        g.peerReplay = std::move(*peer);
+    }
     if (!headless && !std::getenv("DISPLAY")) {
         std::fputs("drive: no display (DISPLAY is unset); expected --headless\n", stderr);
         return 2;
@@ -95,6 +104,11 @@ int runDrive(const DriveOptions& options, bool headless, const RenderArgs& r, co
             return 2;
         }
         return runGestureDrive(options, headless, g, hands);
+    }
+    if (!hands.recordMotion.empty()) {
+        // Scripts and the autopilot are deterministic already: the script or the autopilot is the recording.
+        std::fputs("drive: --record-motion records drives with the hands (--input SOURCE); a --script or --autopilot drive replays as it is\n", stderr);
+        return 2;
     }
     if (options.script.has_value() == options.autopilot) {
         std::fputs("drive: expected exactly one of --input SOURCE, --script FILE or --autopilot\n", stderr);
@@ -133,6 +147,7 @@ int runDrive(const DriveOptions& options, bool headless, const RenderArgs& r, co
     } else {
         const double wall = runHeadless(s, [&](const Simulation& sim) { send(sim, sim.appliedControls()); });
         std::fputs(driveSummary(s, wall).c_str(), stdout);
+        if (g.peerReplay) std::printf("drive: %s\n", peerSummaryLine(g.peerReplay, s.simulation()).c_str());
         return 0;
     }
     std::fputs(driveSummary(s, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()).c_str(), stdout);
@@ -175,6 +190,8 @@ void addDriveCommand(CLI::App& app) {
     cmd->add_option("--height", render->height, "Rendered frame height, pixels")->check(CLI::Range(64, 8192))->capture_default_str();
     cmd->add_option("--camera", render->camera, "chase, cockpit or orbit")->check(CLI::IsMember({"chase", "cockpit", "orbit"}));
     cmd->add_flag("--debug-draw", render->debugDraw, "Overlay the simulation's debug lines on rendered frames");
+    cmd->add_option("--peer-replay", render->peerReplay,
+                    "Another drive's telemetry CSV or motion recording (--record-motion) shown as the peer car (blue), its lap and gap in the HUD: a ghost, or the peer without a network");
     auto hands = std::make_shared<GestureArgs>();
     addGestureOptions(cmd, *hands);
     cmd->add_option("--controls", hands->controls, "Controls file (hand buttons, gesture settings); default: built in");

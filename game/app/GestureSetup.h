@@ -31,12 +31,13 @@ struct GestureArgs {
     bool noPictureInPicture = false;
     bool noVirtualPerson = false;
     bool latency = false;     ///< show the latency overlay from the start (F6)
+    std::string recordMotion; ///< --record-motion FILE: the motion and controls, for `handdrive replay`; empty = none
     std::string osc;          ///< --osc HOST:PORT: send each frame's bundle there; empty = do not send
     std::string oscBind;      ///< --osc-bind ADDRESS for --input osc:PORT; empty = loopback
 };
 
 /// Registers --input, --size, --mirrored, --pipeline-delay, --profile, --no-pip, --no-avatar,
-/// --latency, --osc, --osc-bind on `cmd` (--controls is the command's own).
+/// --latency, --record-motion, --osc, --osc-bind on `cmd` (--controls is the command's own).
 void addGestureOptions(CLI::App* cmd, GestureArgs& args);
 
 struct GestureSetup {

@@ -108,6 +108,12 @@ struct LivePipelineSettings {
     /// the tracker's hand-shape events of that frame and the newest simulation snapshot (none
     /// before the first tick): `--osc` sends the frame's bundle here. Must be quick (a UDP send).
     std::function<void(const GestureSample&, const std::vector<ShapeEvent>&, const std::optional<SimSnapshot>&)> onTracked;
+    /// Called on the simulation thread with a gesture sample's motion when a tick first applies it,
+    /// just before that tick's step (`--record-motion`); the same rules as onApplied. Empty: none.
+    std::function<void(const MotionFrame&)> onMotionApplied;
+    /// Puts the car back on the track when a reset is requested, on the simulation thread between
+    /// ticks (a DriveSession passes its own, which records it). Empty: Simulation::resetToTrack.
+    std::function<void()> reset;
 };
 
 class LivePipeline {

@@ -1,7 +1,9 @@
 # Benchmarks: each prints a table. Targets for speed live here, never in timed unit tests.
 # sim_bench (sim): simulation speed, one car on the default circuit driven by the autopilot.
 add_executable(sim_bench SimBench.cpp)
-target_link_libraries(sim_bench PRIVATE handdrive_sim handdrive_warnings)
+# Links no OpenCV: it includes only the header-only command-line conventions of tools/synth/ToolCli.h.
+target_link_libraries(sim_bench PRIVATE handdrive_sim CLI11::CLI11 handdrive_warnings)
+target_include_directories(sim_bench PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(sim_bench PRIVATE HANDDRIVE_DATA_DIR="${HANDDRIVE_DATA_DIR}")
 
 # tracker_accuracy (synth): HandDrive's tracker vs the CamShift baseline on the synthetic set.
@@ -30,6 +32,12 @@ target_link_libraries(tracker_latency PRIVATE handdrive_tracker handdrive_synth 
 add_executable(gesture_latency GestureLatency.cpp)
 target_link_libraries(gesture_latency PRIVATE handdrive_app handdrive_synth handdrive_synth_tools opencv_videoio CLI11::CLI11 handdrive_warnings)
 target_compile_definitions(gesture_latency PRIVATE HANDDRIVE_DATA_DIR="${HANDDRIVE_DATA_DIR}")
+
+# soak (issue 11): an hour's autopilot drive, the tracker on a ten-minute video and a ten-minute
+# rendered drive, each watched for memory growth and non-numbers. It takes many minutes, so it is
+# left out of the default run (tools/test.sh passes -LE soak); run it with `ctest -L soak`.
+add_test(NAME soak COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/soak.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/soak)
+set_tests_properties(soak PROPERTIES LABELS soak TIMEOUT 5400)
 
 # osc_bench (net, issue 10): OSC loopback latency (send -> kept, send -> applied in a 240 Hz
 # simulation tick; median, p95) and the bundle rate held without loss, on one core.
