@@ -64,6 +64,7 @@ find_package(TinyGLTF REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(LIBLO REQUIRED IMPORTED_TARGET liblo)  # Open Sound Control (game/net)
 # stb (PNG read/write for screenshots and textures), linked directly rather than through imgui or tinygltf.
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
@@ -71,7 +72,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 set(HANDDRIVE_DATA_DIR "${CMAKE_SOURCE_DIR}")
 
 # ---------------------------------------------------------------------------------------------
-# Modules (dependency direction: common -> sim -> input, render -> platform -> app; tracker, synth -> app; never back)
+# Modules (dependency direction: common -> sim -> input, render -> platform -> app; tracker, synth, net -> app; never back)
 # ---------------------------------------------------------------------------------------------
 add_subdirectory(tracker)
 add_subdirectory(synth)
@@ -79,6 +80,7 @@ add_subdirectory(game/common)
 add_subdirectory(game/sim)
 add_subdirectory(game/input)
 add_subdirectory(game/gesture)
+add_subdirectory(game/net)
 add_subdirectory(game/render)
 add_subdirectory(game/platform)
 add_subdirectory(tools/synth)

@@ -38,3 +38,8 @@ target_compile_definitions(gesture_latency PRIVATE HANDDRIVE_DATA_DIR="${HANDDRI
 # left out of the default run (tools/test.sh passes -LE soak); run it with `ctest -L soak`.
 add_test(NAME soak COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/soak.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/soak)
 set_tests_properties(soak PROPERTIES LABELS soak TIMEOUT 5400)
+
+# osc_bench (net, issue 10): OSC loopback latency (send -> kept, send -> applied in a 240 Hz
+# simulation tick; median, p95) and the bundle rate held without loss, on one core.
+add_executable(osc_bench OscBench.cpp)
+target_link_libraries(osc_bench PRIVATE handdrive_net handdrive_sim CLI11::CLI11 handdrive_warnings)
