@@ -41,6 +41,8 @@ if(HANDDRIVE_FUZZ)
   endif()
   find_package(glm REQUIRED)
   find_package(nlohmann_json 3 REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(LIBLO REQUIRED IMPORTED_TARGET liblo)  # the OSC decoder's target
   add_compile_options(-g -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
   add_subdirectory(game/common)

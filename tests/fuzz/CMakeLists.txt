@@ -59,6 +59,10 @@ handdrive_add_fuzz_target(telemetry_csv
 handdrive_add_fuzz_target(motion_recording
   SOURCES ${CMAKE_SOURCE_DIR}/game/app/MotionRecording.cpp ${CMAKE_SOURCE_DIR}/game/sim/Controls.cpp
           ${CMAKE_SOURCE_DIR}/tracker/MotionFrame.cpp)
+handdrive_add_fuzz_target(osc_decoder
+  SOURCES ${CMAKE_SOURCE_DIR}/game/net/OscDecode.cpp ${CMAKE_SOURCE_DIR}/game/sim/Controls.cpp
+          ${CMAKE_SOURCE_DIR}/tracker/MotionFrame.cpp
+  LIBS PkgConfig::LIBLO)
 handdrive_add_fuzz_target(controls_text
   SOURCES ${CMAKE_SOURCE_DIR}/game/sim/Controls.cpp)
 # tinygltf and its stb_image are compiled here (gltf/TinyGltf.cpp) rather than linked from Debian's

@@ -1,12 +1,6 @@
 // libFuzzer target for the OSC receiver's decoder (game/net/OscDecode.h): any bytes in, never a
 // crash, a hang, an out-of-bounds read, a leak or undefined behaviour, and every accepted packet
 // holds only finite, in-range values (what the receiver would hand to the game).
-//
-// By hand:
-//   clang++-19 -std=c++23 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -Igame -I. \
-//     tests/fuzz/osc_decoder/FuzzOscDecoder.cpp game/net/OscDecode.cpp tracker/MotionFrame.cpp \
-//     game/sim/Controls.cpp $(pkg-config --cflags --libs liblo) -o build-fuzz/fuzz_osc_decoder
-//   build-fuzz/fuzz_osc_decoder -max_total_time=60 tests/fuzz/osc_decoder/corpus
 
 #include <cmath>
 #include <cstdint>
