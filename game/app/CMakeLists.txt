@@ -25,6 +25,7 @@ add_library(handdrive_app STATIC
   NetworkDrive.cpp
   MotionRecording.cpp MotionRecorder.cpp
   ReplayCommand.cpp
+  PeerLink.cpp
   PeerReplay.cpp
 )
 target_include_directories(handdrive_app PUBLIC ${CMAKE_SOURCE_DIR}/game ${CMAKE_SOURCE_DIR})

@@ -94,6 +94,12 @@ int runDrive(const DriveOptions& options, bool headless, const RenderArgs& r, co
         }
         g.peerReplay = std::move(*peer);
     }
+    if (!hands.peer.empty() && headless && g.screenshots.empty() && !g.video) {
+        // A drive with nothing to show runs as fast as it can: the two worlds would not share a clock.
+        std::fputs("drive: --peer needs a window, or --screenshot/--record with --headless (the peer is shown, not simulated)\n", stderr);
+        return 2;
+    }
+    if (!openPeer("drive", hands, g)) return 2;
     if (!headless && !std::getenv("DISPLAY")) {
         std::fputs("drive: no display (DISPLAY is unset); expected --headless\n", stderr);
         return 2;

@@ -47,10 +47,19 @@ HudData hudFor(const Simulation& sim, const CarState& car, const Controls& appli
     return h;
 }
 
-/// `extras` with the --peer-replay ghost as its peer when it has none (`ghost` holds it).
+/// `extras` with the --peer link or the --peer-replay ghost as its peer when it has none (`ghost`
+/// holds the ghost). The link also sends the own car each time the peer is drawn.
 FrameExtras withGhost(const FrameExtras& extras, const GameOptions& o, const Simulation& sim, std::optional<PeerGhost>& ghost) {
     FrameExtras e = extras;
-    if (e.peer || !o.peerReplay) return e;
+    if (e.peer) return e;
+    if (o.peerLink) {
+        e.peer = [&sim, link = o.peerLink](double t) {
+            link->sendOwn(sim.car(), sim.laps().lap(), t);
+            return link->display(sim, t);
+        };
+        return e;
+    }
+    if (!o.peerReplay) return e;
     ghost.emplace(o.peerReplay);
     e.peer = [&sim, g = &*ghost](double t) { return g->at(sim, t); };
     return e;

@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/PeerLink.h"
 #include "app/PeerReplay.h"
 #include "input/InputConfig.h"
 #include "render/Camera.h"
@@ -47,6 +48,9 @@ struct GameOptions {
     /// --peer-replay: another drive's telemetry shown as the peer car, with its lap and gap in the
     /// HUD (null = none; FrameExtras::peer, when set, wins).
     std::shared_ptr<const PeerReplay> peerReplay;
+    /// --peer HOST:PORT: the peer of a shared world over the network (PeerLink.h); wins over
+    /// peerReplay. Shared: the game loops send the own car and show the peer's through it.
+    std::shared_ptr<PeerLink> peerLink;
 };
 
 /// Controls for the next tick when nobody is at the keyboard (autopilot, script).

@@ -11,6 +11,7 @@
 
 #include "app/DriveSession.h"
 #include "app/NetworkDrive.h"
+#include "app/PeerLink.h"
 #include "app/TrackingViews.h"
 #include "gesture/GestureProfile.h"
 
@@ -29,9 +30,24 @@ void addGestureOptions(CLI::App* cmd, GestureArgs& a) {
     cmd->add_flag("--no-avatar", a.noVirtualPerson, "Hide the virtual person (F5 toggles)");
     cmd->add_flag("--latency", a.latency, "Show each pipeline stage's latency (F6 toggles)");
     cmd->add_option("--osc", a.osc, "Send each frame's OSC bundle (motion, controls, car; README 'OSC address space v1') to HOST:PORT");
-    cmd->add_option("--osc-bind", a.oscBind, "--input osc:PORT listens on this address (default: loopback only)");
+    cmd->add_option("--osc-bind", a.oscBind, "--input osc:PORT and --peer listen on this address (default: loopback only)");
+    cmd->add_option("--peer", a.peer, "Share the world with another HandDrive at HOST:PORT: send this car there, show theirs (blue) with its lap and gap");
+    cmd->add_option("--peer-port", a.peerPort, "--peer: the port the other's car arrives on (default: the same number as the peer's port)")
+        ->check(CLI::Range(1, 65535));
     cmd->add_option("--record-motion", a.recordMotion,
                     "Record the motion frames and the controls applied, by tick, to FILE for `handdrive replay FILE`");
+}
+
+bool openPeer(const char* command, const GestureArgs& a, GameOptions& game) {
+    if (a.peer.empty()) return true;
+    auto link = PeerLink::open(a.peer, a.peerPort, a.oscBind);
+    if (!link) {
+        std::fprintf(stderr, "%s: %s\n", command, link.error().c_str());
+        return false;
+    }
+    game.peerLink = std::move(*link);
+    std::fprintf(stderr, "%s: %s\n", command, game.peerLink->describe().c_str());
+    return true;
 }
 
 std::expected<GestureSetup, std::string> prepareGestures(const GestureArgs& a, const InputConfig& config) {

@@ -33,12 +33,19 @@ struct GestureArgs {
     bool latency = false;     ///< show the latency overlay from the start (F6)
     std::string recordMotion; ///< --record-motion FILE: the motion and controls, for `handdrive replay`; empty = none
     std::string osc;          ///< --osc HOST:PORT: send each frame's bundle there; empty = do not send
-    std::string oscBind;      ///< --osc-bind ADDRESS for --input osc:PORT; empty = loopback
+    std::string oscBind;      ///< --osc-bind ADDRESS for --input osc:PORT and --peer; empty = loopback
+    std::string peer;         ///< --peer HOST:PORT: share the world with another HandDrive there; empty = none
+    int peerPort = 0;         ///< --peer-port PORT: where the peer's car arrives; 0 = the peer's port number
 };
 
 /// Registers --input, --size, --mirrored, --pipeline-delay, --profile, --no-pip, --no-avatar,
-/// --latency, --record-motion, --osc, --osc-bind on `cmd` (--controls is the command's own).
+/// --latency, --record-motion, --osc, --osc-bind, --peer, --peer-port on `cmd` (--controls is the
+/// command's own).
 void addGestureOptions(CLI::App* cmd, GestureArgs& args);
+
+/// --peer: opens the link into `game.peerLink` and says where it sends and listens. False after
+/// printing one line "<command>: --peer...: why" (a host that does not resolve, a port in use).
+bool openPeer(const char* command, const GestureArgs& args, GameOptions& game);
 
 struct GestureSetup {
     InputSpec spec;

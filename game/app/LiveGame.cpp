@@ -195,11 +195,16 @@ int runLiveGame(const GameOptions& o, Simulation& sim, LivePipeline& pipeline, T
         const SceneOverlays* overlays = views.overlays(toggles.pictureInPicture, toggles.virtualPerson);
         SceneOverlays withPeer;
         PeerDisplay peerNow;
-        if (peer) {
+        if (peer || o.peerLink) {
             // The render thread may not touch the Simulation: the gap comes from the snapshot.
             const double t = snap.previous.timeS + (snap.current.timeS - snap.previous.timeS) * static_cast<double>(alpha);
-            peer->deliverUntil(t);
-            peerNow = peerDisplay(peer->car(), sim.track(), snap.lap, snap.where.s, snap.current.speedMps, t);
+            if (o.peerLink) {
+                o.peerLink->sendOwn(snap.current, snap.lap, t);
+                peerNow = o.peerLink->display(sim.track(), snap.lap, snap.where.s, snap.current.speedMps, t);
+            } else {
+                peer->deliverUntil(t);
+                peerNow = peerDisplay(peer->car(), sim.track(), snap.lap, snap.where.s, snap.current.speedMps, t);
+            }
             withPeer = overlays ? *overlays : SceneOverlays{};
             withPeer.peerCar = peerNow.visible ? &peerNow.car : nullptr;
             hud.peerLine = peerNow.hudLine;

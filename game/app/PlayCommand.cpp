@@ -57,6 +57,7 @@ int runPlay(PlayArgs& a) {
         }
         o.peerReplay = std::move(*peer);
     }
+    if (!openPeer("play", a.hands, o)) return 2;
     {
         // Keys and sensitivity: --controls FILE, else the defaults shipped in assets/config/controls.json.
         const std::filesystem::path file = a.controls.empty() ? o.dataDir / "assets/config/controls.json" : std::filesystem::path(a.controls);

@@ -80,3 +80,20 @@ gtest_discover_tests(app_peer_tests PROPERTIES LABELS headless)
 add_test(NAME app_record_motion_needs_hands
   COMMAND handdrive drive --headless --autopilot --duration 1 --record-motion ${app_out}/autopilot.rec)
 set_tests_properties(app_record_motion_needs_hands PROPERTIES PASS_REGULAR_EXPRESSION "^drive: --record-motion records drives with the hands")
+
+# --peer on loopback (fixed ports 39441-39442, so serial).
+add_executable(app_peer_link_tests PeerLinkTest.cpp)
+target_link_libraries(app_peer_link_tests PRIVATE handdrive_app GTest::gtest_main handdrive_warnings)
+gtest_discover_tests(app_peer_link_tests PROPERTIES LABELS net RUN_SERIAL TRUE)
+# --peer on the command line: in a window it opens the link and says so; a headless drive with
+# nothing to show refuses it in one line.
+if(XVFB_RUN)
+  add_test(NAME app_play_peer_window_xvfb
+    COMMAND ${XVFB_RUN} -a $<TARGET_FILE:handdrive> play --autopilot --peer 127.0.0.1:39443 --peer-port 39444
+            --max-frames 20 --width 320 --height 180 --no-vsync)
+  set_tests_properties(app_play_peer_window_xvfb PROPERTIES
+    PASS_REGULAR_EXPRESSION "peer: sending the car to udp 127.0.0.1:39443.*listening on UDP 127.0.0.1:39444" TIMEOUT 90 LABELS net RUN_SERIAL TRUE)
+endif()
+add_test(NAME app_drive_peer_needs_pictures
+  COMMAND handdrive drive --headless --autopilot --duration 1 --peer 127.0.0.1:39443)
+set_tests_properties(app_drive_peer_needs_pictures PROPERTIES PASS_REGULAR_EXPRESSION "^drive: --peer needs a window")
