@@ -6,6 +6,7 @@ add_library(handdrive_common
   TextFile.cpp
   JsonFile.cpp
   JsonFields.cpp
+  Printable.cpp
 )
 target_include_directories(handdrive_common PUBLIC ${CMAKE_SOURCE_DIR}/game)
 target_link_libraries(handdrive_common PUBLIC nlohmann_json::nlohmann_json PRIVATE handdrive_warnings)

@@ -186,21 +186,6 @@ struct CountingIterator {
 
 }  // namespace
 
-std::string printable(std::string_view key) {
-    std::string out;
-    for (const char c : key) {
-        const auto u = static_cast<unsigned char>(c);
-        if (u < 0x20 || u == 0x7f) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\x%02x", u);
-            out += buf;
-        } else {
-            out += c;
-        }
-    }
-    return out;
-}
-
 std::string quotedKey(std::string_view key) {
     std::string out(1, '\'');  // built in place: GCC 12 warns falsely (-Wrestrict) about "'" + std::string
     out += printable(key);

@@ -19,6 +19,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/Printable.h"
+
 namespace hd {
 
 /// Deepest nesting of arrays and objects accepted; HandDrive's formats need 4.
@@ -30,8 +32,6 @@ std::expected<nlohmann::json, std::string> parseJson(std::string_view text, cons
 /// `key` in single quotes for an error message, control characters shown as \xNN so that the
 /// message stays one line (a JSON key may contain "\n").
 std::string quotedKey(std::string_view key);
-/// The same without the quotes.
-std::string printable(std::string_view key);
 
 /// Reads `file` (readTextFile, with `whyNot` as its reason when it cannot be read) and parses it.
 std::expected<nlohmann::json, std::string> readJsonFile(const std::filesystem::path& file, std::string_view whyNot);

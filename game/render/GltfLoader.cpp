@@ -13,6 +13,8 @@
 
 #include <tiny_gltf.h>
 
+#include "common/Printable.h"
+
 namespace hd {
 
 namespace {
@@ -363,23 +365,6 @@ bool noFileRead(std::vector<unsigned char>*, std::string* err, const std::string
 }
 bool noFileWrite(std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; }
 
-// Names and URIs in a glTF may hold any character, "\n" included; a message quotes them with
-// control characters as \xNN so that it stays one line.
-std::string printableLine(const std::string& s) {
-    std::string out;
-    for (const char c : s) {
-        const auto u = static_cast<unsigned char>(c);
-        if (u < 0x20 || u == 0x7f) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\x%02x", u);
-            out += buf;
-        } else {
-            out += c;
-        }
-    }
-    return out;
-}
-
 // HandDrive's own checks of what tinygltf loaded (extensions, accessors, indices, node links), the
 // same for a file and for bytes in memory.
 std::expected<ModelData, std::string> convertModel(const tinygltf::Model& model, const std::string& file,
@@ -388,16 +373,16 @@ std::expected<ModelData, std::string> convertModel(const tinygltf::Model& model,
     static const std::set<std::string> kSupported = {"KHR_materials_emissive_strength"};
     ModelData out;
     for (const auto& ext : model.extensionsRequired)
-        if (!kSupported.count(ext)) return std::unexpected(printableLine(file + ": requires unsupported extension " + ext));
+        if (!kSupported.count(ext)) return std::unexpected(printable(file + ": requires unsupported extension " + ext));
     for (const auto& ext : model.extensionsUsed)
         if (!kSupported.count(ext)) out.warnings.push_back("optional extension " + ext + " is ignored");
 
-    auto fail = [&](const std::string& e) { return std::unexpected(printableLine(file + ": " + e)); };
+    auto fail = [&](const std::string& e) { return std::unexpected(printable(file + ": " + e)); };
     if (auto r = convertImages(model, out, options); !r) return fail(r.error());
     if (auto r = convertMaterials(model, out); !r) return fail(r.error());
     if (auto r = convertMeshes(model, out); !r) return fail(r.error());
     if (auto r = convertNodes(model, out); !r) return fail(r.error());
-    for (auto& w : out.warnings) w = printableLine(file + ": " + w);
+    for (auto& w : out.warnings) w = printable(file + ": " + w);
     return out;
 }
 

@@ -55,7 +55,8 @@ handdrive_add_fuzz_target(gesture_profile
 handdrive_add_fuzz_target(motion_csv
   SOURCES ${CMAKE_SOURCE_DIR}/tracker/MotionCsv.cpp ${CMAKE_SOURCE_DIR}/tracker/MotionFrame.cpp)
 handdrive_add_fuzz_target(telemetry_csv
-  SOURCES ${CMAKE_SOURCE_DIR}/tools/synth/TelemetryCsv.cpp ${CMAKE_SOURCE_DIR}/game/sim/Controls.cpp)
+  SOURCES ${CMAKE_SOURCE_DIR}/tools/synth/TelemetryCsv.cpp ${CMAKE_SOURCE_DIR}/game/sim/Controls.cpp
+  LIBS handdrive_common)
 handdrive_add_fuzz_target(motion_recording
   SOURCES ${CMAKE_SOURCE_DIR}/game/app/MotionRecording.cpp ${CMAKE_SOURCE_DIR}/game/sim/Controls.cpp
           ${CMAKE_SOURCE_DIR}/tracker/MotionFrame.cpp)
@@ -70,5 +71,5 @@ handdrive_add_fuzz_target(controls_text
 handdrive_add_fuzz_target(gltf
   SOURCES ${CMAKE_SOURCE_DIR}/game/render/GltfLoader.cpp ${CMAKE_SOURCE_DIR}/game/render/ModelData.cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/gltf/TinyGltf.cpp
-  LIBS glm::glm nlohmann_json::nlohmann_json
+  LIBS handdrive_common glm::glm nlohmann_json::nlohmann_json
   INCLUDES /usr/include/stb)

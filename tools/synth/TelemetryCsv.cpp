@@ -1,5 +1,7 @@
 #include "tools/synth/TelemetryCsv.h"
 
+#include "common/Printable.h"
+
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -29,23 +31,6 @@ std::string_view trimmed(std::string_view s) {
     while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
     while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
     return s;
-}
-
-// A field as an error message quotes it: control characters (a stray '\r' inside a row) as \xNN,
-// so that the message stays one line.
-std::string shown(std::string_view s) {
-    std::string out;
-    for (const char c : s) {
-        const auto u = static_cast<unsigned char>(c);
-        if (u < 0x20 || u == 0x7f) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\x%02x", u);
-            out += buf;
-        } else {
-            out += c;
-        }
-    }
-    return out;
 }
 
 // The columns the performer reads; gear is optional (reverse only).
@@ -101,15 +86,15 @@ std::expected<std::vector<TelemetrySample>, std::string> parseTelemetryCsv(std::
             const std::string col = where + std::to_string(*at[c] + 1) + " (" + std::string(kNames[c]) + ")";
             if (text.empty()) return std::unexpected(col + " is empty: expected a number");
             if (ec == std::errc::result_out_of_range && end == text.data() + text.size())
-                return std::unexpected(col + ": '" + shown(text) + "' does not fit a double (expected a finite number)");
+                return std::unexpected(col + ": '" + printable(text) + "' does not fit a double (expected a finite number)");
             if (ec != std::errc() || end != text.data() + text.size())
-                return std::unexpected(col + ": '" + shown(text) + "' is not a number");
+                return std::unexpected(col + ": '" + printable(text) + "' is not a number");
             if (!std::isfinite(v))
-                return std::unexpected(col + ": '" + shown(text) + "': expected a finite number");
+                return std::unexpected(col + ": '" + printable(text) + "': expected a finite number");
             // Every column but t is kept as a float: 1e40 is a finite double but an infinite float
             // (found by tests/fuzz/telemetry_csv).
             if (c != kT && std::abs(v) > static_cast<double>(std::numeric_limits<float>::max()))
-                return std::unexpected(col + ": '" + shown(text) + "' does not fit a float (expected a finite number)");
+                return std::unexpected(col + ": '" + printable(text) + "' does not fit a float (expected a finite number)");
             return v;
         };
         TelemetrySample s;
@@ -127,7 +112,7 @@ std::expected<std::vector<TelemetrySample>, std::string> parseTelemetryCsv(std::
         const std::string_view zoneText = trimmed(fields[*at[kZone]]);
         const auto zone = parsePedalZone(zoneText);
         if (!zone)
-            return std::unexpected(where + std::to_string(*at[kZone] + 1) + " (zone): '" + shown(zoneText) +
+            return std::unexpected(where + std::to_string(*at[kZone] + 1) + " (zone): '" + printable(zoneText) +
                                    "': expected none, forward, neutral, brake or reverse");
         s.controls.zone = *zone;
         if (at[kGear]) {
@@ -137,7 +122,7 @@ std::expected<std::vector<TelemetrySample>, std::string> parseTelemetryCsv(std::
         }
         if (!rows.empty() && s.timeS < rows.back().timeS)
             return std::unexpected(where + std::to_string(*at[kT] + 1) + " (t): time " +
-                                   shown(trimmed(fields[*at[kT]])) +
+                                   printable(trimmed(fields[*at[kT]])) +
                                    " is before the previous row's (expected rows in time order)");
         rows.push_back(s);
     }
