@@ -168,6 +168,10 @@ TEST(MotionRecording, BadFieldsAreDamageNamingTheLineAndField) {
     const Case cases[] = {
         {"controls,8,0.12345679", "controls,8,nan", "line 12: field 'steer': expected a finite number in -1..1, got 'nan'"},
         {"controls,8,0.12345679", "controls,8,inf", "line 12: field 'steer': expected a finite number in -1..1, got 'inf'"},
+        // A number that does not fit a double is refused like NaN, never read as infinity.
+        {"controls,8,0.12345679", "controls,8,1e400", "line 12: field 'steer': expected a finite number in -1..1, got '1e400'"},
+        {"motion,8,1,0.03333333333333333", "motion,8,1,1e400", "line 11: field 'time_s': expected a finite number of seconds 0..1e9, got '1e400'"},
+        {"controls,8,", "controls,99999999999999999999999,", "line 12: field 'tick': expected a whole number 0..1099511627776, got '99999999999999999999999'"},
         {"controls,8,0.12345679", "controls,8,1.5", "line 12: field 'steer': expected a finite number in -1..1, got '1.5'"},
         {"controls,8,0.12345679,0.1", "controls,8,0.1,-0.1", "line 12: field 'throttle': expected a finite number in 0..1, got '-0.1'"},
         {"controls,8,0.12345679,0.1,0,0,forward", "controls,8,0.1,0.1,0,2,forward", "line 12: field 'reverse': expected 0 or 1, got '2'"},
