@@ -17,21 +17,25 @@ public:
     /// Judges `sequence` arriving at `atS`; New ones become the newest seen. The numbers are 31-bit
     /// and compared modulo 2^31, so the wrap after two years at 30 fps is not a jump back.
     Verdict judge(std::uint32_t sequence, double atS) {
-        if (newest_ && atS - lastAtS_ < restartAfterS_) {
-            if (sequence == *newest_) return Verdict::Duplicate;
-            const std::uint32_t ahead = (sequence - *newest_) & 0x7fffffffu;
+        if (any_ && atS - lastAtS_ < restartAfterS_) {
+            if (sequence == newest_) return Verdict::Duplicate;
+            const std::uint32_t ahead = (sequence - newest_) & 0x7fffffffu;
             if (ahead == 0 || ahead >= 0x40000000u) return Verdict::OutOfOrder;
         }
+        any_ = true;
         newest_ = sequence;
         lastAtS_ = atS;
         return Verdict::New;
     }
     /// The newest sequence number accepted, if any.
-    std::optional<std::uint32_t> newest() const { return newest_; }
+    std::optional<std::uint32_t> newest() const { return any_ ? std::optional(newest_) : std::nullopt; }
 
 private:
+    // A flag and a plain number rather than std::optional: GCC 12 with the sanitizers warns that
+    // an optional's value "may be used uninitialized" when this is inlined (a false alarm).
     double restartAfterS_;
-    std::optional<std::uint32_t> newest_;
+    bool any_ = false;
+    std::uint32_t newest_ = 0;
     double lastAtS_ = 0.0;
 };
 
