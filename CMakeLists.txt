@@ -23,6 +23,14 @@ if(HANDDRIVE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# The windowed tests under xvfb run with LeakSanitizer off (ASan's other checks and UBSan stay on):
+# the GLX vendor library, opened by libglvnd and closed again at exit, leaves two 56-byte blocks
+# whose allocation stacks point into the unloaded module, so no suppression can name them.
+# Headless (EGL) runs keep leak detection. Without the sanitizers it only marks the windowed tests.
+set(HANDDRIVE_WINDOW_TEST_ENVIRONMENT "HANDDRIVE_WINDOW_TEST=1")
+if(HANDDRIVE_SANITIZE)
+  set(HANDDRIVE_WINDOW_TEST_ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1")
+endif()
 
 # One warning set for every target of the project. Third-party headers are included as SYSTEM.
 add_library(handdrive_warnings INTERFACE)

@@ -53,7 +53,10 @@ std::expected<std::unique_ptr<FrameSource>, std::string> FrameSource::open(const
             // line below says it all.
             const auto level = cv::utils::logging::getLogLevel();
             cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
-            const bool opened = src->impl_->cap.open(index, cv::CAP_ANY) && src->impl_->cap.isOpened();
+            // Video4Linux only: a webcam on Linux is a V4L2 device. CAP_ANY would also try the
+            // gphoto2 backend, which scans every USB device for a still camera (seconds, and it
+            // leaks what it scanned) before saying there is none.
+            const bool opened = src->impl_->cap.open(index, cv::CAP_V4L2) && src->impl_->cap.isOpened();
             cv::utils::logging::setLogLevel(level);
             if (!opened)
                 return std::unexpected("input '" + spec + "': no camera with index " + std::to_string(index) +

@@ -30,7 +30,7 @@ find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
   add_test(NAME app_play_demo_window_xvfb
     COMMAND ${XVFB_RUN} -a $<TARGET_FILE:handdrive> play --input demo --max-frames 30 --width 640 --height 360 --no-vsync --latency)
-  set_tests_properties(app_play_demo_window_xvfb PROPERTIES PASS_REGULAR_EXPRESSION "play: 30 frames" TIMEOUT 90)
+  set_tests_properties(app_play_demo_window_xvfb PROPERTIES ENVIRONMENT "${HANDDRIVE_WINDOW_TEST_ENVIRONMENT}" PASS_REGULAR_EXPRESSION "play: 30 frames" TIMEOUT 90)
 endif()
 # A bad camera is one line.
 add_test(NAME app_drive_missing_camera_is_one_line
@@ -91,7 +91,7 @@ if(XVFB_RUN)
   add_test(NAME app_play_peer_window_xvfb
     COMMAND ${XVFB_RUN} -a $<TARGET_FILE:handdrive> play --autopilot --peer 127.0.0.1:39443 --peer-port 39444
             --max-frames 20 --width 320 --height 180 --no-vsync)
-  set_tests_properties(app_play_peer_window_xvfb PROPERTIES
+  set_tests_properties(app_play_peer_window_xvfb PROPERTIES ENVIRONMENT "${HANDDRIVE_WINDOW_TEST_ENVIRONMENT}"
     PASS_REGULAR_EXPRESSION "peer: sending the car to udp 127.0.0.1:39443.*listening on UDP 127.0.0.1:39444" TIMEOUT 90 LABELS net RUN_SERIAL TRUE)
 endif()
 add_test(NAME app_drive_peer_needs_pictures

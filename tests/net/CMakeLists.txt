@@ -7,7 +7,9 @@ gtest_discover_tests(net_tests PROPERTIES LABELS net)
 add_executable(net_interop_tests OscInteropTest.cpp)
 target_include_directories(net_interop_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_link_libraries(net_interop_tests PRIVATE GTest::gtest_main handdrive_warnings)
-target_compile_definitions(net_interop_tests PRIVATE HANDDRIVE_EXE="$<TARGET_FILE:handdrive>" HANDDRIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The windowed run gets the window tests' sanitizer environment (CMakeLists.txt) on its command line.
+target_compile_definitions(net_interop_tests PRIVATE HANDDRIVE_EXE="$<TARGET_FILE:handdrive>" HANDDRIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                           HANDDRIVE_WINDOW_TEST_ENVIRONMENT="${HANDDRIVE_WINDOW_TEST_ENVIRONMENT}")
 add_dependencies(net_interop_tests handdrive)
 gtest_discover_tests(net_interop_tests PROPERTIES LABELS "net;interop" RUN_SERIAL TRUE)
 
@@ -16,7 +18,7 @@ find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
   add_test(NAME net_play_osc_window_xvfb
     COMMAND ${XVFB_RUN} -a $<TARGET_FILE:handdrive> play --input osc:39414 --max-frames 20 --width 320 --height 180 --no-vsync)
-  set_tests_properties(net_play_osc_window_xvfb PROPERTIES PASS_REGULAR_EXPRESSION "OSC: listening on UDP 127.0.0.1:39414" TIMEOUT 90 LABELS "net")
+  set_tests_properties(net_play_osc_window_xvfb PROPERTIES ENVIRONMENT "${HANDDRIVE_WINDOW_TEST_ENVIRONMENT}" PASS_REGULAR_EXPRESSION "OSC: listening on UDP 127.0.0.1:39414" TIMEOUT 90 LABELS "net")
 endif()
 
 # The application's side: what the receiver holds turned into a tick's controls.

@@ -155,7 +155,7 @@ TEST(OscInterop, OscdumpReceivesWhatTheWindowedGameSends) {
     const long dumper = startDump(port, dump, 60);
     ASSERT_GT(dumper, 0);
     std::this_thread::sleep_for(1s);
-    const auto run = test::runCli("xvfb-run -a " HANDDRIVE_EXE, "play --input demo --max-frames 40 --width 320 --height 180 --no-vsync --osc localhost:" +
+    const auto run = test::runCli(HANDDRIVE_WINDOW_TEST_ENVIRONMENT " xvfb-run -a " HANDDRIVE_EXE, "play --input demo --max-frames 40 --width 320 --height 180 --no-vsync --osc localhost:" +
                                                                  std::to_string(port) + " --data-dir " HANDDRIVE_SOURCE_DIR);
     ASSERT_EQ(WEXITSTATUS(run.status), 0) << run.output;
     std::this_thread::sleep_for(1s);

@@ -46,10 +46,10 @@ find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
   add_test(NAME render_play_window_xvfb
     COMMAND ${XVFB_RUN} -a $<TARGET_FILE:handdrive> play --autopilot --max-frames 30 --width 640 --height 360 --no-vsync)
-  set_tests_properties(render_play_window_xvfb PROPERTIES PASS_REGULAR_EXPRESSION "play: 30 frames" TIMEOUT 60)
+  set_tests_properties(render_play_window_xvfb PROPERTIES ENVIRONMENT "${HANDDRIVE_WINDOW_TEST_ENVIRONMENT}" PASS_REGULAR_EXPRESSION "play: 30 frames" TIMEOUT 60)
   add_test(NAME render_view_window_xvfb
     COMMAND ${XVFB_RUN} -a $<TARGET_FILE:handdrive> view ${CMAKE_SOURCE_DIR}/assets/models/car.glb --max-frames 10 --width 480 --height 270)
-  set_tests_properties(render_view_window_xvfb PROPERTIES PASS_REGULAR_EXPRESSION "view: closed after 10 frames" TIMEOUT 60)
+  set_tests_properties(render_view_window_xvfb PROPERTIES ENVIRONMENT "${HANDDRIVE_WINDOW_TEST_ENVIRONMENT}" PASS_REGULAR_EXPRESSION "view: closed after 10 frames" TIMEOUT 60)
 endif()
 # The issue's example: the frame at t = 5 s of a headless autopilot drive, with telemetry beside it.
 add_test(NAME render_drive_headless_autopilot_screenshot
