@@ -8,7 +8,7 @@
 # 2. the tracker on a ten-minute generated video (320x240, 30 fps, the mixed "drive" scenario);
 # 3. a ten-minute headless rendered drive, written to a video (640x360, 30 fps).
 #
-# The resident set is read from /proc/PID/status once a second. "Start" is the sample at a tenth
+# The resident set is read from /proc/PID/status ten times a second. "Start" is the sample at a tenth
 # of the run, after the start-up allocations (track mesh, GL context, codec buffers) have settled;
 # "end" is the last sample before the program exits. Growth above kMaxGrowthKiB fails.
 set -euo pipefail
@@ -37,7 +37,7 @@ watch() {
   local pid=$!
   while kill -0 "$pid" 2>/dev/null; do
     awk '/^VmRSS:/ {print $2}' "/proc/$pid/status" 2>/dev/null >>"$samples" || true
-    sleep 1
+    sleep 0.1
   done
   local rc=0
   wait "$pid" || rc=$?
