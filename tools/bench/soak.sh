@@ -3,13 +3,15 @@
 # NaN or infinity in what it writes. Prints a table; exits 1 if any run grows or writes a non-number.
 #
 #   tools/bench/soak.sh [BUILD_DIR] [OUT_DIR]      (or: ctest -L soak, from the build folder)
+#   SOAK_ONLY=autopilot_1h|tracker_10min|rendered_10min tools/bench/soak.sh    one of them
 #
 # 1. a headless autopilot drive of one simulated hour (telemetry every 0.1 s);
 # 2. the tracker on a ten-minute generated video (320x240, 30 fps, the mixed "drive" scenario);
 # 3. a ten-minute headless rendered drive, written to a video (640x360, 30 fps).
 #
-# The resident set is read from /proc/PID/status ten times a second. "Start" is the sample at a tenth
-# of the run, after the start-up allocations (track mesh, GL context, codec buffers) have settled;
+# The resident set is read from /proc/PID/status ten times a second. "Start" is the sample at a quarter
+# of the run, after the start-up allocations (track mesh, GL context, codec buffers) have settled
+# (the hour's drive takes only seconds, and at a tenth of it the world was still being built);
 # "end" is the last sample before the program exits. Growth above kMaxGrowthKiB fails.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -30,6 +32,7 @@ failed=0
 watch() {
   local name="$1" checked="$2"
   shift 2
+  [[ -z "${SOAK_ONLY:-}" || "$SOAK_ONLY" == "$name" ]] || return 0
   local samples="$out/$name.rss"
   : >"$samples"
   local t0=$SECONDS
@@ -51,7 +54,7 @@ watch() {
     failed=1
     return
   fi
-  start=$(sed -n "$((n / 10 + 1))p" "$samples")
+  start=$(sed -n "$((n / 4 + 1))p" "$samples")
   end=$(tail -n 1 "$samples")
   peak=$(sort -n "$samples" | tail -n 1)
   local growth=$((end - start))
@@ -67,7 +70,7 @@ watch autopilot_1h "$out/autopilot_1h.csv" \
   "$handdrive" drive --headless --autopilot --duration 3600 --telemetry "$out/autopilot_1h.csv" --telemetry-interval 0.1
 
 # The video is made first (not watched): the tracker is what is soaked.
-"$synth" --scenario drive --size 320x240 --fps 30 --duration 600 --seed 7 --out "$out/person_10min.avi" \
+[[ -z "${SOAK_ONLY:-}" || "$SOAK_ONLY" == tracker_10min ]] && "$synth" --scenario drive --size 320x240 --fps 30 --duration 600 --seed 7 --out "$out/person_10min.avi" \
   >"$out/synth.log" 2>&1
 watch tracker_10min "$out/tracker_10min.csv" \
   "$handdrive" track --input "$out/person_10min.avi" --csv "$out/tracker_10min.csv"
@@ -79,5 +82,5 @@ watch rendered_10min "$out/rendered_10min.csv" \
 echo "| run | wall | RSS start | RSS end | growth | RSS peak | non-numbers | verdict |"
 echo "|---|---|---|---|---|---|---|---|"
 printf '%s\n' "${rows[@]}"
-echo "(start = sample at a tenth of the run; growth limit ${kMaxGrowthKiB} KiB; logs and outputs in $out)"
+echo "(start = sample at a quarter of the run; growth limit ${kMaxGrowthKiB} KiB; logs and outputs in $out)"
 exit "$failed"
