@@ -83,6 +83,7 @@ set_tests_properties(app_record_motion_needs_hands PROPERTIES PASS_REGULAR_EXPRE
 
 # --peer on loopback (fixed ports 39441-39442, so serial).
 add_executable(app_peer_link_tests PeerLinkTest.cpp)
+target_include_directories(app_peer_link_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_link_libraries(app_peer_link_tests PRIVATE handdrive_app GTest::gtest_main handdrive_warnings)
 gtest_discover_tests(app_peer_link_tests PROPERTIES LABELS net RUN_SERIAL TRUE)
 # --peer on the command line: in a window it opens the link and says so; a headless drive with

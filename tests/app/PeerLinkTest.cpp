@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "app/PeerLink.h"
+#include "common/WaitFor.h"
 
 namespace hd {
 namespace {
@@ -28,13 +29,12 @@ CarState carAt(double t, float speedMps) {
 
 /// Waits until `link` has received a car sent at `timeS` (or gives up after 2 s of wall time).
 bool arrived(const PeerLink& link, double timeS) {
-    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(2);
-    while (std::chrono::steady_clock::now() < until) {
-        const auto got = link.receiver().latestCar();
-        if (got && std::abs(got->value.timeS - timeS) < 1e-6) return true;
-        std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    }
-    return false;
+    return test::waitFor(
+        [&] {
+            const auto got = link.receiver().latestCar();
+            return got && std::abs(got->value.timeS - timeS) < 1e-6;
+        },
+        std::chrono::seconds(2));
 }
 
 TEST(PeerLink, TwoInstancesSeeEachOthersCarInterpolated) {

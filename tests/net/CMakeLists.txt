@@ -1,5 +1,6 @@
 # Network tests: the OSC codec (pure) and the receiver and sender on loopback. No camera, no GL.
 add_executable(net_tests OscCodecTest.cpp OscReceiverTest.cpp)
+target_include_directories(net_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_link_libraries(net_tests PRIVATE handdrive_net GTest::gtest_main handdrive_warnings)
 gtest_discover_tests(net_tests PROPERTIES LABELS net)
 
@@ -23,5 +24,6 @@ endif()
 
 # The application's side: what the receiver holds turned into a tick's controls.
 add_executable(net_app_tests NetworkControlsTest.cpp)
+target_include_directories(net_app_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_link_libraries(net_app_tests PRIVATE handdrive_app GTest::gtest_main handdrive_warnings)
 gtest_discover_tests(net_app_tests PROPERTIES LABELS net DISCOVERY_TIMEOUT 30)

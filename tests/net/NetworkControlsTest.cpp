@@ -10,20 +10,14 @@
 
 #include "app/NetworkDrive.h"
 
+#include "common/WaitFor.h"
+
 namespace hd {
 namespace {
 
 using namespace std::chrono_literals;
 
-template <typename F>
-bool waitFor(F done) {
-    const auto until = std::chrono::steady_clock::now() + 5s;
-    while (std::chrono::steady_clock::now() < until) {
-        if (done()) return true;
-        std::this_thread::sleep_for(1ms);
-    }
-    return done();
-}
+using test::waitFor;
 
 struct Rig {
     std::unique_ptr<OscReceiver> receiver;

@@ -19,21 +19,14 @@
 #include "net/OscSender.h"
 #include "net/RemoteControls.h"
 
+#include "common/WaitFor.h"
+
 namespace hd {
 namespace {
 
 using namespace std::chrono_literals;
 
-/// Waits up to 5 s for `done`.
-template <typename F>
-bool waitFor(F done) {
-    const auto until = std::chrono::steady_clock::now() + 5s;
-    while (std::chrono::steady_clock::now() < until) {
-        if (done()) return true;
-        std::this_thread::sleep_for(1ms);
-    }
-    return done();
-}
+using test::waitFor;
 
 struct Loopback {
     std::unique_ptr<OscReceiver> receiver;
