@@ -118,6 +118,11 @@ struct SyntheticDriver::Impl {
     std::vector<cv::Mat> noisePool;         ///< CV_16SC3 Gaussian noise images
     cv::Mat layers;                         ///< CV_8UC1
     cv::Mat colour, blurA, blurB;           ///< scratch
+    cv::Mat handCanvas;                     ///< scratch: one hand drawn unclipped
+    /// Per hand (right, left): the share of its pixels inside the frame, from the last renderLayers
+    /// that counted pixels.
+    std::array<double, 2> handInFrameShare{};
+    std::array<ShapeTruth, 2> shapeTruth{};  ///< why each hand's truth shape is what it is
     Pose pose;                              ///< of the last rendered frame
     Pose firstPose;                         ///< pose at t = 0, the "calibration" sizes for z
 
@@ -441,52 +446,66 @@ void SyntheticDriver::Impl::renderLayers(const Pose& p, std::array<int, 3>* ownP
         const double thumbSide = side == kRight ? 1.0 : -1.0;  // palm towards the camera: thumb towards the midline
         const std::uint8_t skin = base + kHand, shade = base + kHandShade;
         const double angle = std::atan2(-d.y, d.x) * 180.0 / std::numbers::pi;  // ccw in the image
-        const cv::Point2d palmAxes(b.palmAlong * u, b.palmAcross * u);
-        const double hu = u * b.palmAcross / 0.034;  // finger and knuckle sizes below are for a 0.034 palm
-        fillEllipse(layers, P, palmAxes + cv::Point2d(0.003, 0.003) * hu, angle, shade);
-        fillEllipse(layers, P, palmAxes, angle, skin);
-        if (f > 0.02) {
-            // Fingers from little to index across the hand; the index finger is next to the thumb.
-            static constexpr std::array<double, 4> kOffset = {-0.027, -0.009, 0.009, 0.027};
-            static constexpr std::array<double, 4> kLength = {0.036, 0.045, 0.048, 0.044};
-            for (std::size_t i = 0; i < 4; ++i) {
-                const double off = kOffset[i] * thumbSide;
-                const cv::Point2d base0 = P + d * (0.020 * hu) + n * (off * hu);
-                const cv::Point2d dir = rotateCcw(d, -off / 0.027 * 9.0);
-                const cv::Point2d tip = base0 + dir * (kLength[i] * f * hu);
-                capsule(layers, base0, tip, 0.0085 * hu, 0.0075 * hu, shade);
-                capsule(layers, base0, tip, 0.0072 * hu, 0.0062 * hu, skin);
+        // The hand is drawn twice: into the layer map, and when its pixels are counted, once more
+        // unclipped into a canvas around it, to see how much of it the frame's edge cuts off.
+        auto drawHand = [&](cv::Mat& target, cv::Point2d Q) {
+            const cv::Point2d palmAxes(b.palmAlong * u, b.palmAcross * u);
+            const double hu = u * b.palmAcross / 0.034;  // finger and knuckle sizes below are for a 0.034 palm
+            fillEllipse(target, Q, palmAxes + cv::Point2d(0.003, 0.003) * hu, angle, shade);
+            fillEllipse(target, Q, palmAxes, angle, skin);
+            if (f > 0.02) {
+                // Fingers from little to index across the hand; the index finger is next to the thumb.
+                static constexpr std::array<double, 4> kOffset = {-0.027, -0.009, 0.009, 0.027};
+                static constexpr std::array<double, 4> kLength = {0.036, 0.045, 0.048, 0.044};
+                for (std::size_t i = 0; i < 4; ++i) {
+                    const double off = kOffset[i] * thumbSide;
+                    const cv::Point2d base0 = Q + d * (0.020 * hu) + n * (off * hu);
+                    const cv::Point2d dir = rotateCcw(d, -off / 0.027 * 9.0);
+                    const cv::Point2d tip = base0 + dir * (kLength[i] * f * hu);
+                    capsule(target, base0, tip, 0.0085 * hu, 0.0075 * hu, shade);
+                    capsule(target, base0, tip, 0.0072 * hu, 0.0062 * hu, skin);
+                }
             }
-        }
-        if (f < 0.98) {
-            // Curled fingers: a knuckle bar growing as the hand closes, with creases between fingers.
-            const double k = 1.0 - f;
-            const cv::Point2d barC = P + d * (0.024 * hu);
-            const cv::Point2d barAxes = cv::Point2d(0.021 * hu, 0.036 * hu) * std::sqrt(k);
-            fillEllipse(layers, barC, barAxes + cv::Point2d(0.003, 0.003) * hu, angle, shade);
-            fillEllipse(layers, barC, barAxes, angle, skin);
-            if (f < 0.5)
-                for (double off : {-0.018, 0.0, 0.018})
-                    capsule(layers, P + d * (0.014 * hu) + n * (off * hu), P + d * (0.040 * hu) + n * (off * hu), 0.0022 * hu,
-                            0.0022 * hu, shade);
-        }
-        if (f >= 0.5) {
-            const cv::Point2d tb = P + n * (thumbSide * 0.022 * hu) - d * (0.008 * hu);
-            const cv::Point2d tdir = unit(d * 0.55 + n * (thumbSide * 0.85));
-            const cv::Point2d tt = tb + tdir * (0.036 * (0.35 + 0.65 * f) * hu);
-            capsule(layers, tb, tt, 0.0100 * hu, 0.0088 * hu, shade);
-            capsule(layers, tb, tt, 0.0088 * hu, 0.0075 * hu, skin);
-        } else {
-            const cv::Point2d ta = P + n * (thumbSide * 0.030 * hu) - d * (0.004 * hu);
-            const cv::Point2d tb = P - n * (thumbSide * 0.006 * hu) + d * (0.012 * hu);
-            capsule(layers, ta, tb, 0.0100 * hu, 0.0090 * hu, shade);
-            capsule(layers, ta, tb, 0.0085 * hu, 0.0075 * hu, skin);
-        }
+            if (f < 0.98) {
+                // Curled fingers: a knuckle bar growing as the hand closes, with creases between fingers.
+                const double k = 1.0 - f;
+                const cv::Point2d barC = Q + d * (0.024 * hu);
+                const cv::Point2d barAxes = cv::Point2d(0.021 * hu, 0.036 * hu) * std::sqrt(k);
+                fillEllipse(target, barC, barAxes + cv::Point2d(0.003, 0.003) * hu, angle, shade);
+                fillEllipse(target, barC, barAxes, angle, skin);
+                if (f < 0.5)
+                    for (double off : {-0.018, 0.0, 0.018})
+                        capsule(target, Q + d * (0.014 * hu) + n * (off * hu), Q + d * (0.040 * hu) + n * (off * hu), 0.0022 * hu,
+                                0.0022 * hu, shade);
+            }
+            if (f >= 0.5) {
+                const cv::Point2d tb = Q + n * (thumbSide * 0.022 * hu) - d * (0.008 * hu);
+                const cv::Point2d tdir = unit(d * 0.55 + n * (thumbSide * 0.85));
+                const cv::Point2d tt = tb + tdir * (0.036 * (0.35 + 0.65 * f) * hu);
+                capsule(target, tb, tt, 0.0100 * hu, 0.0088 * hu, shade);
+                capsule(target, tb, tt, 0.0088 * hu, 0.0075 * hu, skin);
+            } else {
+                const cv::Point2d ta = Q + n * (thumbSide * 0.030 * hu) - d * (0.004 * hu);
+                const cv::Point2d tb = Q - n * (thumbSide * 0.006 * hu) + d * (0.012 * hu);
+                capsule(target, ta, tb, 0.0100 * hu, 0.0090 * hu, shade);
+                capsule(target, ta, tb, 0.0085 * hu, 0.0075 * hu, skin);
+            }
+        };
+        drawHand(layers, P);
         const double reach = 0.13 * u;
         handRoi[static_cast<std::size_t>(side)] =
             cv::Rect(cvFloor(P.x - reach), cvFloor(P.y - reach), cvCeil(2 * reach) + 1, cvCeil(2 * reach) + 1);
-        if (ownPixels) (*ownPixels)[static_cast<std::size_t>(side)] =
-            countLayers(layers, handRoi[static_cast<std::size_t>(side)], base + kHand, base + kHandShade);
+        if (ownPixels) {
+            const cv::Rect roi = handRoi[static_cast<std::size_t>(side)];
+            (*ownPixels)[static_cast<std::size_t>(side)] = countLayers(layers, roi, base + kHand, base + kHandShade);
+            handCanvas.create(roi.size(), CV_8UC1);
+            handCanvas.setTo(0);
+            drawHand(handCanvas, P - cv::Point2d(roi.tl()));
+            const int whole = cv::countNonZero(handCanvas);
+            const cv::Rect inFrame = (roi & cv::Rect(0, 0, layers.cols, layers.rows)) - roi.tl();
+            const int seen = inFrame.empty() ? 0 : cv::countNonZero(handCanvas(inFrame));
+            handInFrameShare[static_cast<std::size_t>(side)] = whole > 0 ? double(seen) / whole : 0.0;
+        }
     };
     if (p.rightArmInFront) {
         drawArm(kLeft);
@@ -594,10 +613,13 @@ void SyntheticDriver::Impl::renderFrame(std::int64_t index, cv::Mat& out, Motion
                                                     : TrackState::Tracking;
         e.confidence = static_cast<float>(std::clamp(frac, 0.0, 1.0));
         const double f = pose.openness[s];
-        const double edge = kShapeEdgeRadii * e.radius;
-        const bool whole = P.x >= edge && P.y >= edge && P.x < W - edge && P.y < H - edge &&
-                           frac >= 1.0 - kShapeHiddenFraction;
-        e.shape = !whole ? HandShape::Unknown : f >= 1.0 ? HandShape::Open : f <= 0.0 ? HandShape::Fist : HandShape::Unknown;
+        ShapeTruth& why = shapeTruth[s];
+        why = own[s] == 0 ? ShapeTruth::NotInView
+              : f > 0.0 && f < 1.0 ? ShapeTruth::Transition
+              : frac < 1.0 - kShapeHiddenFraction ? ShapeTruth::Hidden
+              : handInFrameShare[s] < 1.0 - kShapeClippedFraction ? ShapeTruth::Clipped
+                                                                   : ShapeTruth::Known;
+        e.shape = why != ShapeTruth::Known ? HandShape::Unknown : f >= 1.0 ? HandShape::Open : HandShape::Fist;
         // Support rings up the forearm, wrist to elbow, for drawing and for chain-model tests.
         const cv::Point2d Wr = px(arm.wrist), E = px(arm.elbow);
         for (int k = 1; k <= 3; ++k) {
@@ -659,6 +681,7 @@ std::int64_t SyntheticDriver::frameCount() const { return ok() ? impl_->frameCou
 std::int64_t SyntheticDriver::position() const { return impl_->position; }
 void SyntheticDriver::rewind() { impl_->position = 0; }
 const cv::Mat& SyntheticDriver::lastLayers() const { return impl_->layers; }
+const std::array<ShapeTruth, 2>& SyntheticDriver::lastShapeTruth() const { return impl_->shapeTruth; }
 const Pose& SyntheticDriver::lastPose() const { return impl_->pose; }
 
 bool SyntheticDriver::next(cv::Mat& frame, MotionFrame& truth) {

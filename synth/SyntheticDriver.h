@@ -56,11 +56,23 @@ bool isSkin(std::uint8_t value);
 /// to say `occluded` ("mostly hidden").
 inline constexpr double kOccludedVisibleFraction = 0.5;
 /// A hand's shape can be judged only when all of it is in view: the truth gives its shape as
-/// `unknown` while the hand is opening or closing, while more than this fraction of its pixels is
-/// hidden, or while its finger tips may be outside the frame (closer than kShapeEdgeRadii palm
-/// radii to an edge).
+/// `unknown` while the hand is opening or closing, while more than kShapeHiddenFraction of its
+/// pixels in the frame are hidden by parts in front of it, or while the frame's edge cuts off more
+/// than kShapeClippedFraction of it (counted on the hand drawn a second time, unclipped: the
+/// pedals' lowest zone puts the finger tips below the frame, and a fist then looks like an open
+/// hand cut short or the reverse).
 inline constexpr double kShapeHiddenFraction = 0.1;
-inline constexpr double kShapeEdgeRadii = 2.0;
+inline constexpr double kShapeClippedFraction = 0.02;
+
+/// Why a hand's truth shape is known or not (SyntheticDriver::lastShapeTruth), for reports that
+/// say how many frames the shape score leaves out.
+enum class ShapeTruth : std::uint8_t {
+    Known,       ///< fully open or closed, in view: scored
+    NotInView,   ///< none of the hand is in the frame
+    Transition,  ///< opening or closing
+    Hidden,      ///< more than kShapeHiddenFraction hidden by the other hand, an arm or the face
+    Clipped,     ///< more than kShapeClippedFraction outside the frame
+};
 
 class SyntheticDriver {
 public:
@@ -95,6 +107,8 @@ public:
     const cv::Mat& lastLayers() const;
     /// The pose of the last rendered frame.
     const Pose& lastPose() const;
+    /// Why each hand's truth shape (right, left) of the last rendered frame is what it is.
+    const std::array<ShapeTruth, 2>& lastShapeTruth() const;
 
 private:
     struct Impl;

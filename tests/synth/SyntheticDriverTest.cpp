@@ -597,33 +597,44 @@ TEST(SyntheticDriver, BadConfigsAreRejectedWithOneLine) {
     check(c, "noise");
 }
 
-// A hand's shape is in the truth only while the whole hand can be seen: not while its finger
-// tips may be outside the frame (the pedals' reverse zone lowers the left hand to the bottom
-// edge) and not while the other hand hides part of it (crossed hands).
+// A hand's shape is in the truth only while the whole hand can be seen: not while the frame's
+// edge cuts part of it off (the pedals' reverse zone lowers the left hand to the bottom edge; the
+// hand is drawn a second time unclipped to count what is outside) and not while the other hand
+// hides part of it (crossed hands). Each unknown shape says why.
 TEST(SyntheticDriver, ShapeIsUnknownWhileTheHandIsNotWhollyInView) {
     for (const char* scenario : {"pedals", "cross_hands"}) {
         SyntheticDriver d(smallConfig(scenario));
         ASSERT_TRUE(d.ok()) << d.error();
-        int hiddenOrAtEdge = 0, judged = 0;
+        std::array<int, 5> reasons{};
         cv::Mat frame;
         MotionFrame t;
         while (d.next(frame, t)) {
-            for (PartId id : {PartId::RightHand, PartId::LeftHand}) {
-                const PartEstimate& h = t[id];
-                if (h.state != TrackState::Tracking) continue;
-                const float edge = static_cast<float>(kShapeEdgeRadii) * h.radius;
-                const bool atEdge = h.x < edge || h.y < edge || h.x >= 320.0f - edge || h.y >= 240.0f - edge;
-                const bool hidden = h.confidence < 1.0f - static_cast<float>(kShapeHiddenFraction);
-                if (atEdge || hidden) {
-                    ++hiddenOrAtEdge;
-                    EXPECT_EQ(h.shape, HandShape::Unknown) << scenario << " frame " << t.frameIndex;
-                } else if (h.shape != HandShape::Unknown) {
-                    ++judged;
+            for (int s = 0; s < 2; ++s) {
+                const PartEstimate& h = t.parts[static_cast<std::size_t>(s)];
+                const ShapeTruth why = d.lastShapeTruth()[static_cast<std::size_t>(s)];
+                ++reasons[static_cast<std::size_t>(why)];
+                EXPECT_EQ(h.shape == HandShape::Unknown, why != ShapeTruth::Known) << scenario << " frame " << t.frameIndex;
+                if (why == ShapeTruth::Hidden) {
+                    EXPECT_LT(h.confidence, 1.0f - static_cast<float>(kShapeHiddenFraction)) << scenario;
+                }
+                if (why == ShapeTruth::Known) {
+                    EXPECT_GE(h.confidence, 1.0f - static_cast<float>(kShapeHiddenFraction)) << scenario;
+                }
+                if (why == ShapeTruth::Clipped) {
+                    // Some of the hand is beyond an edge: its centre is within finger reach of one.
+                    const float reach = 3.0f * h.radius;
+                    EXPECT_TRUE(h.x < reach || h.y < reach || h.x >= 320.0f - reach || h.y >= 240.0f - reach)
+                        << scenario << " frame " << t.frameIndex;
                 }
             }
         }
-        EXPECT_GT(hiddenOrAtEdge, 10) << scenario;  // the rule is exercised
-        EXPECT_GT(judged, 100) << scenario;         // and most frames are still judged
+        const auto count = [&](ShapeTruth w) { return reasons[static_cast<std::size_t>(w)]; };
+        EXPECT_GT(count(ShapeTruth::Known), 100) << scenario;  // most frames are still judged
+        if (std::string(scenario) == "pedals") {
+            EXPECT_GT(count(ShapeTruth::Clipped), 10);
+        } else {
+            EXPECT_GT(count(ShapeTruth::Hidden), 10);
+        }
     }
 }
 

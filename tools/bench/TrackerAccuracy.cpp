@@ -5,6 +5,7 @@
 //                    [--noise 2] [--seed 1] [--out-dir DIR]
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -131,7 +132,10 @@ int main(int argc, char** argv) {
     std::vector<Run> runs;
     std::vector<std::string> trackerNames;
     std::vector<std::string> timings;
-    for (const auto& sizeText : sizes) {
+    // Per size: how many hand-frames the truth gives a shape for, and why it leaves the others out.
+    std::vector<std::array<long, 5>> shapeTruthCounts(sizes.size(), std::array<long, 5>{});
+    for (std::size_t sizeIndex = 0; sizeIndex < sizes.size(); ++sizeIndex) {
+        const std::string& sizeText = sizes[sizeIndex];
         const auto size = parseSize(sizeText);
         if (!size) return fail(size.error());
         for (const auto& scenario : scenarios) {
@@ -165,6 +169,7 @@ int main(int argc, char** argv) {
                 if (gt.frameIndex == 0)
                     for (auto& t : trackers) t->start(frame, gt);
                 truth.push_back(gt);
+                for (const ShapeTruth why : driver.lastShapeTruth()) ++shapeTruthCounts[sizeIndex][static_cast<std::size_t>(why)];
                 for (std::size_t k = 0; k < trackers.size(); ++k) {
                     const auto t0 = std::chrono::steady_clock::now();
                     tracked[k].push_back(trackers[k]->track(frame, gt.frameIndex, gt.timeS));
@@ -208,6 +213,14 @@ int main(int argc, char** argv) {
               << "\n\n";
     std::cout << formatAccuracyTable(reports) << '\n';
     std::cout << targetSummary(runs, sizes, trackerNames) << '\n';
+    std::cout << "Shape truth (hand-frames, all scenarios): known, and left out of the shape score because\n"
+                 "the hand is out of view, opening or closing, hidden by more than 10 %, or cut by the frame's edge:\n";
+    for (std::size_t k = 0; k < sizes.size(); ++k) {
+        const auto& c = shapeTruthCounts[k];
+        std::printf("shape truth %-8s known %6ld  not in view %5ld  opening/closing %5ld  hidden %5ld  cut by the edge %5ld\n",
+                    sizes[k].c_str(), c[0], c[1], c[2], c[3], c[4]);
+    }
+    std::cout << '\n';
     std::cout << "Tracking time (this run, this machine; the accuracy run is not a latency benchmark):\n";
     for (const auto& t : timings) std::cout << t << '\n';
     return 0;
