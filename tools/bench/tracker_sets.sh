@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The tuning and held-out protocol of tracker/TRACKER.md ("Tuning and held-out sets"), run in one go.
 # Each set is one `tracker_accuracy` run (all ten scenarios, 320x240 and 640x480); this prints one
-# summary row per set and size, HandDrive's tracker only:
+# summary row per set and size (HandDrive's tracker; the CamShift baseline's too on request):
 #
 #   tools/bench/tracker_sets.sh [tuning|heldout|all] [BUILD_DIR] [OUT_DIR]
 #   TRACKER_SETS_ONLY="sleeve-none skin" tools/bench/tracker_sets.sh all     only the sets named
+#   TRACKER_SETS_CAMSHIFT=1 tools/bench/tracker_sets.sh all                   CamShift's rows too
 #
 # Columns: worst per-scenario median hand error (% of the diagonal); identity-swap events summed over
 # the four Fig. 7 scenarios and over all ten; hand-frames reported lost while the truth hand is in
@@ -50,7 +51,7 @@ sets=(
   "skin-s5|heldout|--background skin --seed 5 --vary-person"
 )
 
-printf '%-16s %-8s %-8s %8s %6s %6s %14s %7s %6s %7s\n' set kind size "median%" fig7 swaps "lost (share)" shape% roll face%
+printf '%-16s %-8s %-9s %-8s %8s %6s %6s %14s %7s %6s %7s\n' set kind tracker size "median%" fig7 swaps "lost (share)" shape% roll face%
 for entry in "${sets[@]}"; do
   IFS='|' read -r name kind options <<<"$entry"
   [[ "$which" == all || "$which" == "$kind" ]] || continue
@@ -58,22 +59,25 @@ for entry in "${sets[@]}"; do
   # shellcheck disable=SC2086  # the options are words
   "$accuracy" $options >"$out/$name.txt" 2>"$out/$name.err" || { echo "tracker_sets: $name failed, see $out/$name.err" >&2; exit 1; }
   # Per-scenario rows: scenario size tracker frames medpx med% p95px p95% swaps lost occl recover shape roll facepx.
-  awk -v name="$name" -v kind="$kind" '
-    $3 == "HandDrive" && NF == 15 {
-      s = $2; diag = 0; split(s, wh, "x"); diag = sqrt(wh[1] * wh[1] + wh[2] * wh[2])
-      if (!(s in med) || $6 > med[s]) med[s] = $6
-      if ($14 > roll[s]) roll[s] = $14
-      if (100 * $15 / diag > face[s]) face[s] = 100 * $15 / diag
-      swaps[s] += $9; lost[s] += $10; handFrames[s] += 2 * $4
-      if ($1 == "cross_hands" || $1 == "cross_arms" || $1 == "hands_on_arms" || $1 == "hands_over_face") fig7[s] += $9
-      if (!(s in order)) { order[s] = ++n; sizes[n] = s }
+  awk -v name="$name" -v kind="$kind" -v camshift="${TRACKER_SETS_CAMSHIFT:-0}" '
+    ($3 == "HandDrive" || $3 == "CamShift") && NF == 15 {
+      k = $3 " " $2; split($2, wh, "x"); diag = sqrt(wh[1] * wh[1] + wh[2] * wh[2])
+      if (!(k in med) || $6 > med[k]) med[k] = $6
+      if ($14 > roll[k]) roll[k] = $14
+      if (100 * $15 / diag > face[k]) face[k] = 100 * $15 / diag
+      swaps[k] += $9; lost[k] += $10; handFrames[k] += 2 * $4
+      if ($1 == "cross_hands" || $1 == "cross_arms" || $1 == "hands_on_arms" || $1 == "hands_over_face") fig7[k] += $9
+      if (!(k in order)) { order[k] = ++n; keys[n] = k }
     }
-    $1 == "HandDrive" && NF == 10 { shape[$2] = $7 }
+    ($1 == "HandDrive" || $1 == "CamShift") && NF == 10 { shape[$1 " " $2] = $7 }
     END {
-      for (i = 1; i <= n; ++i) {
-        s = sizes[i]
-        printf "%-16s %-8s %-8s %8.2f %6d %6d %6d (%4.1f%%) %7s %6.1f %7.2f\n", name, kind, s, med[s], fig7[s], swaps[s],
-               lost[s], 100 * lost[s] / handFrames[s], shape[s], roll[s], face[s]
-      }
+      for (pass = 1; pass <= 2; ++pass)
+        for (i = 1; i <= n; ++i) {
+          k = keys[i]; split(k, tk, " ")
+          if ((pass == 1) != (tk[1] == "HandDrive")) continue
+          if (pass == 2 && !camshift) continue
+          printf "%-16s %-8s %-9s %-8s %8.2f %6d %6d %6d (%4.1f%%) %7s %6.1f %7.2f\n", name, kind, tk[1], tk[2], med[k], fig7[k],
+                 swaps[k], lost[k], 100 * lost[k] / handFrames[k], shape[k], roll[k], face[k]
+        }
     }' "$out/$name.txt"
 done
