@@ -94,6 +94,7 @@ add_subdirectory(game/net)
 add_subdirectory(game/render)
 add_subdirectory(game/platform)
 add_subdirectory(tools/synth)
+add_subdirectory(tools/label)
 add_subdirectory(tools/assets)
 add_subdirectory(game/app)
 

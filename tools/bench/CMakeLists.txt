@@ -43,3 +43,19 @@ set_tests_properties(soak PROPERTIES LABELS soak TIMEOUT 5400)
 # simulation tick; median, p95) and the bundle rate held without loss, on one core.
 add_executable(osc_bench OscBench.cpp)
 target_link_libraries(osc_bench PRIVATE handdrive_net handdrive_sim CLI11::CLI11 handdrive_warnings)
+
+# tracker_real (issue 9 item 6): HandDrive's tracker and the CamShift baseline on the small real
+# test set tests/data/real/ (photographs labelled by eye), one row per item and a summary against
+# the goals. handdrive_real_set reads the set's manifest and labels (unit-tested in tests/synth).
+add_library(handdrive_real_set RealSet.cpp)
+target_include_directories(handdrive_real_set PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(handdrive_real_set PUBLIC handdrive_tracker PRIVATE handdrive_warnings)
+add_executable(tracker_real TrackerReal.cpp)
+target_link_libraries(tracker_real PRIVATE handdrive_real_set handdrive_tracker handdrive_synth_tools opencv_imgcodecs opencv_videoio
+  CLI11::CLI11 handdrive_warnings)
+target_compile_definitions(tracker_real PRIVATE HANDDRIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# Runs on the whole set and checks only that every item and label loads and every item runs: the
+# tracker does not meet the real set's goals yet, so no accuracy is asserted (run it by hand for
+# the table; --require-goals makes it fail when a goal is missed).
+add_test(NAME tracker_real_runs COMMAND tracker_real --set ${CMAKE_SOURCE_DIR}/tests/data/real/items.csv --still-frames 40 --score-frames 10)
+set_tests_properties(tracker_real_runs PROPERTIES LABELS real TIMEOUT 300)

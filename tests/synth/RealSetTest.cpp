@@ -1,0 +1,105 @@
+// RealSet: the real test set's manifest and label files (tools/bench/RealSet.h), and the set
+// committed under tests/data/real/ itself: every item's media and labels load.
+#include "tools/bench/RealSet.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+namespace {
+
+using hd::bench::Mirroring;
+using hd::bench::readRealSet;
+
+TEST(RealSet, ReadsItemsJoinsPathsAndSkipsComments) {
+    std::istringstream in(
+        "# a comment\n"
+        "\n"
+        "item,media,labels,mirrored\r\n"
+        "a,a.jpg,a.csv,no\n"
+        "b,/abs/b.mp4,sub/b.csv,yes\n"
+        "c,c.png,c.csv,unknown\n");
+    const auto items = readRealSet(in, "set.csv", "base");
+    ASSERT_TRUE(items) << items.error();
+    ASSERT_EQ(items->size(), 3u);
+    EXPECT_EQ((*items)[0].name, "a");
+    EXPECT_EQ((*items)[0].mediaPath, (std::filesystem::path("base") / "a.jpg").string());
+    EXPECT_EQ((*items)[0].mirroring, Mirroring::No);
+    EXPECT_EQ((*items)[1].mediaPath, "/abs/b.mp4");
+    EXPECT_EQ((*items)[1].labelsPath, (std::filesystem::path("base") / "sub/b.csv").string());
+    EXPECT_EQ((*items)[1].mirroring, Mirroring::Yes);
+    EXPECT_EQ((*items)[2].mirroring, Mirroring::Unknown);
+}
+
+TEST(RealSet, ErrorsNameTheLine) {
+    auto error = [](const std::string& text) {
+        std::istringstream in(text);
+        const auto items = readRealSet(in, "set.csv", "");
+        return items ? std::string("no error") : items.error();
+    };
+    EXPECT_EQ(error(""), "set.csv: empty manifest, expected the header 'item,media,labels,mirrored'");
+    EXPECT_EQ(error("item,media\n"), "set.csv:1: expected the header 'item,media,labels,mirrored'");
+    EXPECT_EQ(error("item,media,labels,mirrored\n"), "set.csv: the manifest lists no item");
+    EXPECT_EQ(error("item,media,labels,mirrored\na,a.jpg,a.csv\n"),
+              "set.csv:2: expected 4 comma-separated fields (item,media,labels,mirrored), got 3");
+    EXPECT_EQ(error("item,media,labels,mirrored\na,a.jpg,a.csv,maybe\n"),
+              "set.csv:2: field 'mirrored': expected yes, no or unknown, got 'maybe'");
+    EXPECT_EQ(error("item,media,labels,mirrored\na,,a.csv,no\n"), "set.csv:2: field 2: expected a non-empty value");
+    EXPECT_EQ(error("item,media,labels,mirrored\na,a.jpg,a.csv,no\na,b.jpg,b.csv,no\n"), "set.csv:3: item 'a' is listed twice");
+}
+
+std::string writeTemp(const std::string& name, const std::string& text) {
+    const auto path = std::filesystem::temp_directory_path() / name;
+    std::ofstream(path) << text;
+    return path.string();
+}
+
+TEST(RealSet, LabelsAreCheckedForRadiusAndBounds) {
+    const std::string header = "frame,time_s,part,x_px,y_px,z,radius_px,state,shape,roll_deg\n";
+    const std::string good = writeTemp("realset_good.csv", header +
+                                                               "0,0,right_hand,10,20,1,5,tracking,unknown,\n"
+                                                               "0,0,left_hand,0,0,1,0,lost,unknown,\n"
+                                                               "0,0,face,50,30,1,12,tracking,,\n");
+    const auto frames = hd::bench::readRealLabels(good, 64, 48);
+    ASSERT_TRUE(frames) << frames.error();
+    ASSERT_EQ(frames->size(), 1u);
+    EXPECT_FLOAT_EQ((*frames)[0][hd::PartId::Face].x, 50.0f);
+    EXPECT_EQ((*frames)[0][hd::PartId::LeftHand].state, hd::TrackState::Lost);  // out of view: no radius needed
+
+    const std::string outside = writeTemp("realset_outside.csv", header +
+                                                                     "0,0,right_hand,70,20,1,5,tracking,unknown,\n"
+                                                                     "0,0,left_hand,5,5,1,5,tracking,unknown,\n"
+                                                                     "0,0,face,50,30,1,12,tracking,,\n");
+    const auto bad = hd::bench::readRealLabels(outside, 64, 48);
+    ASSERT_FALSE(bad);
+    EXPECT_EQ(bad.error(), outside + ": frame 0, right_hand: position outside the 64x48 frame");
+
+    const std::string noRadius = writeTemp("realset_noradius.csv", header +
+                                                                       "0,0,right_hand,10,20,1,5,tracking,unknown,\n"
+                                                                       "0,0,left_hand,5,5,1,5,tracking,unknown,\n"
+                                                                       "0,0,face,50,30,1,0,tracking,,\n");
+    const auto bad2 = hd::bench::readRealLabels(noRadius, 64, 48);
+    ASSERT_FALSE(bad2);
+    EXPECT_EQ(bad2.error(), noRadius + ": frame 0, face: expected a positive radius_px");
+}
+
+// The committed set: every item's image loads, at most 640 wide, and its labels load and lie inside it.
+TEST(RealSet, CommittedSetLoads) {
+    const auto items = readRealSet(std::string(HANDDRIVE_SOURCE_DIR) + "/tests/data/real/items.csv");
+    ASSERT_TRUE(items) << items.error();
+    EXPECT_GE(items->size(), 6u);
+    for (const auto& item : *items) {
+        const cv::Mat image = cv::imread(item.mediaPath, cv::IMREAD_COLOR);
+        ASSERT_FALSE(image.empty()) << item.mediaPath;
+        EXPECT_LE(image.cols, 640) << item.mediaPath;
+        const auto labels = hd::bench::readRealLabels(item.labelsPath, image.cols, image.rows);
+        ASSERT_TRUE(labels) << labels.error();
+        for (const hd::PartId part : hd::kAllParts)
+            EXPECT_NE((*labels)[0][part].state, hd::TrackState::Lost) << item.name << ": every item shows the face and both hands";
+    }
+}
+
+}  // namespace

@@ -1,0 +1,97 @@
+#include "tools/bench/RealSet.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include "tracker/MotionCsv.h"
+
+namespace hd::bench {
+
+namespace {
+
+std::vector<std::string> splitCommas(const std::string& line) {
+    std::vector<std::string> fields;
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t comma = line.find(',', start);
+        fields.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    return fields;
+}
+
+std::string joined(const std::string& baseDir, const std::string& path) {
+    if (baseDir.empty() || std::filesystem::path(path).is_absolute()) return path;
+    return (std::filesystem::path(baseDir) / path).string();
+}
+
+}  // namespace
+
+std::string_view toString(Mirroring mirroring) {
+    switch (mirroring) {
+        case Mirroring::No: return "no";
+        case Mirroring::Yes: return "yes";
+        case Mirroring::Unknown: return "unknown";
+    }
+    return "?";
+}
+
+std::expected<std::vector<RealItem>, std::string> readRealSet(std::istream& in, const std::string& name,
+                                                               const std::string& baseDir) {
+    constexpr const char* kHeader = "item,media,labels,mirrored";
+    std::vector<RealItem> items;
+    std::string line;
+    int lineNo = 0;
+    bool headerSeen = false;
+    auto fail = [&](const std::string& why) { return std::unexpected(name + ":" + std::to_string(lineNo) + ": " + why); };
+    while (std::getline(in, line)) {
+        ++lineNo;
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (line.empty() || line.front() == '#') continue;
+        if (!headerSeen) {
+            if (line != kHeader) return fail(std::string("expected the header '") + kHeader + "'");
+            headerSeen = true;
+            continue;
+        }
+        const auto f = splitCommas(line);
+        if (f.size() != 4) return fail("expected 4 comma-separated fields (item,media,labels,mirrored), got " + std::to_string(f.size()));
+        for (std::size_t i = 0; i < 3; ++i)
+            if (f[i].empty()) return fail("field " + std::to_string(i + 1) + ": expected a non-empty value");
+        RealItem item{f[0], joined(baseDir, f[1]), joined(baseDir, f[2]), Mirroring::No};
+        if (f[3] == "no") item.mirroring = Mirroring::No;
+        else if (f[3] == "yes") item.mirroring = Mirroring::Yes;
+        else if (f[3] == "unknown") item.mirroring = Mirroring::Unknown;
+        else return fail("field 'mirrored': expected yes, no or unknown, got '" + f[3] + "'");
+        for (const RealItem& other : items)
+            if (other.name == item.name) return fail("item '" + item.name + "' is listed twice");
+        items.push_back(std::move(item));
+    }
+    if (!headerSeen) return std::unexpected(name + ": empty manifest, expected the header '" + kHeader + "'");
+    if (items.empty()) return std::unexpected(name + ": the manifest lists no item");
+    return items;
+}
+
+std::expected<std::vector<RealItem>, std::string> readRealSet(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) return std::unexpected(path + ": cannot open for reading");
+    return readRealSet(in, path, std::filesystem::path(path).parent_path().string());
+}
+
+std::expected<std::vector<MotionFrame>, std::string> readRealLabels(const std::string& path, int width, int height) {
+    auto frames = readMotionCsv(path);
+    if (!frames) return std::unexpected(frames.error());
+    if (frames->empty()) return std::unexpected(path + ": no labelled frame");
+    for (const MotionFrame& frame : *frames)
+        for (const PartId part : kAllParts) {
+            const PartEstimate& p = frame[part];
+            const std::string where = path + ": frame " + std::to_string(frame.frameIndex) + ", " + std::string(toString(part));
+            if (p.state == TrackState::Lost) continue;  // labelled as out of view
+            if (!(p.radius > 0.0f)) return std::unexpected(where + ": expected a positive radius_px");
+            if (width > 0 && height > 0 && (p.x < 0.0f || p.y < 0.0f || p.x >= static_cast<float>(width) || p.y >= static_cast<float>(height)))
+                return std::unexpected(where + ": position outside the " + std::to_string(width) + "x" + std::to_string(height) + " frame");
+        }
+    return frames;
+}
+
+}  // namespace hd::bench
