@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 namespace {
 
@@ -86,19 +87,29 @@ TEST(RealSet, LabelsAreCheckedForRadiusAndBounds) {
     EXPECT_EQ(bad2.error(), noRadius + ": frame 0, face: expected a positive radius_px");
 }
 
-// The committed set: every item's image loads, at most 640 wide, and its labels load and lie inside it.
+// The committed set: every item's media loads (a still at most 640 wide, a video too), and its
+// labels load and lie inside the frame; a still shows the face and both hands.
 TEST(RealSet, CommittedSetLoads) {
     const auto items = readRealSet(std::string(HANDDRIVE_SOURCE_DIR) + "/tests/data/real/items.csv");
     ASSERT_TRUE(items) << items.error();
     EXPECT_GE(items->size(), 6u);
     for (const auto& item : *items) {
-        const cv::Mat image = cv::imread(item.mediaPath, cv::IMREAD_COLOR);
-        ASSERT_FALSE(image.empty()) << item.mediaPath;
-        EXPECT_LE(image.cols, 640) << item.mediaPath;
-        const auto labels = hd::bench::readRealLabels(item.labelsPath, image.cols, image.rows);
+        cv::Mat first = cv::imread(item.mediaPath, cv::IMREAD_COLOR);
+        const bool still = !first.empty();
+        if (!still) {
+            cv::VideoCapture video(item.mediaPath);
+            ASSERT_TRUE(video.isOpened()) << item.mediaPath;
+            ASSERT_TRUE(video.read(first)) << item.mediaPath;
+        }
+        EXPECT_LE(first.cols, 640) << item.mediaPath;
+        const auto labels = hd::bench::readRealLabels(item.labelsPath, first.cols, first.rows);
         ASSERT_TRUE(labels) << labels.error();
-        for (const hd::PartId part : hd::kAllParts)
-            EXPECT_NE((*labels)[0][part].state, hd::TrackState::Lost) << item.name << ": every item shows the face and both hands";
+        if (still) {
+            ASSERT_EQ(labels->size(), 1u) << item.name << ": a still has one labelled frame";
+            for (const hd::PartId part : hd::kAllParts)
+                EXPECT_NE((*labels)[0][part].state, hd::TrackState::Lost) << item.name << ": a still shows the face and both hands";
+        }
+        for (const auto& frame : *labels) EXPECT_NE(frame[hd::PartId::Face].state, hd::TrackState::Lost) << item.name;
     }
 }
 
