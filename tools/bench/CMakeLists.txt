@@ -59,3 +59,12 @@ target_compile_definitions(tracker_real PRIVATE HANDDRIVE_SOURCE_DIR="${CMAKE_SO
 # the table; --require-goals makes it fail when a goal is missed).
 add_test(NAME tracker_real_runs COMMAND tracker_real --set ${CMAKE_SOURCE_DIR}/tests/data/real/items.csv --still-frames 40 --score-frames 10)
 set_tests_properties(tracker_real_runs PROPERTIES LABELS real TIMEOUT 300)
+# A manifest that cannot be read is one line naming it (exit status 2), not a crash or an empty table.
+add_test(NAME tracker_real_bad_set COMMAND tracker_real --set ${CMAKE_BINARY_DIR}/no-such-set.csv)
+set_tests_properties(tracker_real_bad_set PROPERTIES LABELS real
+  PASS_REGULAR_EXPRESSION "^tracker_real: [^\n]*no-such-set.csv: cannot open for reading\n$")
+# The labelling helper (tools/label) draws one item's labels, a grid and a tracker's estimates.
+add_test(NAME handdrive_label_draws COMMAND handdrive-label --media ${CMAKE_SOURCE_DIR}/tests/data/real/messi5.jpg
+  --labels ${CMAKE_SOURCE_DIR}/tests/data/real/messi5.csv --tracked ${CMAKE_SOURCE_DIR}/tests/data/real/messi5.csv
+  --grid 20 --zoom 1.5 --out ${CMAKE_BINARY_DIR}/handdrive_label_check.png)
+set_tests_properties(handdrive_label_draws PROPERTIES LABELS real PASS_REGULAR_EXPRESSION "3 labelled part\\(s\\) drawn")

@@ -9,7 +9,10 @@
 // A still photograph is fed as a clip of `--still-frames` identical frames at 30 fps, so that
 // acquisition can settle, and its last `--score-frames` frames are scored against the frame-0
 // labels. A video is fed as it is and scored on its labelled frames. Per part and item: found =
-// not `lost` in the last scored frame; error = median over the scored frames where it is not lost.
+// not `lost` in the last scored frame (what the tracker reports, right or wrong); error = median
+// over the scored frames where it is not lost. `ids`: "ok" when both hands are within 3 % as
+// labelled, "swapped" when they are with the two identities exchanged, else "-"; `exchanged`: the
+// worse hand's median error with the identities exchanged.
 // Exit status 0 when every item ran (goals met or not), 2 for a bad set or option, 1 with
 // --require-goals when a goal is missed.
 
@@ -189,7 +192,7 @@ bool handWithinGoal(const PartScore& p) { return !p.labelled || (p.found && p.er
 /// Prints one tracker's table and summary; returns whether the goals are met.
 bool printTable(const std::string& trackerName, const std::vector<ItemScore>& scores, bool automatic) {
     std::printf("\n%s%s\n", trackerName.c_str(), automatic ? "" : " (started from the labels: not an automatic acquisition)");
-    std::printf("%-22s %-8s %-13s %-13s %-13s %-9s %s\n", "item", "mirrored", "face", "right hand", "left hand", "ids", "hands swapped");
+    std::printf("%-22s %-8s %-13s %-13s %-13s %-9s %s\n", "item", "mirrored", "face", "right hand", "left hand", "ids", "exchanged");
     int acquired = 0, handsIn = 0, handsLabelled = 0;
     std::vector<double> handErrors, faceErrors;
     for (const ItemScore& s : scores) {
@@ -205,10 +208,13 @@ bool printTable(const std::string& trackerName, const std::vector<ItemScore>& sc
                 handErrors.push_back(h->found && !std::isnan(h->errorPct) ? h->errorPct : std::numeric_limits<double>::infinity());
             }
         if (f.found && !std::isnan(f.errorPct)) faceErrors.push_back(f.errorPct);
+        // Identities, judged only where one assignment puts both hands within the goal: "ok" as
+        // labelled, "swapped" with the two exchanged (for an item whose mirroring is unknown, the
+        // labels may be the exchanged ones), "-" when neither does.
         const double labelledWorse = std::max(r.errorPct, l.errorPct);
-        const char* ids = std::isnan(s.swappedHandsPct) || std::isnan(labelledWorse) ? "-"
-                          : s.swappedHandsPct < labelledWorse                         ? "swapped"
-                                                                                      : "ok";
+        const char* ids = labelledWorse <= kHandGoalPct        ? "ok"
+                          : s.swappedHandsPct <= kHandGoalPct ? "swapped"
+                                                              : "-";
         char swappedText[32] = "-";
         if (!std::isnan(s.swappedHandsPct)) std::snprintf(swappedText, sizeof swappedText, "%.2f %%", s.swappedHandsPct);
         std::printf("%-22s %-8s %-13s %-13s %-13s %-9s %s\n", s.name.c_str(), std::string(hd::bench::toString(s.mirroring)).c_str(),
