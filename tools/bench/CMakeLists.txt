@@ -43,3 +43,28 @@ set_tests_properties(soak PROPERTIES LABELS soak TIMEOUT 5400)
 # simulation tick; median, p95) and the bundle rate held without loss, on one core.
 add_executable(osc_bench OscBench.cpp)
 target_link_libraries(osc_bench PRIVATE handdrive_net handdrive_sim CLI11::CLI11 handdrive_warnings)
+
+# tracker_real (issue 9 item 6): HandDrive's tracker and the CamShift baseline on the small real
+# test set tests/data/real/ (photographs labelled by eye), one row per item and a summary against
+# the goals. handdrive_real_set reads the set's manifest and labels (unit-tested in tests/synth).
+add_library(handdrive_real_set RealSet.cpp)
+target_include_directories(handdrive_real_set PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(handdrive_real_set PUBLIC handdrive_tracker PRIVATE handdrive_warnings)
+add_executable(tracker_real TrackerReal.cpp)
+target_link_libraries(tracker_real PRIVATE handdrive_real_set handdrive_tracker handdrive_synth_tools opencv_imgcodecs opencv_videoio
+  CLI11::CLI11 handdrive_warnings)
+target_compile_definitions(tracker_real PRIVATE HANDDRIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# Runs on the whole set and checks only that every item and label loads and every item runs: the
+# tracker does not meet the real set's goals yet, so no accuracy is asserted (run it by hand for
+# the table; --require-goals makes it fail when a goal is missed).
+add_test(NAME tracker_real_runs COMMAND tracker_real --set ${CMAKE_SOURCE_DIR}/tests/data/real/items.csv --still-frames 40 --score-frames 10)
+set_tests_properties(tracker_real_runs PROPERTIES LABELS real TIMEOUT 300)
+# A manifest that cannot be read is one line naming it (exit status 2), not a crash or an empty table.
+add_test(NAME tracker_real_bad_set COMMAND tracker_real --set ${CMAKE_BINARY_DIR}/no-such-set.csv)
+set_tests_properties(tracker_real_bad_set PROPERTIES LABELS real
+  PASS_REGULAR_EXPRESSION "^tracker_real: [^\n]*no-such-set.csv: cannot open for reading\n$")
+# The labelling helper (tools/label) draws one item's labels, a grid and a tracker's estimates.
+add_test(NAME handdrive_label_draws COMMAND handdrive-label --media ${CMAKE_SOURCE_DIR}/tests/data/real/messi5.jpg
+  --labels ${CMAKE_SOURCE_DIR}/tests/data/real/messi5.csv --tracked ${CMAKE_SOURCE_DIR}/tests/data/real/messi5.csv
+  --grid 20 --zoom 1.5 --out ${CMAKE_BINARY_DIR}/handdrive_label_check.png)
+set_tests_properties(handdrive_label_draws PROPERTIES LABELS real PASS_REGULAR_EXPRESSION "3 labelled part\\(s\\) drawn")
