@@ -11,6 +11,7 @@
 # the four Fig. 7 scenarios and over all ten; hand-frames reported lost while the truth hand is in
 # view (and their share of all hand-frames); pooled shape accuracy; worst per-scenario median face
 # roll error (deg) and face-centre error (% of the diagonal). Each run's full table is kept in OUT_DIR.
+# With "all" or "heldout", the real set's summary (tools/bench/tracker_real) follows.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 which="${1:-all}"
@@ -81,3 +82,14 @@ for entry in "${sets[@]}"; do
         }
     }' "$out/$name.txt"
 done
+
+# The real set (tests/data/real/, held out as a whole): its summary lines, the full table in OUT_DIR.
+if [[ "$which" != tuning && -z "${TRACKER_SETS_ONLY:-}" ]]; then
+  real="$build/tools/bench/tracker_real"
+  if [[ -x "$real" ]]; then
+    "$real" >"$out/real.txt" 2>"$out/real.err" || true
+    grep '^summary' "$out/real.txt" || echo "tracker_sets: tracker_real printed no summary, see $out/real.err" >&2
+  else
+    echo "tracker_sets: $real not built: no real-set row" >&2
+  fi
+fi
