@@ -34,6 +34,7 @@ struct Row {
     cv::Size size;
     double paperMs;
     double trackMs = 0, cvtMs = 0, coldMs = 0;
+    double acquireMs = 0;  ///< the first frame of a fresh tracker: face detector, skin model, hand search
     int tracked = 0, frames = 0;
 };
 
@@ -95,27 +96,39 @@ int main(int argc, char** argv) {
             }
             (warm ? trackMs : coldMs) = ms;
         }
+        // Acquisition, reported apart: it runs on the first frame and again only when a part is
+        // lost (the face detector retries every detectorRetryFrames). A fresh tracker per sample.
+        std::vector<double> acquireMs;
+        for (int k = 0; k < 11; ++k) {
+            hd::Tracker fresh;
+            const cv::Mat& frame = clip[static_cast<std::size_t>(warmup + k) % clip.size()];
+            const auto t0 = Clock::now();
+            (void)fresh.track(frame, 0, 0.0);
+            acquireMs.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+        }
+        row.acquireMs = medianMs(acquireMs);
         row.coldMs = medianMs(coldMs);
         row.trackMs = medianMs(trackMs);
         row.cvtMs = medianMs(cvtMs);
     }
     std::printf("Tracking time per frame, median of %d steady-state frames (scenario %s, one thread)\n", frames,
                 scenario.c_str());
-    std::printf("%-10s %9s %13s %18s %15s %15s %14s\n", "frame", "paper ms", "HandDrive ms", "cvtColor YCrCb ms",
-                "track/cvtColor", "cold-frame ms", "both hands ok");
+    std::printf("%-10s %9s %13s %18s %15s %15s %14s %11s\n", "frame", "paper ms", "HandDrive ms", "cvtColor YCrCb ms",
+                "track/cvtColor", "cold-frame ms", "both hands ok", "acquire ms");
     for (const Row& r : rows) {
         char paper[32];
         if (r.paperMs > 0)
             std::snprintf(paper, sizeof paper, "%.1f", r.paperMs);
         else
             std::snprintf(paper, sizeof paper, "-");
-        std::printf("%4dx%-5d %9s %13.4f %18.4f %15.2f %15.4f %9d/%d\n", r.size.width, r.size.height, paper, r.trackMs,
-                    r.cvtMs, r.cvtMs > 0 ? r.trackMs / r.cvtMs : 0.0, r.coldMs, r.tracked, r.frames);
+        std::printf("%4dx%-5d %9s %13.4f %18.4f %15.2f %15.4f %9d/%d %11.3f\n", r.size.width, r.size.height, paper,
+                    r.trackMs, r.cvtMs, r.cvtMs > 0 ? r.trackMs / r.cvtMs : 0.0, r.coldMs, r.tracked, r.frames, r.acquireMs);
     }
     const double ratio = rows[1].trackMs > 0 ? rows[3].trackMs / rows[1].trackMs : 0.0;
     std::printf("1280x720 / 320x240 tracking time: %.2f (goal <= 1.5); cold frames: %.2f\n", ratio,
                 rows[1].coldMs > 0 ? rows[3].coldMs / rows[1].coldMs : 0.0);
     std::printf("640x480 tracking / one full-frame cvtColor: %.2f (goal <= 1.0)\n",
                 rows[2].cvtMs > 0 ? rows[2].trackMs / rows[2].cvtMs : 0.0);
+    std::printf("acquire ms: the first frame of a fresh tracker (median of 11), which runs again only while a part is lost\n");
     return 0;
 }
