@@ -18,7 +18,9 @@ std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrac
                                               const SkinModel& skin, int skinThreshold, bool mirrored, float handRadius,
                                               const TrackerTuning& tuning) {
     const float rGuess = handRadius;
-    const int gw = tuning.reducedFrameWidthCells;
+    const int gw = std::clamp(static_cast<int>(std::ceil(tuning.acquireMinCellsPerR1 * static_cast<float>(img.cols) /
+                                                         std::max(1.0f, rGuess))),
+                              tuning.reducedFrameWidthCells, std::max(tuning.reducedFrameWidthCells, tuning.acquireMaxWidthCells));
     cv::Mat ycc = reducedYCrCb(img, gw, tuning), prob, mask;
     const int gh = ycc.rows;
     const float sx = static_cast<float>(img.cols) / static_cast<float>(gw),

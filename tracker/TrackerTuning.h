@@ -206,6 +206,13 @@ struct TrackerTuning {
     float acquireForearmThicknessR2 = 3.0f;
     /// R1 of a new hand when no hand was calibrated, face radii.
     float newHandFaceR = 0.45f;
+    /// The hand search's reduced frame is made finer (up to acquireMaxWidthCells wide) until a
+    /// new hand's R1 spans at least this many of its cells: a far person's fist (R1 about 11 px
+    /// in 640x480) is a dozen 96-cell-wide cells, and the 3x3 opening and the smallest blob
+    /// (minHandBlobDisks) then decide by a cell or two whether it is seen at all. At the
+    /// standard distance R1 spans more than that already and the 96 cells stay.
+    float acquireMinCellsPerR1 = 3.0f;
+    int acquireMaxWidthCells = 192;
     /// Smallest blob taken for a hand, in disks of the new hand's radius (pi R1^2).
     float minHandBlobDisks = 0.8f;
     /// The lap, which hands rest near: this many face radii below the face.

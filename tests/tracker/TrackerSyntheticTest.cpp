@@ -171,6 +171,35 @@ TEST(TrackerSynthetic, DroppedFramesStillTracked) {
     }
 }
 
+// A far person (face 12 % of the frame height, tuning set far-s2): at 640x480 the resting fist
+// is a dozen cells of the 96-cell search frame and was never found; the search frame is made
+// finer until a hand's R1 spans acquireMinCellsPerR1 cells.
+TEST(TrackerSynthetic, FarPersonBothHandsFoundAtOnce) {
+    synth::SynthConfig cfg;
+    cfg.scenario = "pedals";
+    cfg.width = 640;
+    cfg.height = 480;
+    cfg.seed = 2;
+    cfg.faceHeightShare = 0.12;
+    cfg.noiseSigma = 2.0;
+    cfg.frames = 30;
+    synth::SyntheticDriver driver(cfg);
+    ASSERT_TRUE(driver.ok()) << driver.error();
+    Tracker tracker;
+    cv::Mat frame;
+    MotionFrame t;
+    int bothTracked = 0;
+    while (driver.next(frame, t)) {
+        const MotionFrame m = tracker.track(frame, t.frameIndex, t.timeS);
+        if (t.frameIndex < 3) continue;
+        const auto near = [&](PartId id) {
+            return m[id].state == TrackState::Tracking && std::hypot(m[id].x - t[id].x, m[id].y - t[id].y) < 2.0f * t[id].radius;
+        };
+        bothTracked += near(PartId::RightHand) && near(PartId::LeftHand);
+    }
+    EXPECT_EQ(bothTracked, 27);
+}
+
 TEST(TrackerSynthetic, ShapeTemplatesCanBeRecalibratedFromATrackedHand) {
     // calibrateShape takes the hand's last shape histogram as the new template; it needs a hand
     // measured with a shape vote, and refuses the face and Unknown.
