@@ -20,7 +20,9 @@ std::expected<void, std::string> validate(const SynthConfig& c) {
     if (!std::isfinite(c.fps) || c.fps < 1.0 || c.fps > 240.0) return std::unexpected("fps: expected 1..240 frames per second");
     if (c.frames < 0 || c.frames > 1'000'000) return std::unexpected("frames: expected 0 (natural length) .. 1000000");
     if (!skinTone(c.skin)) return std::unexpected(skinTone(c.skin).error());
-    if (c.clothing != "auto" && !clothingColour(c.clothing)) return std::unexpected(clothingColour(c.clothing).error());
+    if (c.clothing != "auto" && c.clothing != "skin" && !clothingColour(c.clothing))
+        return std::unexpected(clothingColour(c.clothing).error() + " or skin");
+    if (c.bystanders < 0 || c.bystanders > 2) return std::unexpected("bystanders: expected 0, 1 or 2 other faces");
     if (!std::isfinite(c.noiseSigma) || c.noiseSigma < 0.0 || c.noiseSigma > 50.0)
         return std::unexpected("noise: expected a standard deviation of 0..50 grey levels");
     if (c.jpegQuality < 0 || c.jpegQuality > 100) return std::unexpected("jpeg quality: expected 1..100, or 0 for off");

@@ -33,7 +33,7 @@ struct SynthConfig {
     std::int64_t frames = 0;            ///< number of frames; 0 = the scenario's natural length
     std::uint64_t seed = 1;             ///< everything random (clutter, clothing when "auto", noise, `drive`) follows it
     std::string skin = "medium";        ///< light, medium, tan, brown, dark
-    std::string clothing = "auto";      ///< blue, grey, red, green, black, white, or auto (from the seed)
+    std::string clothing = "auto";      ///< blue, grey, red, green, black, white, skin, or auto (from the seed; never skin)
     Background background = Background::Plain;
     std::string photoDir = "/usr/share/doc/opencv-doc/examples/data";  ///< where Background::Photo looks for *.jpg
     double noiseSigma = 0.0;            ///< Gaussian sensor noise, grey levels (0 = off), 0..50
@@ -50,6 +50,13 @@ struct SynthConfig {
     /// the image's right. The truth is flipped with it (x -> width-1-x, roll sign); parts keep
     /// their names (the person's right hand stays right_hand).
     bool mirrored = false;
+    /// Other faces behind the driver, 0..2: static head-and-shoulders figures (a person sitting
+    /// still further back, or a poster) beside the driver's head, at 0.45..0.7 of the driver's
+    /// face size, in another skin tone. Not in the truth.
+    int bystanders = 0;
+    /// A camera's automatic exposure: every 2.5 s the whole picture's gain jumps to 0.65..1.4 and
+    /// settles back to 1 with a time constant of 0.7 s (the camera hunting after a change).
+    bool exposureChanges = false;
 };
 
 /// Checks ranges and names; the error is one line naming the field and what was expected.

@@ -133,6 +133,8 @@ struct SyntheticDriver::Impl {
 
     void build();
     void makeBackground();
+    /// SynthConfig::bystanders: static head-and-shoulders figures drawn into the background.
+    void drawBystanders();
     /// Body units to image pixels at depth scale `scale`.
     cv::Point2d toImage(cv::Point2d q, double scale) const;
     void renderLayers(const Pose& p, std::array<int, 3>* ownPixels, std::array<int, 3>* visiblePixels);
@@ -168,7 +170,9 @@ void SyntheticDriver::Impl::build() {
     const std::string cloth =
         config.clothing == "auto" ? clothNames[static_cast<std::size_t>(rng.uniform(0, static_cast<int>(clothNames.size())))]
                                   : config.clothing;
-    const cv::Vec3b clothing = *clothingColour(cloth);
+    // Skin-coloured clothing (a beige or tan shirt): the person's own tone, a little lighter and
+    // less saturated, well inside any skin detector's chroma range.
+    const cv::Vec3b clothing = cloth == "skin" ? mix(skin, cv::Vec3b{200, 212, 225}, 0.3) : *clothingColour(cloth);
     static const std::array<cv::Vec3b, 4> kHairColours = {cv::Vec3b{22, 22, 26}, cv::Vec3b{28, 45, 80}, cv::Vec3b{70, 140, 190},
                                                     cv::Vec3b{140, 140, 145}};
     const cv::Vec3b hair = kHairColours[static_cast<std::size_t>(rng.uniform(0, 4))];
@@ -221,6 +225,49 @@ void SyntheticDriver::Impl::build() {
         const double faceTop = H * 0.5 + distanceK * (faceY - H * 0.5) -
                                (b.faceAxes.y + 0.03) * H * firstPose.scale * distanceK;
         distanceDy = std::max(0.0, 0.03 * H - faceTop);
+    }
+    drawBystanders();  // needs the distance: they are sized and placed by the driver's face
+}
+
+void SyntheticDriver::Impl::drawBystanders() {
+    if (config.bystanders <= 0) return;
+    const BodyLayout& b = scenario->body();
+    cv::RNG rng(config.seed * 7727u + 3u);
+    const auto& tones = skinToneNames();
+    const double W = config.width, H = config.height;
+    // The driver's face in pixels (its centre and vertical semi-axis at the first frame).
+    const cv::Point2d driverFace = toImage(b.faceCentre, firstPose.scale);
+    const double driverFaceB = b.faceAxes.y * H * firstPose.scale * distanceK;
+    for (int i = 0; i < config.bystanders; ++i) {
+        const double k = rng.uniform(0.45, 0.7);
+        const double fb = driverFaceB * k, fa = fb * b.faceAxes.x / b.faceAxes.y;
+        // Beside the driver's head, left then right (the first one's side from the seed), clear
+        // of the driver's shoulders.
+        const int side = (i == 0 ? rng.uniform(0, 2) : 1 - (rng.uniform(0, 2))) * 2 - 1;
+        const double dx = side * rng.uniform(3.2, 4.2) * driverFaceB;
+        const cv::Point c(cvRound(std::clamp(driverFace.x + dx, 1.5 * fa, W - 1.5 * fa)),
+                          cvRound(std::clamp(driverFace.y + rng.uniform(-0.6, 0.3) * driverFaceB, 1.5 * fb, H - 2.5 * fb)));
+        const cv::Vec3b tone = *skinTone(tones[static_cast<std::size_t>(rng.uniform(0, static_cast<int>(tones.size())))]);
+        const cv::Scalar skinCol(tone[0], tone[1], tone[2]), shadeCol = skinCol * 0.78;
+        const cv::Scalar cloth(rng.uniform(30, 120), rng.uniform(30, 120), rng.uniform(30, 120));
+        const auto sz = [](double a, double bb) { return cv::Size(std::max(1, cvRound(a)), std::max(1, cvRound(bb))); };
+        // Shoulders and neck, then the head: hair, face, eyes, brows, mouth.
+        cv::ellipse(background, c + cv::Point(0, cvRound(2.6 * fb)), sz(3.2 * fa, 1.4 * fb), 0, 180, 360, cloth, cv::FILLED, cv::LINE_AA);
+        cv::rectangle(background, cv::Rect(c.x - cvRound(0.45 * fa), c.y + cvRound(0.6 * fb), std::max(1, cvRound(0.9 * fa)),
+                                           std::max(1, cvRound(0.9 * fb))),
+                      shadeCol, cv::FILLED, cv::LINE_AA);
+        cv::ellipse(background, c - cv::Point(0, cvRound(0.15 * fb)), sz(1.12 * fa, 1.05 * fb), 0, 0, 360, cv::Scalar(30, 30, 35),
+                    cv::FILLED, cv::LINE_AA);
+        cv::ellipse(background, c + cv::Point(0, cvRound(0.08 * fb)), sz(fa, fb * 0.95), 0, 0, 360, skinCol, cv::FILLED, cv::LINE_AA);
+        for (int e : {-1, 1}) {
+            const cv::Point eye = c + cv::Point(cvRound(e * 0.42 * fa), -cvRound(0.1 * fb));
+            cv::ellipse(background, eye, sz(0.2 * fa, 0.09 * fb), 0, 0, 360, cv::Scalar(200, 204, 208), cv::FILLED, cv::LINE_AA);
+            cv::circle(background, eye, std::max(1, cvRound(0.08 * fa)), cv::Scalar(40, 40, 46), cv::FILLED, cv::LINE_AA);
+            cv::line(background, eye + cv::Point(-cvRound(0.22 * fa), -cvRound(0.2 * fb)), eye + cv::Point(cvRound(0.22 * fa), -cvRound(0.22 * fb)),
+                     cv::Scalar(30, 30, 36), std::max(1, cvRound(0.06 * fb)), cv::LINE_AA);
+        }
+        cv::ellipse(background, c + cv::Point(0, cvRound(0.5 * fb)), sz(0.32 * fa, 0.08 * fb), 0, 0, 360, shadeCol * 0.8, cv::FILLED,
+                    cv::LINE_AA);
     }
 }
 
@@ -529,9 +576,22 @@ void SyntheticDriver::Impl::colourise(double t, cv::Mat& out) {
     // Brightness and a side light drift slowly (periods of several seconds, like clouds or a
     // passing street light); fixed-point 8.8 factors per column keep the loop integer.
     std::vector<int> gain(static_cast<std::size_t>(w), 256);
-    if (config.lightingChanges) {
-        const double g = 1.0 + 0.22 * std::sin(2.0 * std::numbers::pi * t / 6.5);
-        const double side = 0.30 * std::sin(2.0 * std::numbers::pi * t / 9.0 + 1.0);
+    const bool scaled = config.lightingChanges || config.exposureChanges;
+    if (scaled) {
+        double g = 1.0, side = 0.0;
+        if (config.lightingChanges) {
+            g = 1.0 + 0.22 * std::sin(2.0 * std::numbers::pi * t / 6.5);
+            side = 0.30 * std::sin(2.0 * std::numbers::pi * t / 9.0 + 1.0);
+        }
+        if (config.exposureChanges) {
+            // The jump of period k is drawn from the seed and k alone: frame i does not depend on
+            // the frames rendered before it.
+            constexpr double kPeriodS = 2.5, kSettleS = 0.7;
+            const auto k = static_cast<std::uint64_t>(std::floor(t / kPeriodS));
+            cv::RNG jump(config.seed * 0x9E3779B97F4A7C15ull + k * 7919u + 17u);
+            const double target = jump.uniform(0.65, 1.4);
+            g *= 1.0 + (target - 1.0) * std::exp(-(t - static_cast<double>(k) * kPeriodS) / kSettleS);
+        }
         for (int x = 0; x < w; ++x)
             gain[static_cast<std::size_t>(x)] = std::clamp(cvRound(256.0 * g * (1.0 + side * (double(x) / w - 0.5))), 0, 640);
     }
@@ -540,7 +600,7 @@ void SyntheticDriver::Impl::colourise(double t, cv::Mat& out) {
         const uchar* lab = layers.ptr<uchar>(y);
         const cv::Vec3b* bg = background.ptr<cv::Vec3b>(y);
         cv::Vec3b* dst = colour.ptr<cv::Vec3b>(y);
-        if (!config.lightingChanges) {
+        if (!scaled) {
             for (int x = 0; x < w; ++x) dst[x] = lab[x] ? colours[lab[x]] : bg[x];
         } else {
             for (int x = 0; x < w; ++x) {

@@ -538,6 +538,51 @@ TEST(SyntheticDriver, OptionsChangeTheImageButNotTheTruth) {
     }
 }
 
+// Other faces, skin-coloured clothing and automatic exposure (issue 9 item 5) change what is
+// seen, never the truth; frames stay independent of the order they are rendered in.
+TEST(SyntheticDriver, BystandersSkinClothingAndExposureChangeTheImageOnly) {
+    SynthConfig plain = smallConfig("drive", 5);
+    plain.frames = 90;  // past the first exposure jump at 2.5 s
+    SynthConfig hard = plain;
+    hard.bystanders = 2;
+    hard.clothing = "skin";
+    hard.exposureChanges = true;
+    ASSERT_TRUE(validate(hard).has_value());
+    SyntheticDriver a(plain), b(hard);
+    ASSERT_TRUE(b.ok()) << b.error();
+    cv::Mat fa, fb;
+    MotionFrame ta, tb;
+    std::vector<cv::Mat> frames;
+    double brightest = 0, darkest = 1e9;
+    while (a.next(fa, ta)) {
+        ASSERT_TRUE(b.next(fb, tb));
+        EXPECT_TRUE(sameTruth(ta, tb)) << "frame " << ta.frameIndex;
+        frames.push_back(fb.clone());
+        const double mean = cv::mean(fb)[1];
+        brightest = std::max(brightest, mean);
+        darkest = std::min(darkest, mean);
+    }
+    EXPECT_GT(brightest - darkest, 15.0);  // the exposure jumped
+    // The bystanders are skin-coloured figures beside the driver's head: the top corners hold
+    // skin pixels in the hard clip and none in the plain one.
+    const auto skinShare = [](const cv::Mat& bgr, cv::Rect r) {
+        cv::Mat ycc, in;
+        cv::cvtColor(bgr(r), ycc, cv::COLOR_BGR2YCrCb);
+        cv::inRange(ycc, cv::Scalar(0, 135, 85), cv::Scalar(255, 180, 135), in);
+        return cv::countNonZero(in) / static_cast<double>(r.area());
+    };
+    const cv::Rect left(0, 0, 100, 120), right(220, 0, 100, 120);
+    EXPECT_GT(skinShare(frames[0], left) + skinShare(frames[0], right), 0.05);
+    EXPECT_LT(skinShare(fa, left) + skinShare(fa, right), 0.01);
+    SyntheticDriver c(hard);
+    cv::Mat again;
+    MotionFrame t;
+    ASSERT_TRUE(c.render(80, again, t));
+    EXPECT_EQ(cv::norm(again, frames[80], cv::NORM_INF), 0.0);
+    hard.bystanders = 3;
+    EXPECT_FALSE(validate(hard).has_value());
+}
+
 TEST(SyntheticDriver, PhotoBackgroundFallsBackWhenMissing) {
     SynthConfig c = smallConfig("steering");
     c.background = Background::Photo;

@@ -117,6 +117,13 @@ int main(int argc, char** argv) {
     bool tellMirrored = false;
     app.add_flag("--tell-mirrored", tellMirrored, "with --mirrored: tell HandDrive's tracker, as `handdrive --mirrored` does");
     app.add_option("--face-height", faceHeight, "distance: face height as a share of the frame, 0.08..0.35 (0 = standard)");
+    std::string clothing = "auto";
+    app.add_option("--clothing", clothing, "blue, grey, red, green, black, white, skin, or auto");
+    bool lighting = false, exposure = false;
+    app.add_flag("--lighting", lighting, "slow lighting changes");
+    app.add_flag("--exposure", exposure, "automatic exposure: the gain jumps every 2.5 s and settles");
+    int bystanders = 0;
+    app.add_option("--bystanders", bystanders, "other faces behind the driver, 0..2 (static figures)");
     if (auto rc = hd::tools::parseCommandLine(app, argc, argv, kTool)) return *rc;
     const auto bg = parseBackground(background);
     if (!bg) return fail(bg.error());
@@ -152,6 +159,10 @@ int main(int argc, char** argv) {
             config.sleeve = *sl;
             config.faceHeightShare = faceHeight;
             config.mirrored = mirrored;
+            config.clothing = clothing;
+            config.lightingChanges = lighting;
+            config.exposureChanges = exposure;
+            config.bystanders = bystanders;
             SyntheticDriver driver(config);
             if (!driver.ok()) return fail(driver.error());
 
@@ -209,7 +220,9 @@ int main(int argc, char** argv) {
     std::cout << "Synthetic set: background " << background << ", noise " << noise << ", seed " << seed << ", skin " << skin << (varyPerson ? ", varied person" : "")
               << (*sl != Sleeve::Long ? std::string(", sleeve ") + toString(*sl) : std::string())
               << (faceHeight > 0.0 ? ", face height " + std::to_string(faceHeight).substr(0, 4) : std::string())
-              << (mirrored ? ", mirrored" : "")
+              << (mirrored ? ", mirrored" : "") << (clothing != "auto" ? ", clothing " + clothing : std::string())
+              << (lighting ? ", lighting" : "") << (exposure ? ", exposure" : "")
+              << (bystanders > 0 ? ", bystanders " + std::to_string(bystanders) : std::string())
               << "\n\n";
     std::cout << formatAccuracyTable(reports) << '\n';
     std::cout << targetSummary(runs, sizes, trackerNames) << '\n';

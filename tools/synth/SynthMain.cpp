@@ -75,13 +75,15 @@ int main(int argc, char** argv) {
     app.add_option("--out", out, "video file (.avi: MJPG, or FFV1 with --codec ffv1; a %05d.png pattern writes PNGs)");
     app.add_option("--truth", truthPath, "ground-truth CSV (frame,time_s,part,x_px,y_px,z,radius_px,state,shape,roll_deg)");
     app.add_option("--skin", config.skin, "skin tone: light, medium, tan, brown, dark");
-    app.add_option("--clothing", config.clothing, "blue, grey, red, green, black, white, or auto");
+    app.add_option("--clothing", config.clothing, "blue, grey, red, green, black, white, skin, or auto");
     app.add_option("--background", background, "plain, cluttered, photo or skin");
     app.add_option("--photo-dir", config.photoDir, "where --background photo looks for *.jpg");
     app.add_option("--noise", config.noiseSigma, "sensor noise, standard deviation in grey levels");
     app.add_flag("--blur", config.motionBlur, "motion blur");
     app.add_option("--jpeg", config.jpegQuality, "JPEG artefacts at this quality (1..100)");
     app.add_flag("--lighting", config.lightingChanges, "slow lighting changes");
+    app.add_flag("--exposure", config.exposureChanges, "automatic exposure: the gain jumps every 2.5 s and settles");
+    app.add_option("--bystanders", config.bystanders, "other faces behind the driver, 0..2 (static figures)");
     app.add_flag("--vary-person", config.varyPerson, "a slightly different build and seat position from the seed");
     std::string sleeve = "long";
     app.add_flag("--mirrored", config.mirrored, "a selfie camera: flip the picture (and the truth) left-right");
