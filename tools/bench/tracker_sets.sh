@@ -38,6 +38,9 @@ sets=(
   "skin-none-s4|tuning|--background skin --sleeve none --seed 4"
   "far-s2|tuning|--face-height 0.12 --seed 2"
   "near-s3|tuning|--face-height 0.28 --seed 3"
+  "bystanders-s3|tuning|--bystanders 1 --seed 3"
+  "skin-clothing-s4|tuning|--clothing skin --seed 4"
+  "exposure-s2|tuning|--exposure --seed 2"
   "plain-s5|heldout|--seed 5"
   "plain-s6|heldout|--seed 6"
   "photo|heldout|--background photo --noise 3"
@@ -50,6 +53,9 @@ sets=(
   "skin|heldout|--background skin"
   "skin-none|heldout|--background skin --sleeve none"
   "skin-s5|heldout|--background skin --seed 5 --vary-person"
+  "bystanders|heldout|--bystanders 2"
+  "skin-clothing|heldout|--clothing skin"
+  "exposure|heldout|--exposure --lighting"
 )
 
 printf '%-16s %-8s %-9s %-8s %8s %6s %6s %14s %7s %6s %7s\n' set kind tracker size "median%" fig7 swaps "lost (share)" shape% roll face%
