@@ -7,7 +7,8 @@
 #   TRACKER_SETS_ONLY="sleeve-none skin" tools/bench/tracker_sets.sh all     only the sets named
 #   TRACKER_SETS_CAMSHIFT=1 tools/bench/tracker_sets.sh all                   CamShift's rows too
 #
-# Columns: worst per-scenario median hand error (% of the diagonal); identity-swap events summed over
+# Columns: worst per-scenario median hand error (% of the diagonal; n/a when a scenario had no hand
+# tracked at all); identity-swap events summed over
 # the four Fig. 7 scenarios and over all ten; hand-frames reported lost while the truth hand is in
 # view (and their share of all hand-frames); pooled shape accuracy; worst per-scenario median face
 # roll error (deg) and face-centre error (% of the diagonal). Each run's full table is kept in OUT_DIR.
@@ -69,7 +70,8 @@ for entry in "${sets[@]}"; do
   awk -v name="$name" -v kind="$kind" -v camshift="${TRACKER_SETS_CAMSHIFT:-0}" '
     ($3 == "HandDrive" || $3 == "CamShift") && NF == 15 {
       k = $3 " " $2; split($2, wh, "x"); diag = sqrt(wh[1] * wh[1] + wh[2] * wh[2])
-      if (!(k in med) || $6 > med[k]) med[k] = $6
+      if ($6 == "-") unmeasured[k] = 1  # no hand-frame tracked at all in a scenario
+      else if (!(k in med) || $6 > med[k]) med[k] = $6
       if ($14 > roll[k]) roll[k] = $14
       if (100 * $15 / diag > face[k]) face[k] = 100 * $15 / diag
       swaps[k] += $9; lost[k] += $10; handFrames[k] += 2 * $4
@@ -83,7 +85,8 @@ for entry in "${sets[@]}"; do
           k = keys[i]; split(k, tk, " ")
           if ((pass == 1) != (tk[1] == "HandDrive")) continue
           if (pass == 2 && !camshift) continue
-          printf "%-16s %-8s %-9s %-8s %8.2f %6d %6d %6d (%4.1f%%) %7s %6.1f %7.2f\n", name, kind, tk[1], tk[2], med[k], fig7[k],
+          worst = k in unmeasured ? "n/a" : sprintf("%.2f", med[k])
+          printf "%-16s %-8s %-9s %-8s %8s %6d %6d %6d (%4.1f%%) %7s %6.1f %7.2f\n", name, kind, tk[1], tk[2], worst, fig7[k],
                  swaps[k], lost[k], 100 * lost[k] / handFrames[k], shape[k], roll[k], face[k]
         }
     }' "$out/$name.txt"
