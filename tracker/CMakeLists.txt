@@ -19,6 +19,7 @@ add_library(handdrive_tracker
   PartMeasurement.cpp
   FaceAcquisition.cpp
   FaceTracker.cpp
+  BodyAnchors.cpp
   HandAcquisition.cpp
   HandMotion.cpp
   HandTracker.cpp

@@ -5,6 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "tracker/BodyAnchors.h"
 #include "tracker/FaceAcquisition.h"
 #include "tracker/PointMath.h"
 
@@ -16,7 +17,7 @@ float newHandRadius(const HandPair& hands, const FaceTrack& face, const TrackerT
 
 std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrack& face, const HandPair& hands,
                                               const SkinModel& skin, int skinThreshold, bool mirrored, float handRadius,
-                                              const TrackerTuning& tuning) {
+                                              const std::array<UpperArm, 2>& upperArms, const TrackerTuning& tuning) {
     const float rGuess = handRadius;
     const int gw = tuning.reducedFrameWidthCells;
     cv::Mat ycc = reducedYCrCb(img, gw, tuning), prob, mask;
@@ -50,6 +51,11 @@ std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrac
                      std::max(1, static_cast<int>(tuning.acquireForearmThicknessR2 * last.radius / sx)));
         }
     }
+    // Bare upper arms are skin of no hand.
+    for (const UpperArm& arm : upperArms)
+        if (arm.bare)
+            cv::line(mask, toCell(arm.shoulder), toCell(arm.elbow), 0,
+                     std::max(1, static_cast<int>(2.0f * arm.radius / sx)));
     cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::Mat());
     cv::Mat labels, stats, cents;
     const int n = cv::connectedComponentsWithStats(mask, labels, stats, cents, 8, CV_32S);
@@ -60,11 +66,46 @@ std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrac
         if (area < minArea) continue;
         const cv::Point2f cen((static_cast<float>(cents.at<double>(k, 0)) + 0.5f) * sx,
                               (static_cast<float>(cents.at<double>(k, 1)) + 0.5f) * sy);
+        const cv::Rect bb(stats.at<int>(k, cv::CC_STAT_LEFT), stats.at<int>(k, cv::CC_STAT_TOP),
+                          stats.at<int>(k, cv::CC_STAT_WIDTH), stats.at<int>(k, cv::CC_STAT_HEIGHT));
+        // A forearm that starts at the elbow of a bare upper arm: its hand is the end farthest from
+        // that elbow along the blob. Two forearms merged in one blob are split where they meet.
+        if (upperArms[0].bare || upperArms[1].bare) {
+            const cv::Mat blob = labels(bb) == k;
+            std::vector<cv::Point2f> elbows;
+            std::vector<int> owners;
+            for (int h = 0; h < 2; ++h) {
+                const UpperArm& arm = upperArms[static_cast<std::size_t>(h)];
+                if (!arm.bare) continue;
+                elbows.push_back({arm.elbow.x / sx - 0.5f - static_cast<float>(bb.x),
+                                  arm.elbow.y / sy - 0.5f - static_cast<float>(bb.y)});
+                owners.push_back(h);
+            }
+            const std::vector<BlobFarEnd> ends = farEndsAlongBlob(blob, elbows);
+            auto toPx = [&](cv::Point2f c) {
+                return cv::Point2f((c.x + 0.5f + static_cast<float>(bb.x)) * sx,
+                                   (c.y + 0.5f + static_cast<float>(bb.y)) * sy);
+            };
+            bool anchored = false;
+            for (std::size_t s = 0; s < ends.size(); ++s) {
+                const BlobFarEnd& e = ends[s];
+                if (!e.valid || dist(toPx(cv::Point2f(e.start)), toPx(elbows[s])) > tuning.armFromElbowFaceR * face.r)
+                    continue;
+                anchored = true;
+                const cv::Point2f end = toPx(cv::Point2f(e.end));
+                const float lenPx = e.length * sx;
+                const cv::Point2f back = toPx(pointBackAlongPath(e.path, tuning.armHandBackR1 * rGuess / sx));
+                const cv::Point2f inward = unit(back - end);
+                const cv::Point2f palm = end + inward * std::min(rGuess, lenPx);
+                const cv::Point2f towards = toPx(pointBackAlongPath(e.path, tuning.armTowardsR1 * rGuess / sx));
+                cands.push_back({palm, dist(towards, palm) > rGuess ? towards : palm + inward * rGuess, area,
+                                 palm.x - face.pos.x, owners[s]});
+            }
+            if (anchored) continue;
+        }
         // The blob is forearm + hand (the sleeve ends it at the elbow). Of its two ends along
         // the principal axis, the hand is the one nearer the body's working area in front of
         // the chest: elbows hang outwards, hands hold the wheel or rest near the lap.
-        const cv::Rect bb(stats.at<int>(k, cv::CC_STAT_LEFT), stats.at<int>(k, cv::CC_STAT_TOP),
-                          stats.at<int>(k, cv::CC_STAT_WIDTH), stats.at<int>(k, cv::CC_STAT_HEIGHT));
         double sxx = 0, syy = 0, sxy = 0;
         for (int y = bb.y; y < bb.y + bb.height; ++y)
             for (int x = bb.x; x < bb.x + bb.width; ++x) {
@@ -105,7 +146,7 @@ std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrac
                 ? cen + inward * rGuess
                 : palm + unit(cv::Point2f(tuning.defaultForearmSideways * imageSideSign(side, mirrored), 1.0f)) *
                              (tuning.defaultForearmReachR1 * rGuess);
-        cands.push_back({palm, towards, area, cen.x - face.pos.x});
+        cands.push_back({palm, towards, area, cen.x - face.pos.x, -1});
     }
     std::sort(cands.begin(), cands.end(),
               [](const HandCandidate& a, const HandCandidate& b) { return a.area > b.area; });

@@ -1,13 +1,17 @@
 #pragma once
 // HandAcquisition: finding hands to start from. On a reduced frame, the skin that is not already
 // explained (the face and its neck, a tracked hand and its whole forearm) falls into blobs; each
-// large one is a forearm with its hand, and the hand is the blob's end nearer the lap.
+// large one is a forearm with its hand, and the hand is the blob's end nearer the lap. Bare upper
+// arms (BodyAnchors) are masked too; a blob that starts at the elbow of one is that arm's forearm,
+// and its hand is the end farthest from the elbow along the blob.
 
+#include <array>
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
+#include "tracker/BodyAnchors.h"
 #include "tracker/FaceTracker.h"
 #include "tracker/HandTrack.h"
 #include "tracker/SkinModel.h"
@@ -21,6 +25,7 @@ struct HandCandidate {
     cv::Point2f towards;  ///< a point up its forearm (the chain starts that way), pixels
     float area;           ///< blob area, reduced-frame cells
     float side;           ///< image x relative to the face, pixels (< 0: the image's left)
+    int hand = -1;        ///< the hand whose bare upper arm the blob hangs from (0 right, 1 left; -1: none)
 };
 
 /// R1 of a new hand: the calibrated R1 of the right hand, else of the left, else a fraction of
@@ -28,9 +33,9 @@ struct HandCandidate {
 float newHandRadius(const HandPair& hands, const FaceTrack& face, const TrackerTuning& tuning);
 
 /// The candidates of `img` (8UC3), largest first. `handRadius`: newHandRadius(); `skinThreshold`:
-/// 0..255; `mirrored`: TrackerSettings::mirrored.
+/// 0..255; `mirrored`: TrackerSettings::mirrored; `upperArms`: findUpperArm() of each hand.
 std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrack& face, const HandPair& hands,
                                               const SkinModel& skin, int skinThreshold, bool mirrored, float handRadius,
-                                              const TrackerTuning& tuning);
+                                              const std::array<UpperArm, 2>& upperArms, const TrackerTuning& tuning);
 
 }  // namespace hd

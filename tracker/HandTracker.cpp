@@ -7,6 +7,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "tracker/BodyAnchors.h"
 #include "tracker/ChainModel.h"
 #include "tracker/HandAcquisition.h"
 #include "tracker/HandMotion.h"
@@ -60,15 +61,35 @@ void HandTracker::acquire(const cv::Mat& img, const FaceTracker& face, const Ski
     const bool needR = !hands_[0].active, needL = !hands_[1].active;
     if (!needR && !needL) return;
     const float rGuess = newHandRadius(hands_, face.face(), tuning_);
-    const std::vector<HandCandidate> cands = findHandCandidates(
-        img, face.face(), hands_, skin, hd::skinLevel(settings_.skinThreshold), settings_.mirrored, rGuess, tuning_);
+    findUpperArms(img, face.face(), skin);
+    std::vector<HandCandidate> cands =
+        findHandCandidates(img, face.face(), hands_, skin, hd::skinLevel(settings_.skinThreshold), settings_.mirrored,
+                           rGuess, upperArms_, tuning_);
     std::array<bool, 2> used{false, false};
     std::vector<bool> taken(cands.size(), false);
-    // First by side (right hand on the image's left when unmirrored), then anything left.
+    // A bare arm that hangs from a shoulder is that shoulder's hand (BodyAnchors); other blobs go
+    // by side (right hand on the image's left when unmirrored), then anything left.
     for (int h = 0; h < 2; ++h) {
         if (hands_[static_cast<std::size_t>(h)].active) continue;
         for (std::size_t c = 0; c < cands.size(); ++c) {
-            if (taken[c]) continue;
+            if (taken[c] || cands[c].hand != h) continue;
+            start(h, cands[c].palm, cands[c].towards, rGuess);
+            taken[c] = true;
+            used[static_cast<std::size_t>(h)] = true;
+            break;
+        }
+    }
+    // A hand held in front of its bare upper arm was masked with the arm: its blobs as before.
+    const bool stillNeeded = !hands_[0].active || !hands_[1].active;
+    if (stillNeeded && (upperArms_[0].bare || upperArms_[1].bare)) {
+        cands = findHandCandidates(img, face.face(), hands_, skin, hd::skinLevel(settings_.skinThreshold),
+                                   settings_.mirrored, rGuess, {}, tuning_);
+        taken.assign(cands.size(), false);
+    }
+    for (int h = 0; h < 2; ++h) {
+        if (hands_[static_cast<std::size_t>(h)].active) continue;
+        for (std::size_t c = 0; c < cands.size(); ++c) {
+            if (taken[c] || cands[c].hand >= 0) continue;
             const bool bothLost = needR && needL;
             if (bothLost && cands[c].side * imageSideSign(h, settings_.mirrored) < 0) continue;
             start(h, cands[c].palm, cands[c].towards, rGuess);
@@ -88,9 +109,18 @@ void HandTracker::acquire(const cv::Mat& img, const FaceTracker& face, const Ski
 // Tracking
 // ---------------------------------------------------------------------------------------------
 
+void HandTracker::findUpperArms(const cv::Mat& img, const FaceTrack& face, const SkinModel& skin) {
+    for (int h = 0; h < 2; ++h)
+        upperArms_[static_cast<std::size_t>(h)] =
+            face.active ? findUpperArm(img, face, h, settings_.mirrored, hands_, skin,
+                                       hd::skinLevel(settings_.skinThreshold), tuning_)
+                        : UpperArm{};
+}
+
 void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTracker& faceTracker,
                         const SkinModel& skin, std::int64_t framesSeen, int step, std::vector<ShapeEvent>& events) {
     const TrackerTuning& tune = tuning_;
+    if (h == 0) findUpperArms(img, faceTracker.face(), skin);
     HandTrack& t = hands_[static_cast<std::size_t>(h)];
     if (!t.active) return;
     const HandTrack& o = hands_[static_cast<std::size_t>(1 - h)];
@@ -131,6 +161,8 @@ void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTra
         appendForearm(others, u);
     }
     faceTracker.appendCompetitors(others);
+    for (const UpperArm& arm : upperArms_)
+        if (arm.bare) others.push_back(arm.competitor());
     Measurement m = measurePart(w, pred, t.r, tune.handMeasureR1, others, settings_.colorWeight, settings_.edgeWeight,
                                 acquiring ? tune.handAcquireIterations : tune.handTrackIterations, true, tune,
                                 settings_.palmWeight);
@@ -238,7 +270,7 @@ void HandTracker::followArmToItsEnd(const cv::Mat& img, HandTrack& t, const Hand
     const float step = tune.armEndStepR1 * t.r;
     const int steps = static_cast<int>(tune.armEndSearchR1 / tune.armEndStepR1);
     cv::Mat samples(1, 3 * steps, CV_8UC3, cv::Scalar(0, 0, 0));
-    std::vector<bool> usable(static_cast<std::size_t>(steps), false);
+    std::vector<bool> usable(static_cast<std::size_t>(steps), false), onUpperArm(static_cast<std::size_t>(steps), false);
     for (int s = 0; s < steps; ++s) {
         const cv::Point2f q = t.pos + u * (step * static_cast<float>(s + 1));
         bool ok = true;
@@ -257,6 +289,10 @@ void HandTracker::followArmToItsEnd(const cv::Mat& img, HandTrack& t, const Hand
             ok = false;
         if (o.active && dist(q, o.pos) < tune.armEndOtherHandStopR1 * o.r) ok = false;
         usable[static_cast<std::size_t>(s)] = ok;
+        // A bare upper arm is not this hand's run: the run ends where it starts.
+        for (const UpperArm& arm : upperArms_)
+            if (arm.bare && arm.competitor().dist2(q) < arm.radius * arm.radius)
+                onUpperArm[static_cast<std::size_t>(s)] = true;
     }
     cv::Mat ycc;
     cv::cvtColor(samples, ycc, cv::COLOR_BGR2YCrCb);
@@ -269,7 +305,7 @@ void HandTracker::followArmToItsEnd(const cv::Mat& img, HandTrack& t, const Hand
             const cv::Vec3b c = ycc.at<cv::Vec3b>(0, 3 * s + a);
             skinCount += skin.probability(c[0], c[1], c[2]) > level;
         }
-        if (skinCount < tune.armEndMinSkinSamples) break;
+        if (skinCount < tune.armEndMinSkinSamples || onUpperArm[static_cast<std::size_t>(s)]) break;
         run = s + 1;
     }
     if (run == steps) return;  // runs on out of the search: not a clear end
@@ -298,6 +334,8 @@ void HandTracker::trackChain(const cv::Mat& img, int h, const FaceTracker& face,
         appendForearm(others, o);
     }
     face.appendCompetitors(others);
+    for (const UpperArm& arm : upperArms_)
+        if (arm.bare) others.push_back(arm.competitor());
     fitForearm(img, t, others, skin, hd::skinLevel(settings_.skinThreshold), forearmWindow_, tuning_);
 }
 

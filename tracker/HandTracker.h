@@ -4,12 +4,14 @@
 // occlusions, its own motion over the other forearm (HandMotion), the arm-end rule, its shape from
 // the shape masks, and its forearm chain (ChainModel).
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
+#include "tracker/BodyAnchors.h"
 #include "tracker/FaceTracker.h"
 #include "tracker/HandShapeClassifier.h"
 #include "tracker/HandTrack.h"
@@ -50,12 +52,15 @@ public:
 
 private:
     void start(int h, cv::Point2f palm, cv::Point2f forearmTowards, float r);
+    /// Finds both upper arms (BodyAnchors) for this frame; none are bare without a face.
+    void findUpperArms(const cv::Mat& img, const FaceTrack& face, const SkinModel& skin);
     void followArmToItsEnd(const cv::Mat& img, HandTrack& t, const HandTrack& o, const FaceTrack& face,
                            const SkinModel& skin) const;
 
     const TrackerSettings& settings_;
     const TrackerTuning& tuning_;
     HandPair hands_;
+    std::array<UpperArm, 2> upperArms_{};  ///< this frame's upper arms, [0] = the right
     SearchWindow handWindow_;     ///< reused buffers
     SearchWindow forearmWindow_;  ///< reused buffers
 };

@@ -216,6 +216,39 @@ struct TrackerTuning {
     /// side, and the chain points that way this many R1.
     float defaultForearmSideways = 0.5f;
     float defaultForearmReachR1 = 4.0f;
+    /// Shoulder joints (BodyAnchors): shoulderSidewaysFaceR face radii to the person's side of the
+    /// face's centre and shoulderBelowFaceR below it.
+    float shoulderSidewaysFaceR = 1.7f;
+    float shoulderBelowFaceR = 1.9f;
+    /// A blob that comes within armFromElbowFaceR face radii of the elbow of a bare upper arm is
+    /// that arm's forearm and hand: its hand is the end farthest from the elbow along the blob.
+    float armFromElbowFaceR = 1.0f;
+    /// On such an arm the palm lies one R1 in from its end, towards the point armHandBackR1 back
+    /// along the blob; the chain starts towards the point armTowardsR1 back.
+    float armHandBackR1 = 2.0f;
+    float armTowardsR1 = 3.5f;
+    /// Upper arms (BodyAnchors::findUpperArm): upperArmFaceR face radii from the shoulder to the
+    /// elbow, upperArmRadiusFaceR half wide, hanging (upperArmOutward, 1) down and out, turned by
+    /// up to upperArmSwingDeg in upperArmStepDeg steps to the angle with the most skin. Sampled
+    /// from upperArmSampleFrom to upperArmSampleTo of its length (below a short sleeve, above a
+    /// hand in front of the elbow), not within upperArmHandClearR1 of a hand; bare (skin that no
+    /// hand owns, masked at acquisition) when bareUpperArmShare of the samples are skin.
+    float upperArmFaceR = 2.45f;
+    float upperArmRadiusFaceR = 0.35f;
+    float upperArmOutward = 0.2f;
+    float upperArmSwingDeg = 15.0f;
+    float upperArmStepDeg = 5.0f;
+    float upperArmSampleFrom = 0.45f;
+    float upperArmSampleTo = 0.65f;
+    float upperArmHandClearR1 = 1.3f;
+    /// ... nor within this many R2 of a forearm ring (a forearm held across the upper arm).
+    float upperArmRingClearR2 = 1.5f;
+    float bareUpperArmShare = 0.85f;
+    /// The chest beside an upper arm, chestSidewaysFaceR to its side and chestBelowFaceR below the
+    /// face's centre (four samples around it): an arm is bare only where the chest is not skin
+    /// (clothing that reads as skin makes every arm look bare).
+    float chestSidewaysFaceR = 0.8f;
+    float chestBelowFaceR = 2.9f;
 
     // ---- Hands: tracking (HandTracker) ------------------------------------------------------
     /// Two hands closer than this many times (R1 + other R1) overlap.
