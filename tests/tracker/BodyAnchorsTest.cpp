@@ -1,0 +1,119 @@
+// BodyAnchors: shoulders from the face, far ends along a blob, the upper arm and when it is bare.
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "tracker/BodyAnchors.h"
+#include "tracker/SkinModel.h"
+#include "tracker/TrackerTuning.h"
+
+namespace hd {
+namespace {
+
+FaceTrack faceAt(cv::Point2f pos, float r) {
+    FaceTrack f;
+    f.active = true;
+    f.state = TrackState::Tracking;
+    f.pos = pos;
+    f.r = r;
+    return f;
+}
+
+TEST(BodyAnchors, ShouldersBelowTheFaceOnEachSide) {
+    const TrackerTuning tune;
+    const FaceTrack face = faceAt({100, 50}, 20);
+    const cv::Point2f right = shoulderOf(face, 0, false, tune), left = shoulderOf(face, 1, false, tune);
+    // Unmirrored, the person's right shoulder is on the image's left.
+    EXPECT_FLOAT_EQ(right.x, 100 - tune.shoulderSidewaysFaceR * 20);
+    EXPECT_FLOAT_EQ(left.x, 100 + tune.shoulderSidewaysFaceR * 20);
+    EXPECT_FLOAT_EQ(right.y, 50 + tune.shoulderBelowFaceR * 20);
+    EXPECT_FLOAT_EQ(left.y, right.y);
+    // A mirrored camera swaps the sides; the head's roll does not move the shoulders.
+    EXPECT_FLOAT_EQ(shoulderOf(face, 0, true, tune).x, left.x);
+    FaceTrack rolled = face;
+    rolled.roll = 20;
+    EXPECT_FLOAT_EQ(shoulderOf(rolled, 0, false, tune).x, right.x);
+}
+
+// An L: down from the source, then sideways. Its far end is the foot's tip, the length the
+// path along the blob (not the straight line).
+TEST(BodyAnchors, FarEndAlongAnL) {
+    cv::Mat blob(24, 20, CV_8UC1, cv::Scalar(0));
+    blob(cv::Rect(5, 0, 1, 21)).setTo(255);   // x = 5, y 0..20
+    blob(cv::Rect(5, 20, 11, 1)).setTo(255);  // y = 20, x 5..15
+    const std::vector<BlobFarEnd> ends = farEndsAlongBlob(blob, {{5.0f, -3.0f}});
+    ASSERT_EQ(ends.size(), 1u);
+    ASSERT_TRUE(ends[0].valid);
+    EXPECT_EQ(ends[0].start, cv::Point(5, 0));
+    EXPECT_EQ(ends[0].end, cv::Point(15, 20));
+    // 19 straight steps and one diagonal round the corner, then 9: 28 + sqrt 2.
+    EXPECT_NEAR(ends[0].length, 28.0f + std::sqrt(2.0f), 1e-4f);
+    ASSERT_FALSE(ends[0].path.empty());
+    EXPECT_EQ(ends[0].path.front(), ends[0].end);
+    EXPECT_EQ(ends[0].path.back(), ends[0].start);
+    // Five cells back from the end along the path lies on the foot.
+    const cv::Point2f back = pointBackAlongPath(ends[0].path, 5.0f);
+    EXPECT_FLOAT_EQ(back.y, 20.0f);
+    EXPECT_FLOAT_EQ(back.x, 10.0f);
+    // Longer than the path: its last cell.
+    EXPECT_EQ(pointBackAlongPath(ends[0].path, 1000.0f), cv::Point2f(5.0f, 0.0f));
+}
+
+// Two arms merged in one blob (a U): each source owns the cells nearer to it along the blob, so
+// each far end is where the two meet, not the other arm's start.
+TEST(BodyAnchors, TwoSourcesSplitAMergedBlob) {
+    cv::Mat blob(14, 16, CV_8UC1, cv::Scalar(0));
+    blob(cv::Rect(2, 0, 1, 11)).setTo(255);
+    blob(cv::Rect(2, 10, 11, 1)).setTo(255);
+    blob(cv::Rect(12, 0, 1, 11)).setTo(255);
+    const std::vector<BlobFarEnd> ends = farEndsAlongBlob(blob, {{2.0f, 0.0f}, {12.0f, 0.0f}});
+    ASSERT_EQ(ends.size(), 2u);
+    ASSERT_TRUE(ends[0].valid && ends[1].valid);
+    EXPECT_EQ(ends[0].start, cv::Point(2, 0));
+    EXPECT_EQ(ends[1].start, cv::Point(12, 0));
+    EXPECT_EQ(ends[0].end.y, 10);
+    EXPECT_EQ(ends[1].end.y, 10);
+    EXPECT_LE(ends[0].end.x, 7);
+    EXPECT_GE(ends[1].end.x, 7);
+    EXPECT_NEAR(ends[0].length, ends[1].length, 1.5f);
+}
+
+TEST(BodyAnchors, EmptyBlobGivesNoEnd) {
+    const cv::Mat blob(8, 8, CV_8UC1, cv::Scalar(0));
+    const std::vector<BlobFarEnd> ends = farEndsAlongBlob(blob, {{1.0f, 1.0f}});
+    ASSERT_EQ(ends.size(), 1u);
+    EXPECT_FALSE(ends[0].valid);
+}
+
+// A drawn person: skin face, clothing chest, and one arm bare or in a sleeve.
+TEST(BodyAnchors, UpperArmBareOnlyWhenItsSkinShows) {
+    const TrackerTuning tune;
+    const cv::Scalar skinBgr(120, 150, 205), clothBgr(60, 140, 40), wallBgr(200, 200, 200);
+    cv::Mat img(240, 320, CV_8UC3, wallBgr);
+    const FaceTrack face = faceAt({160, 60}, 25);
+    cv::circle(img, {160, 60}, 25, skinBgr, cv::FILLED);
+    SkinModel skin;
+    ASSERT_TRUE(skin.learn(img, cv::Rect(150, 50, 20, 20)));
+    cv::rectangle(img, cv::Rect(100, 100, 120, 140), clothBgr, cv::FILLED);  // the torso
+    const cv::Point2f shoulder = shoulderOf(face, 0, false, tune);
+    const cv::Point2f elbow = shoulder + cv::Point2f(-8.0f, 1.0f * tune.upperArmFaceR * face.r);
+    HandPair hands{};
+    cv::Mat bare = img.clone(), sleeve = img.clone();
+    cv::line(bare, shoulder, elbow, skinBgr, 18);
+    cv::line(sleeve, shoulder, elbow, clothBgr, 18);
+    const int level = 60;
+    const UpperArm b = findUpperArm(bare, face, 0, false, hands, skin, level, tune);
+    EXPECT_TRUE(b.bare);
+    EXPECT_EQ(b.shoulder, shoulder);
+    // The elbow lands within a capsule radius of the drawn one.
+    EXPECT_LT(std::hypot(b.elbow.x - elbow.x, b.elbow.y - elbow.y), b.radius);
+    EXPECT_FALSE(findUpperArm(sleeve, face, 0, false, hands, skin, level, tune).bare);
+    // Clothing that reads as skin: the chest is skin too, so no arm counts as bare.
+    cv::Mat skinTop = bare.clone();
+    cv::rectangle(skinTop, cv::Rect(100, 100, 120, 140), skinBgr, cv::FILLED);
+    EXPECT_FALSE(findUpperArm(skinTop, face, 0, false, hands, skin, level, tune).bare);
+}
+
+}  // namespace
+}  // namespace hd
