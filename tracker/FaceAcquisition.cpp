@@ -55,8 +55,8 @@ void learnBackground(SkinModel& skin, const cv::Mat& ycc, float sx, float sy, co
     skin.setBackground(ycc, bg);
 }
 
-std::optional<cv::Rect> faceFromSkin(const cv::Mat& img, SkinModel& skin, int skinThreshold, const HandPair& hands,
-                                     const TrackerTuning& tuning) {
+std::vector<cv::Rect> faceCandidatesFromSkin(const cv::Mat& img, SkinModel& skin, int skinThreshold,
+                                             const HandPair& hands, const TrackerTuning& tuning) {
     const int gw = tuning.reducedFrameWidthCells;
     cv::Mat ycc = reducedYCrCb(img, gw, tuning), prob, mask;
     const int gh = ycc.rows;
@@ -68,7 +68,7 @@ std::optional<cv::Rect> faceFromSkin(const cv::Mat& img, SkinModel& skin, int sk
     cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::Mat());
     cv::Mat labels, stats, cents;
     const int n = cv::connectedComponentsWithStats(mask, labels, stats, cents, 8, CV_32S);
-    int best = -1;
+    std::vector<int> blobs;
     for (int k = 1; k < n; ++k) {
         const int area = stats.at<int>(k, cv::CC_STAT_AREA);
         const int w = stats.at<int>(k, cv::CC_STAT_WIDTH);
@@ -78,31 +78,72 @@ std::optional<cv::Rect> faceFromSkin(const cv::Mat& img, SkinModel& skin, int sk
         if (w > gw / tuning.maxFaceBlobWidthDivisor || area > gw * gh / tuning.maxFaceBlobAreaDivisor ||
             stats.at<int>(k, cv::CC_STAT_HEIGHT) > gh * tuning.maxFaceBlobHeightThirds / 3)
             continue;
-        if (best < 0 || stats.at<int>(k, cv::CC_STAT_TOP) < stats.at<int>(best, cv::CC_STAT_TOP)) best = k;
+        blobs.push_back(k);
     }
-    if (best < 0) return std::nullopt;
-    // Width of the blob's top part (the face; the neck below is narrower).
-    const int top = stats.at<int>(best, cv::CC_STAT_TOP);
-    int maxW = 0, sumX = 0, cnt = 0;
-    for (int y = top; y < std::min(gh, top + gh / tuning.faceTopRowsDivisor); ++y) {
-        int minX = gw, maxX = -1;
-        for (int x = 0; x < gw; ++x)
-            if (labels.at<int>(y, x) == best) {
-                minX = std::min(minX, x);
-                maxX = std::max(maxX, x);
-                sumX += x;
-                ++cnt;
-            }
-        if (maxX >= minX) maxW = std::max(maxW, maxX - minX + 1);
-    }
-    if (cnt == 0 || maxW < tuning.minFaceTopWidthCells) return std::nullopt;
+    // Topmost first (the order of the label number breaks ties, as the single pick did).
+    std::stable_sort(blobs.begin(), blobs.end(), [&](int a, int b) {
+        return stats.at<int>(a, cv::CC_STAT_TOP) < stats.at<int>(b, cv::CC_STAT_TOP);
+    });
+    if (static_cast<int>(blobs.size()) > tuning.maxFaceCandidates) blobs.resize(static_cast<std::size_t>(tuning.maxFaceCandidates));
+    std::vector<cv::Rect> out;
     const double sx = static_cast<double>(img.cols) / gw, sy = static_cast<double>(img.rows) / gh;
-    const double halfW = 0.5 * maxW * sx;
-    const double cx = (static_cast<double>(sumX) / cnt + 0.5) * sx;
-    const double h = tuning.faceHeightPerWidth * halfW;
-    return cv::Rect(static_cast<int>(cx - halfW), static_cast<int>(top * sy), static_cast<int>(2 * halfW),
-                    static_cast<int>(h)) &
-           cv::Rect(0, 0, img.cols, img.rows);
+    for (const int best : blobs) {
+        // Width of the blob's top part (the face; the neck below is narrower).
+        const int top = stats.at<int>(best, cv::CC_STAT_TOP);
+        int maxW = 0, sumX = 0, cnt = 0;
+        for (int y = top; y < std::min(gh, top + gh / tuning.faceTopRowsDivisor); ++y) {
+            int minX = gw, maxX = -1;
+            for (int x = 0; x < gw; ++x)
+                if (labels.at<int>(y, x) == best) {
+                    minX = std::min(minX, x);
+                    maxX = std::max(maxX, x);
+                    sumX += x;
+                    ++cnt;
+                }
+            if (maxX >= minX) maxW = std::max(maxW, maxX - minX + 1);
+        }
+        if (cnt == 0 || maxW < tuning.minFaceTopWidthCells) continue;
+        const double halfW = 0.5 * maxW * sx;
+        const double cx = (static_cast<double>(sumX) / cnt + 0.5) * sx;
+        const double h = tuning.faceHeightPerWidth * halfW;
+        const cv::Rect r = cv::Rect(static_cast<int>(cx - halfW), static_cast<int>(top * sy), static_cast<int>(2 * halfW),
+                                    static_cast<int>(h)) &
+                           cv::Rect(0, 0, img.cols, img.rows);
+        if (!r.empty()) out.push_back(r);
+    }
+    return out;
+}
+
+bool hasEyeFeatures(const cv::Mat& img, cv::Rect face, const TrackerTuning& tuning) {
+    const cv::Rect r = face & cv::Rect(0, 0, img.cols, img.rows);
+    if (r.width < 4 || r.height < 4 || img.type() != CV_8UC3) return false;
+    const int gw = tuning.eyeCheckGridCells;
+    const int gh = std::max(4, static_cast<int>(std::lround(gw * static_cast<double>(r.height) / r.width)));
+    cv::Mat cells, grey;
+    cv::resize(img(r), cells, cv::Size(gw, gh), 0, 0, r.width >= gw ? cv::INTER_AREA : cv::INTER_LINEAR);
+    cv::cvtColor(cells, grey, cv::COLOR_BGR2GRAY);
+    // The face's own brightness: the median of the grid (skin is most of a face).
+    std::vector<std::uint8_t> values(grey.begin<std::uint8_t>(), grey.end<std::uint8_t>());
+    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
+    const float dark = tuning.eyeCheckDarkFraction * static_cast<float>(values[values.size() / 2]);
+    // Rows of the upper part that cross both eyes: dark on the left and on the right of the
+    // middle, and light in the middle (the bridge of the nose). A hair fringe or the edge of a
+    // darker patch above is dark across; the edge of one beside it is dark on one side only; a
+    // flat patch is dark nowhere.
+    const int y1 = static_cast<int>(tuning.eyeCheckBandBottom * static_cast<float>(gh));
+    const int xo = static_cast<int>(tuning.eyeCheckSideOuter * static_cast<float>(gw));
+    const int xi = static_cast<int>(tuning.eyeCheckSideInner * static_cast<float>(gw));
+    int rows = 0;
+    for (int y = 0; y < std::min(y1, gh); ++y) {
+        const std::uint8_t* row = grey.ptr<std::uint8_t>(y);
+        auto anyDark = [&](int from, int to) {
+            for (int x = from; x < to; ++x)
+                if (static_cast<float>(row[x]) < dark) return true;
+            return false;
+        };
+        if (anyDark(xo, xi) && anyDark(gw - xi, gw - xo) && !anyDark(xi, gw - xi)) ++rows;
+    }
+    return rows >= tuning.eyeCheckMinRows;
 }
 
 }  // namespace hd

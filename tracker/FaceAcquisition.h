@@ -4,6 +4,7 @@
 // skin model. They run only to start or restart, never per frame.
 
 #include <optional>
+#include <vector>
 
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
@@ -25,10 +26,20 @@ cv::Mat reducedYCrCb(const cv::Mat& img, int widthCells, const TrackerTuning& tu
 void learnBackground(SkinModel& skin, const cv::Mat& ycc, float sx, float sy, const cv::Rect* faceRect,
                      const HandPair& hands, const TrackerTuning& tuning);
 
-/// Fallback face finder: the topmost large skin blob of a plausible size (a driver's face is
-/// above the hands), as a rectangle of frame pixels. Learns the background first when the skin
-/// model is still the generic prior. `skinThreshold`: 0..255.
-std::optional<cv::Rect> faceFromSkin(const cv::Mat& img, SkinModel& skin, int skinThreshold, const HandPair& hands,
-                                     const TrackerTuning& tuning);
+/// Fallback face finder: the large skin blobs of a plausible size, topmost first (a driver's face
+/// is above the hands), at most tuning.maxFaceCandidates, each as the rectangle of frame pixels a
+/// face there would have. They are candidates only: a skin-coloured wall or poster gives them too,
+/// so each must be verified (FaceDetector::verify, hasEyeHoles) before it is taken. Learns the
+/// background first when the skin model is still the generic prior. `skinThreshold`: 0..255.
+std::vector<cv::Rect> faceCandidatesFromSkin(const cv::Mat& img, SkinModel& skin, int skinThreshold,
+                                             const HandPair& hands, const TrackerTuning& tuning);
+
+/// Shape check of a face candidate `face` (frame pixels) of `img` (8UC3), where no Haar cascade
+/// confirms it (no cascade file, or a face too small or too simply drawn for the cascades): in
+/// the band of its upper part that holds the eyes, dark cells (darker than a fraction of the
+/// candidate's median brightness: eyes, brows) on both sides of its middle, balanced, and few
+/// overall. A skin-coloured patch of a wall is flat; the edge of a darker patch beside it is dark
+/// on one side, or everywhere.
+bool hasEyeFeatures(const cv::Mat& img, cv::Rect face, const TrackerTuning& tuning);
 
 }  // namespace hd

@@ -134,7 +134,11 @@ std::optional<cv::Rect> FaceDetector::detect(const cv::Mat& bgr) {
             // runs at most every few seconds while no face is found).
             if (s >= 1.0 || impl_->attempts++ % Impl::kSmallScanEvery != 0) return std::nullopt;
             const double fs = std::min(1.0, 640.0 / bgr.cols);
-            const int largest = static_cast<int>(std::ceil(minSide * fs / s)) + 8;
+            // Up to three times the smallest face the reduced scan looks for: a face just over
+            // that size gets too few hits there to count (2-4 at 25 px, measured on the synthetic
+            // faces), and a skin-coloured wall behind it can merge it with the wall for the skin
+            // fallback.
+            const int largest = static_cast<int>(std::ceil(3.0 * minSide * fs / s)) + 8;
             const auto distant = impl_->detectSmall(equalisedGrey(bgr, fs), largest);
             if (!distant) return std::nullopt;
             return toFullFrame(*distant, fs, bgr);
@@ -143,6 +147,49 @@ std::optional<cv::Rect> FaceDetector::detect(const cv::Mat& bgr) {
         for (const cv::Rect& f : faces)
             if (f.area() > best.area()) best = f;
         return toFullFrame(best, s, bgr);
+    } catch (const cv::Exception&) {
+        return std::nullopt;
+    }
+}
+
+std::optional<cv::Rect> FaceDetector::verify(const cv::Mat& bgr, cv::Rect candidate, const FaceVerifyParams& p) {
+    if (!available() || bgr.empty() || bgr.type() != CV_8UC3 || candidate.width < 2 || candidate.height < 2 ||
+        p.faceWidthPx < 8)
+        return std::nullopt;
+    try {
+        const int px = static_cast<int>(p.padding * static_cast<float>(candidate.width));
+        const int py = static_cast<int>(p.padding * static_cast<float>(candidate.height));
+        const cv::Rect region =
+            cv::Rect(candidate.x - px, candidate.y - py, candidate.width + 2 * px, candidate.height + 2 * py) &
+            cv::Rect(0, 0, bgr.cols, bgr.rows);
+        if (region.width < 8 || region.height < 8) return std::nullopt;
+        cv::Mat grey0;
+        cv::cvtColor(bgr(region), grey0, cv::COLOR_BGR2GRAY);
+        // The cascades answer differently a few per cent of scale apart on a face near their
+        // window's size: a few scales, the first that finds a face of the candidate's size wins.
+        double width = p.faceWidthPx;
+        for (int k = 0; k < std::max(1, p.scales); ++k, width *= p.scaleStep) {
+            const double s = width / candidate.width;
+            cv::Mat grey;
+            cv::resize(grey0, grey, cv::Size(), s, s, s < 1.0 ? cv::INTER_AREA : cv::INTER_LINEAR);
+            cv::equalizeHist(grey, grey);
+            std::vector<cv::Rect> faces;
+            const int largest = static_cast<int>(width * 1.5);
+            impl_->cascade.detectMultiScale(grey, faces, 1.1, p.minNeighbours, 0, cv::Size(), cv::Size(largest, largest));
+            std::optional<cv::Rect> best;
+            for (const cv::Rect& f : faces) {
+                const cv::Rect full(region.x + static_cast<int>(f.x / s), region.y + static_cast<int>(f.y / s),
+                                    static_cast<int>(f.width / s), static_cast<int>(f.height / s));
+                const cv::Point c(full.x + full.width / 2, full.y + full.height / 2);
+                // Inside the candidate, and of its size: a nose or a mouth is no face.
+                if (!candidate.contains(c) ||
+                    static_cast<float>(full.width) < p.minWidthShare * static_cast<float>(candidate.width))
+                    continue;
+                if (!best || full.area() > best->area()) best = full & cv::Rect(0, 0, bgr.cols, bgr.rows);
+            }
+            if (best) return best;
+        }
+        return std::nullopt;
     } catch (const cv::Exception&) {
         return std::nullopt;
     }

@@ -20,6 +20,16 @@ namespace hd {
 /// then /usr/local/share/opencv4/haarcascades/. Empty when none exists.
 std::string findFaceCascade();
 
+/// How FaceDetector::verify looks at a candidate (TrackerTuning's verify... fields).
+struct FaceVerifyParams {
+    int faceWidthPx = 40;       ///< the candidate's width at the first scale, pixels
+    double scaleStep = 1.25;    ///< each further scale, times the last
+    int scales = 3;             ///< scales tried
+    float padding = 0.5f;       ///< the region around the candidate, its sides on each side
+    int minNeighbours = 2;      ///< overlapping cascade hits that make a face
+    float minWidthShare = 0.6f; ///< the face's width, at least this share of the candidate's
+};
+
 class FaceDetector {
 public:
     /// `cascadePath` empty: findFaceCascade(). `detectorWidth`: width of the reduced frame, pixels.
@@ -33,6 +43,14 @@ public:
     const std::string& message() const { return message_; }
     /// The largest face in an 8-bit BGR frame, in full-frame pixels; nullopt when none or unavailable.
     std::optional<cv::Rect> detect(const cv::Mat& bgr);
+    /// Verifies a face candidate `candidate` (full-frame pixels, e.g. a skin blob): the cascade
+    /// runs on the candidate padded by `p.padding` of its size on each side, scaled so that the
+    /// candidate's width becomes `p.faceWidthPx`, then that times `p.scaleStep`, ... (`p.scales`
+    /// scales; faces from the cascade's window up to 1.5 times that width), needing
+    /// `p.minNeighbours` overlapping hits. The largest frontal face centred inside the candidate
+    /// and at least `p.minWidthShare` of its width, in full-frame pixels; nullopt when there is
+    /// none or no cascade. About a millisecond a scale: the region is small whatever the frame.
+    std::optional<cv::Rect> verify(const cv::Mat& bgr, cv::Rect candidate, const FaceVerifyParams& p);
 
 private:
     struct Impl;

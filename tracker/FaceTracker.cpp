@@ -82,7 +82,28 @@ bool FaceTracker::acquire(const cv::Mat& img, const FrameClock& clock, std::int6
     lastDetectorFrame_ = clock.now();
     std::optional<cv::Rect> rect = detector_.detect(img);
     bool fromHaar = rect.has_value();
-    if (!rect) rect = faceFromSkin(img, skin, skinLevel(settings_.skinThreshold), hands, tune);
+    if (!rect) {
+        // The skin fallback only proposes: a skin-coloured wall, a poster or a fruit bowl gives
+        // blobs of a face's size too. A candidate is taken only when the cascade, run on it at its
+        // own scale, finds a face there (its rectangle is then the face's), or, where no cascade
+        // confirms, when it has the eye holes of a face. Otherwise: no face this time.
+        const int level = skinLevel(settings_.skinThreshold);
+        const std::vector<cv::Rect> candidates = faceCandidatesFromSkin(img, skin, level, hands, tune);
+        const FaceVerifyParams verifyParams{tune.verifyFaceWidthPx,  tune.verifyScaleStep,    tune.verifyScales,
+                                            tune.verifyPaddingSides, tune.verifyMinNeighbours, tune.verifyMinWidthShare};
+        for (const cv::Rect& c : candidates)
+            if (auto v = detector_.verify(img, c, verifyParams)) {
+                rect = v;
+                fromHaar = true;
+                break;
+            }
+        if (!rect)
+            for (const cv::Rect& c : candidates)
+                if (hasEyeFeatures(img, c, tune)) {
+                    rect = c;
+                    break;
+                }
+    }
     if (!rect || rect->width < tune.minFaceSidePx || rect->height < tune.minFaceSidePx) return false;
     // The skin model comes from the inner face (cheeks, forehead, nose): the central part of
     // the detected rectangle, away from hair and background.

@@ -114,6 +114,32 @@ struct TrackerTuning {
     /// blob; narrower than minFaceTopWidthCells is no face.
     int faceTopRowsDivisor = 4;
     int minFaceTopWidthCells = 3;
+    /// The skin fallback's candidates (faceCandidatesFromSkin), topmost first: at most this many
+    /// are verified per attempt.
+    int maxFaceCandidates = 4;
+    /// Verification of a candidate by the Haar cascade (FaceDetector::verify): the candidate,
+    /// padded by verifyPaddingSides of its size on each side, is scaled so that its width is
+    /// verifyFaceWidthPx, then verifyScaleStep times that, verifyScales scales in all (a 25 px
+    /// face in the detector's 160-pixel reduction gets 2-4 raw hits, at 40-64 px a dozen; which
+    /// scale answers varies from face to face), with verifyMinNeighbours overlapping hits; the
+    /// face found must be at least verifyMinWidthShare of the candidate's width.
+    int verifyFaceWidthPx = 40;
+    double verifyScaleStep = 1.25;
+    int verifyScales = 3;
+    float verifyPaddingSides = 0.5f;
+    int verifyMinNeighbours = 2;
+    float verifyMinWidthShare = 0.6f;
+    /// Verification by the eyes (hasEyeFeatures), where no cascade confirms: the candidate on a
+    /// grid eyeCheckGridCells wide; cells darker than eyeCheckDarkFraction of its median are dark;
+    /// a row above eyeCheckBandBottom of its height (from the top) crosses the eyes when it has a
+    /// dark cell on each side between eyeCheckSideOuter and eyeCheckSideInner of the width from
+    /// that side, and none in the middle between them; at least eyeCheckMinRows such rows.
+    int eyeCheckGridCells = 24;
+    float eyeCheckDarkFraction = 0.75f;
+    float eyeCheckBandBottom = 0.6f;
+    float eyeCheckSideOuter = 0.1f;
+    float eyeCheckSideInner = 0.42f;
+    int eyeCheckMinRows = 2;
     /// Height of the fallback's face rectangle, in its width.
     double faceHeightPerWidth = 2.6;
     /// Smallest face rectangle side accepted, pixels.
