@@ -18,6 +18,7 @@ add_library(handdrive_tracker
   SearchWindow.cpp
   PartMeasurement.cpp
   FaceAcquisition.cpp
+  StaticBackground.cpp
   FaceTracker.cpp
   HandAcquisition.cpp
   HandMotion.cpp

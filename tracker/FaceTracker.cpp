@@ -86,15 +86,21 @@ bool FaceTracker::acquire(const cv::Mat& img, const FrameClock& clock, std::int6
         // The skin fallback only proposes: a skin-coloured wall, a poster or a fruit bowl gives
         // blobs of a face's size too. A candidate is taken only when the cascade, run on it at its
         // own scale, finds a face there (its rectangle is then the face's), or, where no cascade
-        // confirms, when it has the eye holes of a face. Otherwise: no face this time.
+        // confirms, when rows of it cross two eyes. Otherwise: no face this time.
         const int level = skinLevel(settings_.skinThreshold);
         const std::vector<cv::Rect> candidates = faceCandidatesFromSkin(img, skin, level, hands, tune);
         const FaceVerifyParams verifyParams{tune.verifyFaceWidthPx,  tune.verifyScaleStep,    tune.verifyScales,
                                             tune.verifyPaddingSides, tune.verifyMinNeighbours, tune.verifyMinWidthShare};
         for (const cv::Rect& c : candidates)
             if (auto v = detector_.verify(img, c, verifyParams)) {
-                rect = v;
-                fromHaar = true;
+                // Where the cascade's face agrees with the blob, the blob's rectangle is kept (the
+                // skin sample and the settling were tuned on it); where the blob is much wider or
+                // off the face (merged with a skin-coloured patch beside it), the cascade's face.
+                const double cxV = v->x + 0.5 * v->width, cxC = c.x + 0.5 * c.width;
+                const bool agrees = v->width >= static_cast<double>(tune.verifyKeepBlobWidthShare) * c.width &&
+                                    std::abs(cxV - cxC) <= static_cast<double>(tune.verifyKeepBlobOffsetShare) * c.width;
+                rect = agrees ? c : *v;
+                fromHaar = !agrees;
                 break;
             }
         if (!rect)
@@ -124,6 +130,7 @@ bool FaceTracker::acquire(const cv::Mat& img, const FrameClock& clock, std::int6
            static_cast<float>(rect->y) +
                0.5f * static_cast<float>(rect->height) * (fromHaar ? 1.0f : tune.fallbackCentreHalfHeights)},
           std::max(tune.minFaceRadiusPx, r));
+    face_.fromCascade = fromHaar;
     // Settle on the skin blob before the hands are searched for.
     for (int k = 0; k < tune.faceSettlePasses; ++k) track(img, true, clock, skin, hands);
     return face_.active;
@@ -195,7 +202,7 @@ void FaceTracker::track(const cv::Mat& img, bool acquiring, const FrameClock& cl
     // Bounded by the detection and by the frame: skin chroma leaking into the background must not
     // grow the face without end.
     face.r = std::clamp(face.r, tune.faceRadiusMinStart * face.rStart,
-                        std::min(tune.faceRadiusMaxStart * face.rStart,
+                        std::min((face.fromCascade ? tune.faceRadiusMaxCascade : tune.faceRadiusMaxStart) * face.rStart,
                                  tune.faceRadiusMaxFrameSide * static_cast<float>(std::min(img.cols, img.rows))));
     // Roll: the eye line when both eyes are seen, else the blob's major axis.
     std::optional<float> roll = eyeLineRoll(w, face.pos, face.r, face.roll, tune);

@@ -36,6 +36,7 @@ struct FaceTrack {
     float roll = 0;      ///< degrees, + = counter-clockwise in the image
     float conf = 0;      ///< confidence 0..1
     int missFrames = 0;  ///< frames in a row without the face's skin
+    bool fromCascade = false;  ///< started from a Haar detection (its size is the face's, not a blob's)
 };
 
 class FaceTracker {

@@ -16,7 +16,7 @@ float newHandRadius(const HandPair& hands, const FaceTrack& face, const TrackerT
 
 std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrack& face, const HandPair& hands,
                                               const SkinModel& skin, int skinThreshold, bool mirrored, float handRadius,
-                                              const TrackerTuning& tuning) {
+                                              const StaticBackground& statics, const TrackerTuning& tuning) {
     const float rGuess = handRadius;
     const int gw = tuning.reducedFrameWidthCells;
     cv::Mat ycc = reducedYCrCb(img, gw, tuning), prob, mask;
@@ -50,6 +50,8 @@ std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrac
                      std::max(1, static_cast<int>(tuning.acquireForearmThicknessR2 * last.radius / sx)));
         }
     }
+    // Skin that never moves is the room's (a wall, a shelf), not a hand.
+    mask.setTo(0, statics.staticMask(mask.size()));
     cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::Mat());
     cv::Mat labels, stats, cents;
     const int n = cv::connectedComponentsWithStats(mask, labels, stats, cents, 8, CV_32S);
@@ -105,10 +107,16 @@ std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrac
                 ? cen + inward * rGuess
                 : palm + unit(cv::Point2f(tuning.defaultForearmSideways * imageSideSign(side, mirrored), 1.0f)) *
                              (tuning.defaultForearmReachR1 * rGuess);
+        // Out of the person's reach: the room's.
+        if (dist(palm, face.pos) > tuning.maxHandReachFaceR * face.r) continue;
         cands.push_back({palm, towards, area, cen.x - face.pos.x});
     }
-    std::sort(cands.begin(), cands.end(),
-              [](const HandCandidate& a, const HandCandidate& b) { return a.area > b.area; });
+    // Nearest the body first: a skin-coloured patch of the room may be larger than any arm, but
+    // the person's hands are in front of the chest (the working area below the face).
+    const cv::Point2f body = face.pos + cv::Point2f(0, tuning.lapBelowFaceR * face.r);
+    std::sort(cands.begin(), cands.end(), [&](const HandCandidate& a, const HandCandidate& b) {
+        return dist(a.palm, body) < dist(b.palm, body);
+    });
     return cands;
 }
 

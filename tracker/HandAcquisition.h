@@ -11,6 +11,7 @@
 #include "tracker/FaceTracker.h"
 #include "tracker/HandTrack.h"
 #include "tracker/SkinModel.h"
+#include "tracker/StaticBackground.h"
 #include "tracker/TrackerTuning.h"
 
 namespace hd {
@@ -28,9 +29,10 @@ struct HandCandidate {
 float newHandRadius(const HandPair& hands, const FaceTrack& face, const TrackerTuning& tuning);
 
 /// The candidates of `img` (8UC3), largest first. `handRadius`: newHandRadius(); `skinThreshold`:
-/// 0..255; `mirrored`: TrackerSettings::mirrored.
+/// 0..255; `mirrored`: TrackerSettings::mirrored. Skin that `statics` found static is left out,
+/// and a candidate beyond tuning.maxHandReachFaceR of the face is out of reach.
 std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrack& face, const HandPair& hands,
                                               const SkinModel& skin, int skinThreshold, bool mirrored, float handRadius,
-                                              const TrackerTuning& tuning);
+                                              const StaticBackground& statics, const TrackerTuning& tuning);
 
 }  // namespace hd

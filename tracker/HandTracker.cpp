@@ -54,14 +54,16 @@ void HandTracker::start(int h, cv::Point2f palm, cv::Point2f forearmTowards, flo
     t.elbow = t.rings.empty() ? forearmTowards : cv::Point2f{t.rings.back().x, t.rings.back().y};
 }
 
-void HandTracker::acquire(const cv::Mat& img, const FaceTracker& face, const SkinModel& skin, std::int64_t framesSeen,
-                          int step, std::vector<ShapeEvent>& events) {
+void HandTracker::acquire(const cv::Mat& img, const FaceTracker& face, const SkinModel& skin,
+                          const StaticBackground& statics, std::int64_t framesSeen, int step,
+                          std::vector<ShapeEvent>& events) {
     if (!face.active()) return;
     const bool needR = !hands_[0].active, needL = !hands_[1].active;
     if (!needR && !needL) return;
     const float rGuess = newHandRadius(hands_, face.face(), tuning_);
     const std::vector<HandCandidate> cands = findHandCandidates(
-        img, face.face(), hands_, skin, hd::skinLevel(settings_.skinThreshold), settings_.mirrored, rGuess, tuning_);
+        img, face.face(), hands_, skin, hd::skinLevel(settings_.skinThreshold), settings_.mirrored, rGuess, statics,
+        tuning_);
     std::array<bool, 2> used{false, false};
     std::vector<bool> taken(cands.size(), false);
     // First by side (right hand on the image's left when unmirrored), then anything left.

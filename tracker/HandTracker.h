@@ -15,6 +15,7 @@
 #include "tracker/HandTrack.h"
 #include "tracker/SearchWindow.h"
 #include "tracker/SkinModel.h"
+#include "tracker/StaticBackground.h"
 #include "tracker/TrackerSettings.h"
 #include "tracker/TrackerTuning.h"
 
@@ -37,9 +38,9 @@ public:
     void deactivateAll();
 
     /// Looks for the hands not tracked (none without a face), starts them on skin blobs (by image
-    /// side when both are lost) and settles them within this frame.
-    void acquire(const cv::Mat& img, const FaceTracker& face, const SkinModel& skin, std::int64_t framesSeen, int step,
-                 std::vector<ShapeEvent>& events);
+    /// side when both are lost; static skin of `statics` left out) and settles them within this frame.
+    void acquire(const cv::Mat& img, const FaceTracker& face, const SkinModel& skin, const StaticBackground& statics,
+                 std::int64_t framesSeen, int step, std::vector<ShapeEvent>& events);
     /// One frame of hand `h` (0 right, 1 left), `step` nominal frames (FrameClock) after the last;
     /// `acquiring`: settling a new track. Shape flips go to `events`, stamped `framesSeen`.
     void track(const cv::Mat& img, int h, bool acquiring, const FaceTracker& face, const SkinModel& skin,

@@ -1,6 +1,7 @@
 #include "tracker/Tracker.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
@@ -10,7 +11,10 @@
 #include "tracker/FrameClock.h"
 #include "tracker/HandIdentity.h"
 #include "tracker/HandTracker.h"
+#include "tracker/PointMath.h"
+#include "tracker/SearchWindow.h"
 #include "tracker/SkinModel.h"
+#include "tracker/StaticBackground.h"
 #include "tracker/TrackerTuning.h"
 
 // The per-frame order, and where each step lives:
@@ -55,6 +59,11 @@ struct Tracker::Impl {
     FaceTracker face;
     HandTracker hands;
     HandIdentity identity;
+    StaticBackground statics{tuning};
+    std::array<int, 2> onStaticFrames{0, 0};  ///< nominal frames each hand has lain on static cells
+    std::array<bool, 2> started{false, false};  ///< startPos holds where the current track started
+    std::array<bool, 2> moved{false, false};    ///< the track has moved since it started
+    std::array<cv::Point2f, 2> startPos{};      ///< pixels
     std::vector<ShapeEvent> events;
     std::string inputMsg;
     std::int64_t framesSeen = 0;
@@ -71,6 +80,9 @@ struct Tracker::Impl {
         hands.reset();
         events.clear();
         identity.reset();
+        statics.reset();
+        onStaticFrames = {0, 0};
+        started = {false, false};
     }
 
     // Checks and converts the input to 8-bit BGR; nullptr (with inputMsg) when it is unusable.
@@ -149,7 +161,9 @@ struct Tracker::Impl {
             for (int h = 0; h < 2; ++h) hands.track(img, h, false, face, skin, framesSeen, step, events);
             for (int h = 0; h < 2; ++h) hands.trackChain(img, h, face, skin);
             identity.update(hands.hands(), step);
-            hands.acquire(img, face, skin, framesSeen, step, events);
+            dropHandsOnStaticSkin(step);
+            hands.acquire(img, face, skin, statics, framesSeen, step, events);
+            statics.update(img, step);
             if (!face.active()) hands.deactivateAll();
         } catch (const cv::Exception& e) {
             inputMsg = std::string("tracker: OpenCV error, parts reset: ") + e.what();
@@ -157,6 +171,39 @@ struct Tracker::Impl {
         }
         fill(out);
         return out;
+    }
+
+    // A hand that lies on skin that never moves (a skin-coloured wall, taken at acquisition) is
+    // suspect: one that has not moved since it was started, whose disk is static and which is
+    // surrounded by static skin (a hand at rest has its sleeve, its forearm and the room around
+    // it) is dropped after a while and searched for again, the static cells left out.
+    void dropHandsOnStaticSkin(int step) {
+        for (std::size_t h = 0; h < 2; ++h) {
+            HandTrack& t = hands.hands()[h];
+            if (!t.active) {
+                onStaticFrames[h] = 0;
+                started[h] = false;
+                continue;
+            }
+            if (!started[h]) {
+                started[h] = true;
+                startPos[h] = t.pos;
+                moved[h] = false;
+            }
+            if (dist(t.pos, startPos[h]) > tuning.staticMovedR1 * t.r) moved[h] = true;
+            const bool onStatic =
+                !moved[h] && statics.staticShare(t.pos, t.r) >= tuning.staticHandShare &&
+                statics.staticSkinShare(t.pos, tuning.staticRingInnerR1 * t.r, tuning.staticRingOuterR1 * t.r, skin,
+                                        skinLevel(settings.skinThreshold)) >= tuning.staticRingSkinShare;
+            onStaticFrames[h] = onStatic ? onStaticFrames[h] + step : 0;
+            if (onStaticFrames[h] > tuning.staticSuspectFrames) {
+                t.active = false;
+                t.state = TrackState::Lost;
+                t.rings.clear();
+                onStaticFrames[h] = 0;
+                started[h] = false;
+            }
+        }
     }
 
     static void markAllLost(MotionFrame& out) {

@@ -129,6 +129,12 @@ struct TrackerTuning {
     float verifyPaddingSides = 0.5f;
     int verifyMinNeighbours = 2;
     float verifyMinWidthShare = 0.6f;
+    /// A verified blob keeps its own rectangle when the cascade's face is at least
+    /// verifyKeepBlobWidthShare of its width and centred within verifyKeepBlobOffsetShare of its
+    /// width of its centre; otherwise (a blob merged with a patch beside the face) the cascade's
+    /// rectangle is the face.
+    float verifyKeepBlobWidthShare = 0.75f;
+    float verifyKeepBlobOffsetShare = 0.2f;
     /// Verification by the eyes (hasEyeFeatures), where no cascade confirms: the candidate on a
     /// grid eyeCheckGridCells wide; cells darker than eyeCheckDarkFraction of its median are dark;
     /// a row above eyeCheckBandBottom of its height (from the top) crosses the eyes when it has a
@@ -159,6 +165,36 @@ struct TrackerTuning {
     int faceSettlePasses = 3;
     /// Confidence of a part just started.
     float startConfidence = 0.5f;
+
+    // ---- Static background (StaticBackground) ------------------------------------------------
+    /// Width of the grid the static background is learnt on, cells (its height keeps the
+    /// frame's aspect): the cost does not grow with the frame.
+    int staticGridCells = 64;
+    /// Nominal frames between two samples of the grid.
+    int staticUpdateFrames = 4;
+    /// A cell is still while 0.5 |dY| + |dCr| + |dCb| from its running mean is at most this,
+    /// grey levels; the mean then moves by 1 - staticMeanKeep towards the sample.
+    float staticMaxChangeLevels = 12.0f;
+    float staticMeanKeep = 0.75f;
+    /// Nominal frames a cell must stay still to be static (a person's hands do not rest that
+    /// long on the synthetic sets' tuning clips; a wall does).
+    int staticStillFrames = 90;
+    /// A tracked hand with at least this share of its disk (R1) on static cells for more than
+    /// staticSuspectFrames nominal frames lies on the background: it is dropped and searched for
+    /// again, with the static cells left out.
+    float staticHandShare = 0.8f;
+    int staticSuspectFrames = 30;
+    /// ... and only when the track has not moved more than staticMovedR1 since it started, and at
+    /// least staticRingSkinShare of the ring from staticRingInnerR1 to staticRingOuterR1 around
+    /// it is static skin (a hand at rest has its sleeve, forearm and the room around it; a wall's
+    /// patch surrounds what lies on it).
+    float staticMovedR1 = 1.5f;
+    float staticRingInnerR1 = 1.3f;
+    float staticRingOuterR1 = 2.5f;
+    float staticRingSkinShare = 0.6f;
+    /// Body geometry: a hand candidate farther from the face's centre than this many face radii
+    /// is out of the person's reach (measured on the truth: at most 7.6 on every tuning set).
+    float maxHandReachFaceR = 9.0f;
 
     // ---- Face: tracking (FaceTracker) -------------------------------------------------------
     /// A hand closer to the face's prediction than face radius + this many R1 is in front of it.
@@ -192,6 +228,10 @@ struct TrackerTuning {
     /// 1.3 at most), and at most this fraction of the frame's smaller side.
     float faceRadiusMinStart = 0.6f;
     float faceRadiusMaxStart = 1.6f;
+    /// The upper bound when the track started from a Haar detection, whose rectangle is the
+    /// face's own size (a blob's may be half a face): skin of a wall right beside the face must
+    /// not grow it (it then hid the hands below it from the acquisition).
+    float faceRadiusMaxCascade = 1.2f;
     float faceRadiusMaxFrameSide = 0.25f;
     /// An eye-line roll farther than this from the last roll is refused, degrees.
     float maxRollJumpDeg = 40.0f;
