@@ -207,8 +207,12 @@ void FaceTracker::track(const cv::Mat& img, bool acquiring, const FrameClock& cl
     // Roll: the eye line when both eyes are seen, else the blob's major axis.
     std::optional<float> roll = eyeLineRoll(w, face.pos, face.r, face.roll, tune);
     if (roll && std::abs(angleDiffDeg(*roll, face.roll)) > tune.maxRollJumpDeg && !acquiring) roll.reset();
-    if (!roll && elongation(m.mu20, m.mu02, m.mu11) > tune.minRollElongation)
-        roll = uprightRollDeg(m.mu20, m.mu02, m.mu11);
+    if (!roll && elongation(m.mu20, m.mu02, m.mu11) > tune.minRollElongation) {
+        // A face is taller than it is wide: a blob whose long axis lies near the horizontal is the
+        // face merged with skin-coloured background beside it, not a head rolled that far.
+        const float axis = uprightRollDeg(m.mu20, m.mu02, m.mu11);
+        if (std::abs(axis) <= tune.maxAxisRollDeg) roll = axis;
+    }
     if (roll) face.roll = acquiring ? *roll : face.roll + tune.rollGain * angleDiffDeg(*roll, face.roll);
     if (face.calFrames < tune.calibrationFrames && !acquiring) {
         face.rCal = face.calFrames == 0 ? face.r : tune.calibrationKeep * face.rCal + tune.calibrationGain * face.r;

@@ -237,6 +237,10 @@ struct TrackerTuning {
     float maxRollJumpDeg = 40.0f;
     /// Blob elongation (major / minor axis) above which its axis gives the roll.
     float minRollElongation = 1.08f;
+    /// The blob's axis gives no roll beyond this many degrees from upright (the truth's rolls on
+    /// every tuning set lie within -35..25 degrees; a face merged with a wall's patch beside it
+    /// lies on its side, +-80..90).
+    float maxAxisRollDeg = 50.0f;
     /// Roll smoothing: roll += gain x (measured - roll).
     float rollGain = 0.6f;
     /// Tracked frames (samples, not nominal frames) that calibrate a part's radius
