@@ -7,6 +7,7 @@ add_executable(tracker_tests
   FrameSourceTest.cpp
   GridMorphologyTest.cpp
   GridResampleTest.cpp
+  StaticBackgroundTest.cpp
   DrawnScene.cpp
 )
 target_link_libraries(tracker_tests PRIVATE handdrive_tracker opencv_videoio GTest::gtest_main handdrive_warnings)
