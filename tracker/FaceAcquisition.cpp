@@ -114,6 +114,12 @@ std::vector<cv::Rect> faceCandidatesFromSkin(const cv::Mat& img, SkinModel& skin
     return out;
 }
 
+bool blobAgreesWithFace(cv::Rect blob, cv::Rect face, const TrackerTuning& tuning) {
+    const double cxF = face.x + 0.5 * face.width, cxB = blob.x + 0.5 * blob.width;
+    return face.width >= static_cast<double>(tuning.verifyKeepBlobWidthShare) * blob.width &&
+           std::abs(cxF - cxB) <= static_cast<double>(tuning.verifyKeepBlobOffsetShare) * blob.width;
+}
+
 bool hasEyeFeatures(const cv::Mat& img, cv::Rect face, const TrackerTuning& tuning) {
     const cv::Rect r = face & cv::Rect(0, 0, img.cols, img.rows);
     if (r.width < 4 || r.height < 4 || img.type() != CV_8UC3) return false;

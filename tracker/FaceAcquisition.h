@@ -34,6 +34,13 @@ void learnBackground(SkinModel& skin, const cv::Mat& ycc, float sx, float sy, co
 std::vector<cv::Rect> faceCandidatesFromSkin(const cv::Mat& img, SkinModel& skin, int skinThreshold,
                                              const HandPair& hands, const TrackerTuning& tuning);
 
+/// True when the cascade's face `face` agrees with the skin blob's rectangle `blob` (both frame
+/// pixels): at least tuning.verifyKeepBlobWidthShare of its width and centred within
+/// tuning.verifyKeepBlobOffsetShare of its width of its centre. Such a blob keeps its own
+/// rectangle (the skin sample and the settling were tuned on it); a blob much wider or off the
+/// face (merged with a skin-coloured patch beside it) gives way to the cascade's face.
+bool blobAgreesWithFace(cv::Rect blob, cv::Rect face, const TrackerTuning& tuning);
+
 /// Shape check of a face candidate `face` (frame pixels) of `img` (8UC3), where no Haar cascade
 /// confirms it (no cascade file, or a face too small or too simply drawn for the cascades): in
 /// the band of its upper part that holds the eyes, dark cells (darker than a fraction of the

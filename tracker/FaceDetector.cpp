@@ -121,6 +121,7 @@ cv::Rect toFullFrame(const cv::Rect& r, double scale, const cv::Mat& bgr) {
 }  // namespace
 
 std::optional<cv::Rect> FaceDetector::detect(const cv::Mat& bgr) {
+    lastReduced_ = false;
     if (!available() || bgr.empty() || bgr.type() != CV_8UC3) return std::nullopt;
     try {
         const double s = std::min(1.0, static_cast<double>(impl_->width) / bgr.cols);
@@ -143,6 +144,7 @@ std::optional<cv::Rect> FaceDetector::detect(const cv::Mat& bgr) {
             if (!distant) return std::nullopt;
             return toFullFrame(*distant, fs, bgr);
         }
+        lastReduced_ = true;
         cv::Rect best = faces.front();
         for (const cv::Rect& f : faces)
             if (f.area() > best.area()) best = f;

@@ -43,6 +43,9 @@ public:
     const std::string& message() const { return message_; }
     /// The largest face in an 8-bit BGR frame, in full-frame pixels; nullopt when none or unavailable.
     std::optional<cv::Rect> detect(const cv::Mat& bgr);
+    /// True when the last detect() found its face on the reduced frame (false: on the full-frame
+    /// scan for smaller faces, or nothing).
+    bool lastFromReducedScan() const { return lastReduced_; }
     /// Verifies a face candidate `candidate` (full-frame pixels, e.g. a skin blob): the cascade
     /// runs on the candidate padded by `p.padding` of its size on each side, scaled so that the
     /// candidate's width becomes `p.faceWidthPx`, then that times `p.scaleStep`, ... (`p.scales`
@@ -56,6 +59,7 @@ private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
     std::string message_;
+    bool lastReduced_ = false;
 };
 
 }  // namespace hd

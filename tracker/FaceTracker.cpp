@@ -82,6 +82,18 @@ bool FaceTracker::acquire(const cv::Mat& img, const FrameClock& clock, std::int6
     lastDetectorFrame_ = clock.now();
     std::optional<cv::Rect> rect = detector_.detect(img);
     bool fromHaar = rect.has_value();
+    if (rect && !detector_.lastFromReducedScan()) {
+        // A face the full-frame scan found where the reduced one saw none: the skin blob that
+        // agrees with it gives the rectangle, as a verified candidate does below.
+        for (const cv::Rect& c :
+             faceCandidatesFromSkin(img, skin, skinLevel(settings_.skinThreshold), hands, tune))
+            if (c.contains(cv::Point(rect->x + rect->width / 2, rect->y + rect->height / 2)) &&
+                blobAgreesWithFace(c, *rect, tune)) {
+                rect = c;
+                fromHaar = false;
+                break;
+            }
+    }
     if (!rect) {
         // The skin fallback only proposes: a skin-coloured wall, a poster or a fruit bowl gives
         // blobs of a face's size too. A candidate is taken only when the cascade, run on it at its
@@ -93,12 +105,7 @@ bool FaceTracker::acquire(const cv::Mat& img, const FrameClock& clock, std::int6
                                             tune.verifyPaddingSides, tune.verifyMinNeighbours, tune.verifyMinWidthShare};
         for (const cv::Rect& c : candidates)
             if (auto v = detector_.verify(img, c, verifyParams)) {
-                // Where the cascade's face agrees with the blob, the blob's rectangle is kept (the
-                // skin sample and the settling were tuned on it); where the blob is much wider or
-                // off the face (merged with a skin-coloured patch beside it), the cascade's face.
-                const double cxV = v->x + 0.5 * v->width, cxC = c.x + 0.5 * c.width;
-                const bool agrees = v->width >= static_cast<double>(tune.verifyKeepBlobWidthShare) * c.width &&
-                                    std::abs(cxV - cxC) <= static_cast<double>(tune.verifyKeepBlobOffsetShare) * c.width;
+                const bool agrees = blobAgreesWithFace(c, *v, tune);
                 rect = agrees ? c : *v;
                 fromHaar = !agrees;
                 break;
@@ -131,6 +138,7 @@ bool FaceTracker::acquire(const cv::Mat& img, const FrameClock& clock, std::int6
                0.5f * static_cast<float>(rect->height) * (fromHaar ? 1.0f : tune.fallbackCentreHalfHeights)},
           std::max(tune.minFaceRadiusPx, r));
     face_.fromCascade = fromHaar;
+    face_.anchor = face_.pos;
     // Settle on the skin blob before the hands are searched for.
     for (int k = 0; k < tune.faceSettlePasses; ++k) track(img, true, clock, skin, hands);
     return face_.active;
@@ -190,6 +198,12 @@ void FaceTracker::track(const cv::Mat& img, bool acquiring, const FrameClock& cl
     }
     const cv::Point2f prev = face.pos;
     face.pos = m.p;
+    if (face.fromCascade) {
+        // On a leash to where the cascade last saw the face (see the re-verification below).
+        const cv::Point2f d = face.pos - face.anchor;
+        const float len = std::hypot(d.x, d.y), leash = tune.faceLeashFaceR * face.r;
+        if (len > leash) face.pos = face.anchor + d * (leash / len);
+    }
     face.vel = acquiring ? cv::Point2f{0, 0}
                          : tune.faceVelocityKeep * face.vel +
                                tune.faceVelocityGain * ((face.pos - prev) / stepF) * tune.faceVelocityScale;
@@ -220,6 +234,22 @@ void FaceTracker::track(const cv::Mat& img, bool acquiring, const FrameClock& cl
     }
     face.state = TrackState::Tracking;
     face.conf = std::clamp(m.ownFill * tune.faceFillConfidence, 0.0f, 1.0f);
+    // A face started from the cascade because its skin blob ran into a skin-coloured patch beside
+    // it: colour alone lets the patch pull it sideways, so every faceReverifyFrames the cascade
+    // looks again at the face's own scale (a millisecond or two; only for such faces) and the
+    // centre goes back to the face it finds.
+    if (face.fromCascade && !acquiring && clock.reached(tune.faceReverifyFrames)) {
+        const float side = tune.faceReverifySideFaceR * face.r;
+        const cv::Rect around(static_cast<int>(face.pos.x - 0.5f * side), static_cast<int>(face.pos.y - 0.5f * side),
+                              static_cast<int>(side), static_cast<int>(side));
+        const FaceVerifyParams p{tune.verifyFaceWidthPx,  tune.verifyScaleStep,    tune.verifyScales,
+                                 tune.verifyPaddingSides, tune.verifyMinNeighbours, tune.verifyMinWidthShare};
+        if (const auto v = detector_.verify(img, around, p)) {
+            face.anchor = {static_cast<float>(v->x) + 0.5f * static_cast<float>(v->width),
+                           static_cast<float>(v->y) + 0.5f * static_cast<float>(v->height)};
+            face.pos = face.anchor;
+        }
+    }
     // Slow adaptation of the skin model to lighting, from the inner face only.
     if (!acquiring && settings_.skinAdaptRate > 0 && clock.reached(settings_.skinAdaptFrames) && w.valid()) {
         cv::Mat inner = cv::Mat::zeros(w.ycc.size(), CV_8UC1);

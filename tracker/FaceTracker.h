@@ -37,6 +37,7 @@ struct FaceTrack {
     float conf = 0;      ///< confidence 0..1
     int missFrames = 0;  ///< frames in a row without the face's skin
     bool fromCascade = false;  ///< started from a Haar detection (its size is the face's, not a blob's)
+    cv::Point2f anchor;        ///< with fromCascade: where the cascade last saw the face's centre, pixels
 };
 
 class FaceTracker {

@@ -11,7 +11,6 @@
 #include "tracker/FrameClock.h"
 #include "tracker/HandIdentity.h"
 #include "tracker/HandTracker.h"
-#include "tracker/PointMath.h"
 #include "tracker/SearchWindow.h"
 #include "tracker/SkinModel.h"
 #include "tracker/StaticBackground.h"
@@ -61,9 +60,6 @@ struct Tracker::Impl {
     HandIdentity identity;
     StaticBackground statics{tuning};
     std::array<int, 2> onStaticFrames{0, 0};  ///< nominal frames each hand has lain on static cells
-    std::array<bool, 2> started{false, false};  ///< startPos holds where the current track started
-    std::array<bool, 2> moved{false, false};    ///< the track has moved since it started
-    std::array<cv::Point2f, 2> startPos{};      ///< pixels
     std::vector<ShapeEvent> events;
     std::string inputMsg;
     std::int64_t framesSeen = 0;
@@ -82,7 +78,6 @@ struct Tracker::Impl {
         identity.reset();
         statics.reset();
         onStaticFrames = {0, 0};
-        started = {false, false};
     }
 
     // Checks and converts the input to 8-bit BGR; nullptr (with inputMsg) when it is unusable.
@@ -173,26 +168,16 @@ struct Tracker::Impl {
         return out;
     }
 
-    // A hand that lies on skin that never moves (a skin-coloured wall, taken at acquisition) is
-    // suspect: one that has not moved since it was started, whose disk is static and which is
-    // surrounded by static skin (a hand at rest has its sleeve, its forearm and the room around
-    // it) is dropped after a while and searched for again, the static cells left out.
+    // A hand that lies on skin that never moves (a skin-coloured wall, taken at acquisition or
+    // slid onto past the face) is suspect: one whose disk is static and which is surrounded by
+    // static skin (a hand at rest has its sleeve, its forearm and the room around it; a wall's
+    // patch surrounds what lies on it) is dropped after a while and searched for again, the
+    // static cells left out.
     void dropHandsOnStaticSkin(int step) {
         for (std::size_t h = 0; h < 2; ++h) {
             HandTrack& t = hands.hands()[h];
-            if (!t.active) {
-                onStaticFrames[h] = 0;
-                started[h] = false;
-                continue;
-            }
-            if (!started[h]) {
-                started[h] = true;
-                startPos[h] = t.pos;
-                moved[h] = false;
-            }
-            if (dist(t.pos, startPos[h]) > tuning.staticMovedR1 * t.r) moved[h] = true;
             const bool onStatic =
-                !moved[h] && statics.staticShare(t.pos, t.r) >= tuning.staticHandShare &&
+                t.active && statics.staticShare(t.pos, t.r) >= tuning.staticHandShare &&
                 statics.staticSkinShare(t.pos, tuning.staticRingInnerR1 * t.r, tuning.staticRingOuterR1 * t.r, skin,
                                         skinLevel(settings.skinThreshold)) >= tuning.staticRingSkinShare;
             onStaticFrames[h] = onStatic ? onStaticFrames[h] + step : 0;
@@ -201,7 +186,6 @@ struct Tracker::Impl {
                 t.state = TrackState::Lost;
                 t.rings.clear();
                 onStaticFrames[h] = 0;
-                started[h] = false;
             }
         }
     }

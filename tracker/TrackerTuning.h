@@ -184,11 +184,9 @@ struct TrackerTuning {
     /// again, with the static cells left out.
     float staticHandShare = 0.8f;
     int staticSuspectFrames = 30;
-    /// ... and only when the track has not moved more than staticMovedR1 since it started, and at
-    /// least staticRingSkinShare of the ring from staticRingInnerR1 to staticRingOuterR1 around
-    /// it is static skin (a hand at rest has its sleeve, forearm and the room around it; a wall's
-    /// patch surrounds what lies on it).
-    float staticMovedR1 = 1.5f;
+    /// ... and only when at least staticRingSkinShare of the ring from staticRingInnerR1 to
+    /// staticRingOuterR1 around it is static skin (a hand at rest has its sleeve, forearm and
+    /// the room around it; a wall's patch surrounds what lies on it).
     float staticRingInnerR1 = 1.3f;
     float staticRingOuterR1 = 2.5f;
     float staticRingSkinShare = 0.6f;
@@ -231,7 +229,16 @@ struct TrackerTuning {
     /// The upper bound when the track started from a Haar detection, whose rectangle is the
     /// face's own size (a blob's may be half a face): skin of a wall right beside the face must
     /// not grow it (it then hid the hands below it from the acquisition).
-    float faceRadiusMaxCascade = 1.2f;
+    float faceRadiusMaxCascade = 1.0f;
+    /// Such a face (started from the cascade, its blob merged with the background) is looked at
+    /// again by the cascade every faceReverifyFrames nominal frames, on a square of
+    /// faceReverifySideFaceR face radii (the width of the Haar rectangle the radius came from:
+    /// 2 / sqrt(haarRadiusAspect)); the centre goes to the face found.
+    int faceReverifyFrames = 15;
+    float faceReverifySideFaceR = 1.79f;
+    /// Between two looks, such a face's centre stays within faceLeashFaceR face radii of where the
+    /// cascade last saw it (the patch beside it pulls the colour centroid sideways every frame).
+    float faceLeashFaceR = 0.3f;
     float faceRadiusMaxFrameSide = 0.25f;
     /// An eye-line roll farther than this from the last roll is refused, degrees.
     float maxRollJumpDeg = 40.0f;
