@@ -23,7 +23,9 @@
 //   hands: track each            HandTracker (PartMeasurement, HandMotion, the arm-end rule)
 //   forearm chains               HandTracker::trackChain -> ChainModel (Eq. 4, rigid forearm)
 //   overlaps and elbow anchors   HandIdentity
-//   hands: acquire the missing   HandTracker::acquire (HandAcquisition)
+//   hands on static skin dropped StaticBackground (here: dropHandsOnStaticSkin)
+//   hands: acquire the missing   HandTracker::acquire (HandAcquisition, static skin left out)
+//   static background learnt     StaticBackground::update (every few nominal frames)
 // Every tuning number is a field of TrackerTuning.
 
 namespace hd {

@@ -95,6 +95,16 @@ TEST(FaceCandidates, AFlatSkinColouredPatchHasNoEyesADrawnFaceHas) {
     EXPECT_TRUE(hasEyeFeatures(face, r, tuning));
 }
 
+TEST(FaceCandidates, ABlobMergedWithAPatchGivesWayToTheCascadesFace) {
+    const TrackerTuning tuning;
+    // The face alone: the cascade's face is about the blob's width, centred on it.
+    EXPECT_TRUE(blobAgreesWithFace(cv::Rect(136, 40, 50, 65), cv::Rect(134, 45, 52, 52), tuning));
+    // The face and the wall's patch beside it, one blob 80 px wide: the cascade's face wins.
+    EXPECT_FALSE(blobAgreesWithFace(cv::Rect(151, 13, 80, 104), cv::Rect(135, 46, 52, 52), tuning));
+    // As wide, but off to one side.
+    EXPECT_FALSE(blobAgreesWithFace(cv::Rect(100, 40, 50, 65), cv::Rect(125, 45, 50, 50), tuning));
+}
+
 TEST(FaceCandidates, TheCascadeFindsNoFaceOnASkinColouredWall) {
     if (findFaceCascade().empty()) GTEST_SKIP() << "no Haar cascade (install opencv-data)";
     FaceDetector detector("", 160);
