@@ -82,7 +82,41 @@ bool FaceTracker::acquire(const cv::Mat& img, const FrameClock& clock, std::int6
     lastDetectorFrame_ = clock.now();
     std::optional<cv::Rect> rect = detector_.detect(img);
     bool fromHaar = rect.has_value();
-    if (!rect) rect = faceFromSkin(img, skin, skinLevel(settings_.skinThreshold), hands, tune);
+    if (rect && !detector_.lastFromReducedScan()) {
+        // A face the full-frame scan found where the reduced one saw none: the skin blob that
+        // agrees with it gives the rectangle, as a verified candidate does below.
+        for (const cv::Rect& c :
+             faceCandidatesFromSkin(img, skin, skinLevel(settings_.skinThreshold), hands, tune))
+            if (c.contains(cv::Point(rect->x + rect->width / 2, rect->y + rect->height / 2)) &&
+                blobAgreesWithFace(c, *rect, tune)) {
+                rect = c;
+                fromHaar = false;
+                break;
+            }
+    }
+    if (!rect) {
+        // The skin fallback only proposes: a skin-coloured wall, a poster or a fruit bowl gives
+        // blobs of a face's size too. A candidate is taken only when the cascade, run on it at its
+        // own scale, finds a face there (its rectangle is then the face's), or, where no cascade
+        // confirms, when rows of it cross two eyes. Otherwise: no face this time.
+        const int level = skinLevel(settings_.skinThreshold);
+        const std::vector<cv::Rect> candidates = faceCandidatesFromSkin(img, skin, level, hands, tune);
+        const FaceVerifyParams verifyParams{tune.verifyFaceWidthPx,  tune.verifyScaleStep,    tune.verifyScales,
+                                            tune.verifyPaddingSides, tune.verifyMinNeighbours, tune.verifyMinWidthShare};
+        for (const cv::Rect& c : candidates)
+            if (auto v = detector_.verify(img, c, verifyParams)) {
+                const bool agrees = blobAgreesWithFace(c, *v, tune);
+                rect = agrees ? c : *v;
+                fromHaar = !agrees;
+                break;
+            }
+        if (!rect)
+            for (const cv::Rect& c : candidates)
+                if (hasEyeFeatures(img, c, tune)) {
+                    rect = c;
+                    break;
+                }
+    }
     if (!rect || rect->width < tune.minFaceSidePx || rect->height < tune.minFaceSidePx) return false;
     // The skin model comes from the inner face (cheeks, forehead, nose): the central part of
     // the detected rectangle, away from hair and background.
@@ -103,6 +137,8 @@ bool FaceTracker::acquire(const cv::Mat& img, const FrameClock& clock, std::int6
            static_cast<float>(rect->y) +
                0.5f * static_cast<float>(rect->height) * (fromHaar ? 1.0f : tune.fallbackCentreHalfHeights)},
           std::max(tune.minFaceRadiusPx, r));
+    face_.fromCascade = fromHaar;
+    face_.anchor = face_.pos;
     // Settle on the skin blob before the hands are searched for.
     for (int k = 0; k < tune.faceSettlePasses; ++k) track(img, true, clock, skin, hands);
     return face_.active;
@@ -162,6 +198,12 @@ void FaceTracker::track(const cv::Mat& img, bool acquiring, const FrameClock& cl
     }
     const cv::Point2f prev = face.pos;
     face.pos = m.p;
+    if (face.fromCascade) {
+        // On a leash to where the cascade last saw the face (see the re-verification below).
+        const cv::Point2f d = face.pos - face.anchor;
+        const float len = std::hypot(d.x, d.y), leash = tune.faceLeashFaceR * face.r;
+        if (len > leash) face.pos = face.anchor + d * (leash / len);
+    }
     face.vel = acquiring ? cv::Point2f{0, 0}
                          : tune.faceVelocityKeep * face.vel +
                                tune.faceVelocityGain * ((face.pos - prev) / stepF) * tune.faceVelocityScale;
@@ -174,13 +216,17 @@ void FaceTracker::track(const cv::Mat& img, bool acquiring, const FrameClock& cl
     // Bounded by the detection and by the frame: skin chroma leaking into the background must not
     // grow the face without end.
     face.r = std::clamp(face.r, tune.faceRadiusMinStart * face.rStart,
-                        std::min(tune.faceRadiusMaxStart * face.rStart,
+                        std::min((face.fromCascade ? tune.faceRadiusMaxCascade : tune.faceRadiusMaxStart) * face.rStart,
                                  tune.faceRadiusMaxFrameSide * static_cast<float>(std::min(img.cols, img.rows))));
     // Roll: the eye line when both eyes are seen, else the blob's major axis.
     std::optional<float> roll = eyeLineRoll(w, face.pos, face.r, face.roll, tune);
     if (roll && std::abs(angleDiffDeg(*roll, face.roll)) > tune.maxRollJumpDeg && !acquiring) roll.reset();
-    if (!roll && elongation(m.mu20, m.mu02, m.mu11) > tune.minRollElongation)
-        roll = uprightRollDeg(m.mu20, m.mu02, m.mu11);
+    if (!roll && elongation(m.mu20, m.mu02, m.mu11) > tune.minRollElongation) {
+        // A face is taller than it is wide: a blob whose long axis lies near the horizontal is the
+        // face merged with skin-coloured background beside it, not a head rolled that far.
+        const float axis = uprightRollDeg(m.mu20, m.mu02, m.mu11);
+        if (std::abs(axis) <= tune.maxAxisRollDeg) roll = axis;
+    }
     if (roll) face.roll = acquiring ? *roll : face.roll + tune.rollGain * angleDiffDeg(*roll, face.roll);
     if (face.calFrames < tune.calibrationFrames && !acquiring) {
         face.rCal = face.calFrames == 0 ? face.r : tune.calibrationKeep * face.rCal + tune.calibrationGain * face.r;
@@ -188,6 +234,22 @@ void FaceTracker::track(const cv::Mat& img, bool acquiring, const FrameClock& cl
     }
     face.state = TrackState::Tracking;
     face.conf = std::clamp(m.ownFill * tune.faceFillConfidence, 0.0f, 1.0f);
+    // A face started from the cascade because its skin blob ran into a skin-coloured patch beside
+    // it: colour alone lets the patch pull it sideways, so every faceReverifyFrames the cascade
+    // looks again at the face's own scale (a millisecond or two; only for such faces) and the
+    // centre goes back to the face it finds.
+    if (face.fromCascade && !acquiring && clock.reached(tune.faceReverifyFrames)) {
+        const float side = tune.faceReverifySideFaceR * face.r;
+        const cv::Rect around(static_cast<int>(face.pos.x - 0.5f * side), static_cast<int>(face.pos.y - 0.5f * side),
+                              static_cast<int>(side), static_cast<int>(side));
+        const FaceVerifyParams p{tune.verifyFaceWidthPx,  tune.verifyScaleStep,    tune.verifyScales,
+                                 tune.verifyPaddingSides, tune.verifyMinNeighbours, tune.verifyMinWidthShare};
+        if (const auto v = detector_.verify(img, around, p)) {
+            face.anchor = {static_cast<float>(v->x) + 0.5f * static_cast<float>(v->width),
+                           static_cast<float>(v->y) + 0.5f * static_cast<float>(v->height)};
+            face.pos = face.anchor;
+        }
+    }
     // Slow adaptation of the skin model to lighting, from the inner face only.
     if (!acquiring && settings_.skinAdaptRate > 0 && clock.reached(settings_.skinAdaptFrames) && w.valid()) {
         cv::Mat inner = cv::Mat::zeros(w.ycc.size(), CV_8UC1);

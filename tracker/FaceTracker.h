@@ -36,6 +36,8 @@ struct FaceTrack {
     float roll = 0;      ///< degrees, + = counter-clockwise in the image
     float conf = 0;      ///< confidence 0..1
     int missFrames = 0;  ///< frames in a row without the face's skin
+    bool fromCascade = false;  ///< started from a Haar detection (its size is the face's, not a blob's)
+    cv::Point2f anchor;        ///< with fromCascade: where the cascade last saw the face's centre, pixels
 };
 
 class FaceTracker {

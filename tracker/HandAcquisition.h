@@ -15,6 +15,7 @@
 #include "tracker/FaceTracker.h"
 #include "tracker/HandTrack.h"
 #include "tracker/SkinModel.h"
+#include "tracker/StaticBackground.h"
 #include "tracker/TrackerTuning.h"
 
 namespace hd {
@@ -33,9 +34,12 @@ struct HandCandidate {
 float newHandRadius(const HandPair& hands, const FaceTrack& face, const TrackerTuning& tuning);
 
 /// The candidates of `img` (8UC3), largest first. `handRadius`: newHandRadius(); `skinThreshold`:
-/// 0..255; `mirrored`: TrackerSettings::mirrored; `upperArms`: findUpperArm() of each hand.
+/// 0..255; `mirrored`: TrackerSettings::mirrored; `upperArms`: findUpperArm() of each hand. Skin
+/// that `statics` found static is left out, and a candidate beyond tuning.maxHandReachFaceR of the
+/// face is out of reach.
 std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrack& face, const HandPair& hands,
                                               const SkinModel& skin, int skinThreshold, bool mirrored, float handRadius,
-                                              const std::array<UpperArm, 2>& upperArms, const TrackerTuning& tuning);
+                                              const std::array<UpperArm, 2>& upperArms, const StaticBackground& statics,
+                                              const TrackerTuning& tuning);
 
 }  // namespace hd

@@ -55,8 +55,9 @@ void HandTracker::start(int h, cv::Point2f palm, cv::Point2f forearmTowards, flo
     t.elbow = t.rings.empty() ? forearmTowards : cv::Point2f{t.rings.back().x, t.rings.back().y};
 }
 
-void HandTracker::acquire(const cv::Mat& img, const FaceTracker& face, const SkinModel& skin, std::int64_t framesSeen,
-                          int step, std::vector<ShapeEvent>& events) {
+void HandTracker::acquire(const cv::Mat& img, const FaceTracker& face, const SkinModel& skin,
+                          const StaticBackground& statics, std::int64_t framesSeen, int step,
+                          std::vector<ShapeEvent>& events) {
     if (!face.active()) return;
     const bool needR = !hands_[0].active, needL = !hands_[1].active;
     if (!needR && !needL) return;
@@ -64,7 +65,7 @@ void HandTracker::acquire(const cv::Mat& img, const FaceTracker& face, const Ski
     findUpperArms(img, face.face(), skin);
     std::vector<HandCandidate> cands =
         findHandCandidates(img, face.face(), hands_, skin, hd::skinLevel(settings_.skinThreshold), settings_.mirrored,
-                           rGuess, upperArms_, tuning_);
+                           rGuess, upperArms_, statics, tuning_);
     std::array<bool, 2> used{false, false};
     std::vector<bool> taken(cands.size(), false);
     // A bare arm that hangs from a shoulder is that shoulder's hand (BodyAnchors); other blobs go
@@ -83,7 +84,7 @@ void HandTracker::acquire(const cv::Mat& img, const FaceTracker& face, const Ski
     const bool stillNeeded = !hands_[0].active || !hands_[1].active;
     if (stillNeeded && (upperArms_[0].bare || upperArms_[1].bare)) {
         cands = findHandCandidates(img, face.face(), hands_, skin, hd::skinLevel(settings_.skinThreshold),
-                                   settings_.mirrored, rGuess, {}, tuning_);
+                                   settings_.mirrored, rGuess, {}, statics, tuning_);
         taken.assign(cands.size(), false);
     }
     for (int h = 0; h < 2; ++h) {

@@ -114,6 +114,38 @@ struct TrackerTuning {
     /// blob; narrower than minFaceTopWidthCells is no face.
     int faceTopRowsDivisor = 4;
     int minFaceTopWidthCells = 3;
+    /// The skin fallback's candidates (faceCandidatesFromSkin), topmost first: at most this many
+    /// are verified per attempt.
+    int maxFaceCandidates = 4;
+    /// Verification of a candidate by the Haar cascade (FaceDetector::verify): the candidate,
+    /// padded by verifyPaddingSides of its size on each side, is scaled so that its width is
+    /// verifyFaceWidthPx, then verifyScaleStep times that, verifyScales scales in all (a 25 px
+    /// face in the detector's 160-pixel reduction gets 2-4 raw hits, at 40-64 px a dozen; which
+    /// scale answers varies from face to face), with verifyMinNeighbours overlapping hits; the
+    /// face found must be at least verifyMinWidthShare of the candidate's width.
+    int verifyFaceWidthPx = 40;
+    double verifyScaleStep = 1.25;
+    int verifyScales = 3;
+    float verifyPaddingSides = 0.5f;
+    int verifyMinNeighbours = 2;
+    float verifyMinWidthShare = 0.6f;
+    /// A verified blob keeps its own rectangle when the cascade's face is at least
+    /// verifyKeepBlobWidthShare of its width and centred within verifyKeepBlobOffsetShare of its
+    /// width of its centre; otherwise (a blob merged with a patch beside the face) the cascade's
+    /// rectangle is the face.
+    float verifyKeepBlobWidthShare = 0.75f;
+    float verifyKeepBlobOffsetShare = 0.2f;
+    /// Verification by the eyes (hasEyeFeatures), where no cascade confirms: the candidate on a
+    /// grid eyeCheckGridCells wide; cells darker than eyeCheckDarkFraction of its median are dark;
+    /// a row above eyeCheckBandBottom of its height (from the top) crosses the eyes when it has a
+    /// dark cell on each side between eyeCheckSideOuter and eyeCheckSideInner of the width from
+    /// that side, and none in the middle between them; at least eyeCheckMinRows such rows.
+    int eyeCheckGridCells = 24;
+    float eyeCheckDarkFraction = 0.75f;
+    float eyeCheckBandBottom = 0.6f;
+    float eyeCheckSideOuter = 0.1f;
+    float eyeCheckSideInner = 0.42f;
+    int eyeCheckMinRows = 2;
     /// Height of the fallback's face rectangle, in its width.
     double faceHeightPerWidth = 2.6;
     /// Smallest face rectangle side accepted, pixels.
@@ -133,6 +165,34 @@ struct TrackerTuning {
     int faceSettlePasses = 3;
     /// Confidence of a part just started.
     float startConfidence = 0.5f;
+
+    // ---- Static background (StaticBackground) ------------------------------------------------
+    /// Width of the grid the static background is learnt on, cells (its height keeps the
+    /// frame's aspect): the cost does not grow with the frame.
+    int staticGridCells = 64;
+    /// Nominal frames between two samples of the grid.
+    int staticUpdateFrames = 4;
+    /// A cell is still while 0.5 |dY| + |dCr| + |dCb| from its running mean is at most this,
+    /// grey levels; the mean then moves by 1 - staticMeanKeep towards the sample.
+    float staticMaxChangeLevels = 12.0f;
+    float staticMeanKeep = 0.75f;
+    /// Nominal frames a cell must stay still to be static (a person's hands do not rest that
+    /// long on the synthetic sets' tuning clips; a wall does).
+    int staticStillFrames = 90;
+    /// A tracked hand with at least this share of its disk (R1) on static cells for more than
+    /// staticSuspectFrames nominal frames lies on the background: it is dropped and searched for
+    /// again, with the static cells left out.
+    float staticHandShare = 0.8f;
+    int staticSuspectFrames = 30;
+    /// ... and only when at least staticRingSkinShare of the ring from staticRingInnerR1 to
+    /// staticRingOuterR1 around it is static skin (a hand at rest has its sleeve, forearm and
+    /// the room around it; a wall's patch surrounds what lies on it).
+    float staticRingInnerR1 = 1.3f;
+    float staticRingOuterR1 = 2.5f;
+    float staticRingSkinShare = 0.6f;
+    /// Body geometry: a hand candidate farther from the face's centre than this many face radii
+    /// is out of the person's reach (measured on the truth: at most 7.6 on every tuning set).
+    float maxHandReachFaceR = 9.0f;
 
     // ---- Face: tracking (FaceTracker) -------------------------------------------------------
     /// A hand closer to the face's prediction than face radius + this many R1 is in front of it.
@@ -166,11 +226,28 @@ struct TrackerTuning {
     /// 1.3 at most), and at most this fraction of the frame's smaller side.
     float faceRadiusMinStart = 0.6f;
     float faceRadiusMaxStart = 1.6f;
+    /// The upper bound when the track started from a Haar detection, whose rectangle is the
+    /// face's own size (a blob's may be half a face): skin of a wall right beside the face must
+    /// not grow it (it then hid the hands below it from the acquisition).
+    float faceRadiusMaxCascade = 1.0f;
+    /// Such a face (started from the cascade, its blob merged with the background) is looked at
+    /// again by the cascade every faceReverifyFrames nominal frames, on a square of
+    /// faceReverifySideFaceR face radii (the width of the Haar rectangle the radius came from:
+    /// 2 / sqrt(haarRadiusAspect)); the centre goes to the face found.
+    int faceReverifyFrames = 15;
+    float faceReverifySideFaceR = 1.79f;
+    /// Between two looks, such a face's centre stays within faceLeashFaceR face radii of where the
+    /// cascade last saw it (the patch beside it pulls the colour centroid sideways every frame).
+    float faceLeashFaceR = 0.3f;
     float faceRadiusMaxFrameSide = 0.25f;
     /// An eye-line roll farther than this from the last roll is refused, degrees.
     float maxRollJumpDeg = 40.0f;
     /// Blob elongation (major / minor axis) above which its axis gives the roll.
     float minRollElongation = 1.08f;
+    /// The blob's axis gives no roll beyond this many degrees from upright (the truth's rolls on
+    /// every tuning set lie within -35..25 degrees; a face merged with a wall's patch beside it
+    /// lies on its side, +-80..90).
+    float maxAxisRollDeg = 50.0f;
     /// Roll smoothing: roll += gain x (measured - roll).
     float rollGain = 0.6f;
     /// Tracked frames (samples, not nominal frames) that calibrate a part's radius

@@ -8,6 +8,7 @@ add_executable(tracker_tests
   GridMorphologyTest.cpp
   GridResampleTest.cpp
   BodyAnchorsTest.cpp
+  StaticBackgroundTest.cpp
   DrawnScene.cpp
 )
 target_link_libraries(tracker_tests PRIVATE handdrive_tracker opencv_videoio GTest::gtest_main handdrive_warnings)

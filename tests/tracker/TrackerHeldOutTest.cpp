@@ -1,0 +1,101 @@
+// Guards on the held-out sets of the tracker's protocol (tracker/TRACKER.md, "Tuning and held-out
+// sets"; tools/bench/tracker_sets.sh runs them in full). Nothing was tuned on these sets; each guard
+// holds one scenario of a set at what the tracker measured there when the guard was written, so a
+// change that makes a held-out set worse fails here, not only on the tuning sets it was chosen on.
+// Where a row meets the issue's targets (median <= 2 %, no swap, no hand-frame lost) the guard is
+// the target itself; where it does not yet, the bound is the measured figure with a small margin,
+// and the row says so. Deterministic (fixed seeds, generated in memory).
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "synth/SyntheticDriver.h"
+#include "tools/synth/AccuracyScore.h"
+#include "tracker/Tracker.h"
+
+namespace hd {
+namespace {
+
+struct HeldOutCase {
+    const char* set;       ///< the set's name in tracker_sets.sh
+    const char* scenario;  ///< one scenario of it
+    synth::SynthConfig config;
+    bool tellMirrored;        ///< the tracker is told the camera mirrors (`--tell-mirrored`)
+    double maxMedianPct;      ///< per-hand median error, % of the diagonal
+    int maxSwaps;             ///< identity-swap events
+    double maxLostShare;      ///< hand-frames reported lost while in view, share of all hand-frames
+    bool meetsTargets;        ///< the bounds above are the issue's targets, not a measured level
+};
+
+synth::SynthConfig config(synth::Background background, std::uint64_t seed, synth::Sleeve sleeve = synth::Sleeve::Long,
+                          double faceHeight = 0.0, bool mirrored = false, bool varyPerson = false) {
+    synth::SynthConfig c;
+    c.background = background;
+    c.seed = seed;
+    c.sleeve = sleeve;
+    c.faceHeightShare = faceHeight;
+    c.mirrored = mirrored;
+    c.varyPerson = varyPerson;
+    c.width = 320;
+    c.height = 240;
+    c.noiseSigma = background == synth::Background::Photo ? 3.0 : 2.0;
+    return c;
+}
+
+synth::AccuracyReport run(const HeldOutCase& k) {
+    synth::SynthConfig c = k.config;
+    c.scenario = k.scenario;
+    synth::SyntheticDriver driver(c);
+    EXPECT_TRUE(driver.ok()) << driver.error();
+    TrackerSettings settings;
+    settings.mirrored = k.tellMirrored;
+    Tracker tracker(settings);
+    std::vector<MotionFrame> truth, tracked;
+    cv::Mat frame;
+    MotionFrame t;
+    while (driver.next(frame, t)) {
+        truth.push_back(t);
+        tracked.push_back(tracker.track(frame, t.frameIndex, t.timeS));
+    }
+    synth::ScoreOptions opt;
+    opt.width = c.width;
+    opt.height = c.height;
+    auto report = synth::scoreTracking(truth, tracked, opt, std::string(k.set) + " " + k.scenario);
+    EXPECT_TRUE(report.has_value()) << report.error();
+    return report ? *report : synth::AccuracyReport{};
+}
+
+class TrackerHeldOut : public ::testing::TestWithParam<HeldOutCase> {};
+
+TEST_P(TrackerHeldOut, NoWorseThanMeasured) {
+    const HeldOutCase& k = GetParam();
+    const synth::AccuracyReport r = run(k);
+    const double lostShare = r.handSamples > 0 ? static_cast<double>(r.handFramesLost) / (r.handSamples + r.handFramesLost) : 0.0;
+    const std::string what = std::string(k.set) + " " + k.scenario + (k.meetsTargets ? " (targets)" : " (measured level)");
+    EXPECT_GT(r.handSamples, 0) << what;
+    EXPECT_LE(r.medianErrorPct, k.maxMedianPct) << what;
+    EXPECT_LE(r.identitySwaps, k.maxSwaps) << what;
+    EXPECT_LE(lostShare, k.maxLostShare) << what;
+}
+
+using synth::Background;
+using synth::Sleeve;
+
+// clang-format off
+const HeldOutCase kCases[] = {
+    // set, scenario, config, told mirrored, max median %, max swaps, max lost share, meets targets
+    HELD_OUT_ROWS
+};
+// clang-format on
+
+INSTANTIATE_TEST_SUITE_P(Sets, TrackerHeldOut, ::testing::ValuesIn(kCases),
+                         [](const ::testing::TestParamInfo<HeldOutCase>& info) {
+                             std::string name = std::string(info.param.set) + "_" + info.param.scenario;
+                             for (char& ch : name)
+                                 if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                             return name;
+                         });
+
+}  // namespace
+}  // namespace hd
