@@ -15,7 +15,7 @@ target_link_libraries(tracker_tests PRIVATE handdrive_tracker opencv_videoio GTe
 gtest_discover_tests(tracker_tests)
 
 # End-to-end runs on the synthetic driver set (synth/, scored by tools/synth).
-add_executable(tracker_synthetic_tests TrackerSyntheticTest.cpp)
+add_executable(tracker_synthetic_tests TrackerSyntheticTest.cpp TrackerHeldOutTest.cpp)
 target_link_libraries(tracker_synthetic_tests PRIVATE handdrive_tracker handdrive_synth handdrive_synth_tools GTest::gtest_main handdrive_warnings)
 gtest_discover_tests(tracker_synthetic_tests DISCOVERY_TIMEOUT 30)
 

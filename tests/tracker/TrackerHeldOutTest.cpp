@@ -7,6 +7,9 @@
 // and the row says so. Deterministic (fixed seeds, generated in memory).
 #include <gtest/gtest.h>
 
+#include <cctype>
+#include <ostream>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -28,6 +31,8 @@ struct HeldOutCase {
     bool meetsTargets;        ///< the bounds above are the issue's targets, not a measured level
 };
 
+void PrintTo(const HeldOutCase& k, std::ostream* os) { *os << k.set << " " << k.scenario; }
+
 synth::SynthConfig config(synth::Background background, std::uint64_t seed, synth::Sleeve sleeve = synth::Sleeve::Long,
                           double faceHeight = 0.0, bool mirrored = false, bool varyPerson = false) {
     synth::SynthConfig c;
@@ -40,6 +45,17 @@ synth::SynthConfig config(synth::Background background, std::uint64_t seed, synt
     c.width = 320;
     c.height = 240;
     c.noiseSigma = background == synth::Background::Photo ? 3.0 : 2.0;
+    return c;
+}
+
+synth::SynthConfig withBystanders(synth::SynthConfig c, int count) {
+    c.bystanders = count;
+    return c;
+}
+
+synth::SynthConfig withExposure(synth::SynthConfig c) {
+    c.exposureChanges = true;
+    c.lightingChanges = true;
     return c;
 }
 
@@ -85,13 +101,31 @@ using synth::Sleeve;
 // clang-format off
 const HeldOutCase kCases[] = {
     // set, scenario, config, told mirrored, max median %, max swaps, max lost share, meets targets
-    HELD_OUT_ROWS
+// Measured at 320x240 on main after the issue 9 merges (tools/bench/tracker_sets.sh all):
+    {"plain-s5", "cross_arms", config(Background::Plain, 5), false, 2.0, 0, 0.05, true},           // 0.69 %
+    {"plain-s6", "steering", config(Background::Plain, 6), false, 2.0, 0, 0.05, true},             // 0.93 %
+    {"photo", "hands_on_arms", config(Background::Photo, 1), false, 2.0, 0, 0.05, true},           // 1.57 %
+    {"sleeve-short", "cross_arms", config(Background::Plain, 1, Sleeve::Short), false, 2.5, 3, 0.05, false},  // 2.02 %, 3 swaps
+    {"sleeve-none", "pedals", config(Background::Plain, 1, Sleeve::None), false, 2.0, 0, 0.05, true},         // 1.52 %
+    {"sleeve-none-s6", "cross_hands", config(Background::Plain, 6, Sleeve::None, 0.0, false, true), false, 3.2, 2, 0.05,
+     false},                                                                                        // 2.71 %, 2 swaps
+    {"far", "cross_hands", config(Background::Plain, 1, Sleeve::Long, 0.10), false, 2.0, 0, 0.05, true},    // 1.10 %
+    {"near", "cross_arms", config(Background::Plain, 1, Sleeve::Long, 0.30), false, 2.0, 0, 0.05, true},    // 0.97 %
+    {"mirrored-told", "hands_on_arms", config(Background::Plain, 1, Sleeve::Long, 0.0, true), true, 2.0, 0, 0.05,
+     true},                                                                                         // 1.16 %
+    {"skin", "steering", config(Background::Skin, 1), false, 2.0, 0, 0.05, true},                  // 1.62 %
+    {"skin", "hands_on_arms", config(Background::Skin, 1), false, 10.5, 2, 0.05, false},           // 9.02 %, 2 swaps
+    {"skin-none", "steering", config(Background::Skin, 1, Sleeve::None), false, 30.0, 1, 0.05, false},  // 26.92 %, 1 swap
+    {"skin-s5", "cross_hands", config(Background::Skin, 5, Sleeve::Long, 0.0, false, true), false, 2.0, 0, 0.05,
+     true},                                                                                         // 1.77 %
+    {"bystanders", "cross_hands", withBystanders(config(Background::Plain, 1), 2), false, 2.0, 0, 0.05, true},  // 1.54 %
+    {"exposure", "cross_arms", withExposure(config(Background::Plain, 1)), false, 2.0, 1, 0.05, false},        // 0.57 %, 1 swap
 };
 // clang-format on
 
 INSTANTIATE_TEST_SUITE_P(Sets, TrackerHeldOut, ::testing::ValuesIn(kCases),
-                         [](const ::testing::TestParamInfo<HeldOutCase>& info) {
-                             std::string name = std::string(info.param.set) + "_" + info.param.scenario;
+                         [](const ::testing::TestParamInfo<HeldOutCase>& param) {
+                             std::string name = std::string(param.param.set) + "_" + param.param.scenario;
                              for (char& ch : name)
                                  if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
                              return name;
