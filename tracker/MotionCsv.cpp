@@ -10,6 +10,8 @@
 #include <ostream>
 #include <string_view>
 
+#include "tracker/CsvFields.h"
+
 namespace hd {
 
 namespace {
@@ -18,18 +20,6 @@ std::string fmt(double v, int decimals) {
     char buf[48];
     std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
     return buf;
-}
-
-std::vector<std::string_view> splitCommas(std::string_view line) {
-    std::vector<std::string_view> fields;
-    std::size_t start = 0;
-    while (true) {
-        const std::size_t comma = line.find(',', start);
-        fields.push_back(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
-        if (comma == std::string_view::npos) break;
-        start = comma + 1;
-    }
-    return fields;
 }
 
 // The whole field as a number; from_chars also reads "nan" and "inf", which no writer of this format
@@ -43,6 +33,7 @@ bool parseNumber(std::string_view s, T& out) {
 }
 
 }  // namespace
+
 
 void writeMotionCsvHeader(std::ostream& out) { out << kMotionCsvHeader << '\n'; }
 

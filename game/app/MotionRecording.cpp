@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "tracker/CsvFields.h"
+
 namespace hd {
 
 namespace {
@@ -14,18 +16,6 @@ constexpr std::size_t kMaxLineLength = 4096;
 // 2^40 ticks is over 145 years at 240 Hz: anything above is damage, not a drive.
 constexpr std::uint64_t kMaxTick = std::uint64_t{1} << 40;
 constexpr std::size_t kMotionFields = 4 + 8 * kAllParts.size();
-
-std::vector<std::string_view> splitCommas(std::string_view line) {
-    std::vector<std::string_view> fields;
-    std::size_t start = 0;
-    while (true) {
-        const std::size_t comma = line.find(',', start);
-        fields.push_back(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
-        if (comma == std::string_view::npos) break;
-        start = comma + 1;
-    }
-    return fields;
-}
 
 template <typename T>
 bool parseWhole(std::string_view s, T& out) {

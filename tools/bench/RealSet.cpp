@@ -3,23 +3,12 @@
 #include <filesystem>
 #include <fstream>
 
+#include "tracker/CsvFields.h"
 #include "tracker/MotionCsv.h"
 
 namespace hd::bench {
 
 namespace {
-
-std::vector<std::string> splitCommas(const std::string& line) {
-    std::vector<std::string> fields;
-    std::size_t start = 0;
-    while (true) {
-        const std::size_t comma = line.find(',', start);
-        fields.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-        if (comma == std::string::npos) break;
-        start = comma + 1;
-    }
-    return fields;
-}
 
 std::string joined(const std::string& baseDir, const std::string& path) {
     if (baseDir.empty() || std::filesystem::path(path).is_absolute()) return path;
@@ -54,7 +43,8 @@ std::expected<std::vector<RealItem>, std::string> readRealSet(std::istream& in, 
             headerSeen = true;
             continue;
         }
-        const auto f = splitCommas(line);
+        const auto views = splitCommas(line);
+        const std::vector<std::string> f(views.begin(), views.end());
         if (f.size() != 4) return fail("expected 4 comma-separated fields (item,media,labels,mirrored), got " + std::to_string(f.size()));
         for (std::size_t i = 0; i < 3; ++i)
             if (f[i].empty()) return fail("field " + std::to_string(i + 1) + ": expected a non-empty value");
