@@ -73,32 +73,11 @@ std::int64_t StaticBackground::cellIndex(cv::Point2f p) const {
 
 bool StaticBackground::isStatic(cv::Point2f p) const {
     const std::int64_t k = cellIndex(p);
-    return k >= 0 && still_[static_cast<std::size_t>(k)] >= tuning_.staticStillFrames;
+    return k >= 0 && cellStatic(static_cast<std::size_t>(k));
 }
 
-float StaticBackground::staticShare(cv::Point2f centre, float radius) const {
-    if (still_.empty() || !(radius > 0.0f)) return 0.0f;
-    const float cw = static_cast<float>(frame_.width) / static_cast<float>(grid_.width);
-    const float ch = static_cast<float>(frame_.height) / static_cast<float>(grid_.height);
-    const int x0 = std::max(0, static_cast<int>(std::floor((centre.x - radius) / cw)));
-    const int x1 = std::min(grid_.width - 1, static_cast<int>(std::floor((centre.x + radius) / cw)));
-    const int y0 = std::max(0, static_cast<int>(std::floor((centre.y - radius) / ch)));
-    const int y1 = std::min(grid_.height - 1, static_cast<int>(std::floor((centre.y + radius) / ch)));
-    int in = 0, still = 0;
-    for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x) {
-            const float dx = (static_cast<float>(x) + 0.5f) * cw - centre.x;
-            const float dy = (static_cast<float>(y) + 0.5f) * ch - centre.y;
-            if (dx * dx + dy * dy > radius * radius) continue;
-            ++in;
-            still += still_[static_cast<std::size_t>(y * grid_.width + x)] >= tuning_.staticStillFrames;
-        }
-    return in > 0 ? static_cast<float>(still) / static_cast<float>(in) : 0.0f;
-}
-
-float StaticBackground::staticSkinShare(cv::Point2f centre, float rInner, float rOuter, const SkinModel& skin,
-                                        int skinLevel) const {
-    if (still_.empty() || !(rOuter > rInner) || !(rInner >= 0.0f)) return 0.0f;
+template <typename CellPredicate>
+float StaticBackground::shareInRing(cv::Point2f centre, float rInner, float rOuter, CellPredicate counts) const {
     const float cw = static_cast<float>(frame_.width) / static_cast<float>(grid_.width);
     const float ch = static_cast<float>(frame_.height) / static_cast<float>(grid_.height);
     const int x0 = std::max(0, static_cast<int>(std::floor((centre.x - rOuter) / cw)));
@@ -113,13 +92,25 @@ float StaticBackground::staticSkinShare(cv::Point2f centre, float rInner, float 
             const float d2 = dx * dx + dy * dy;
             if (d2 > rOuter * rOuter || d2 < rInner * rInner) continue;
             ++in;
-            const std::size_t k = static_cast<std::size_t>(y * grid_.width + x);
-            if (still_[k] < tuning_.staticStillFrames) continue;
-            const float* m = &mean_[3 * k];
-            const auto q = [](float v) { return static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L)); };
-            hits += skin.probability(q(m[0]), q(m[1]), q(m[2])) > skinLevel;
+            hits += counts(static_cast<std::size_t>(y * grid_.width + x));
         }
     return in > 0 ? static_cast<float>(hits) / static_cast<float>(in) : 0.0f;
+}
+
+float StaticBackground::staticShare(cv::Point2f centre, float radius) const {
+    if (still_.empty() || !(radius > 0.0f)) return 0.0f;
+    return shareInRing(centre, 0.0f, radius, [&](std::size_t k) { return cellStatic(k); });
+}
+
+float StaticBackground::staticSkinShare(cv::Point2f centre, float rInner, float rOuter, const SkinModel& skin,
+                                        int skinLevel) const {
+    if (still_.empty() || !(rOuter > rInner) || !(rInner >= 0.0f)) return 0.0f;
+    const auto q = [](float v) { return static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L)); };
+    return shareInRing(centre, rInner, rOuter, [&](std::size_t k) {
+        if (!cellStatic(k)) return false;
+        const float* m = &mean_[3 * k];
+        return skin.probability(q(m[0]), q(m[1]), q(m[2])) > skinLevel;
+    });
 }
 
 cv::Mat StaticBackground::staticMask(cv::Size size) const {
@@ -130,7 +121,7 @@ cv::Mat StaticBackground::staticMask(cv::Size size) const {
         const int gy = std::min(grid_.height - 1, y * grid_.height / size.height);
         for (int x = 0; x < size.width; ++x) {
             const int gx = std::min(grid_.width - 1, x * grid_.width / size.width);
-            row[x] = still_[static_cast<std::size_t>(gy * grid_.width + gx)] >= tuning_.staticStillFrames ? 255 : 0;
+            row[x] = cellStatic(static_cast<std::size_t>(gy * grid_.width + gx)) ? 255 : 0;
         }
     }
     return out;

@@ -7,6 +7,7 @@
 // acquisition leaves static cells out, and a hand that sits on static cells for long is suspect
 // (it lies on the wall, not on the person).
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -51,6 +52,11 @@ public:
 
 private:
     std::int64_t cellIndex(cv::Point2f p) const;
+    bool cellStatic(std::size_t k) const { return still_[k] >= tuning_.staticStillFrames; }
+    /// Share (0..1) of the grid cells whose centres lie in the ring rInner..rOuter around `centre`
+    /// (frame pixels) for which `counts(k)` holds (k: the cell's index); 0 when the ring holds none.
+    template <typename CellPredicate>
+    float shareInRing(cv::Point2f centre, float rInner, float rOuter, CellPredicate counts) const;
 
     const TrackerTuning& tuning_;
     cv::Size frame_;              ///< frame size the grid covers, pixels
