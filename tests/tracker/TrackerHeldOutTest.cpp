@@ -11,9 +11,9 @@
 #include <ostream>
 #include <cstdint>
 #include <string>
-#include <vector>
 
 #include "synth/SyntheticDriver.h"
+#include "tests/tracker/TrackAndScore.h"
 #include "tools/synth/AccuracyScore.h"
 #include "tracker/Tracker.h"
 
@@ -62,24 +62,9 @@ synth::SynthConfig withExposure(synth::SynthConfig c) {
 synth::AccuracyReport run(const HeldOutCase& k) {
     synth::SynthConfig c = k.config;
     c.scenario = k.scenario;
-    synth::SyntheticDriver driver(c);
-    EXPECT_TRUE(driver.ok()) << driver.error();
     TrackerSettings settings;
     settings.mirrored = k.tellMirrored;
-    Tracker tracker(settings);
-    std::vector<MotionFrame> truth, tracked;
-    cv::Mat frame;
-    MotionFrame t;
-    while (driver.next(frame, t)) {
-        truth.push_back(t);
-        tracked.push_back(tracker.track(frame, t.frameIndex, t.timeS));
-    }
-    synth::ScoreOptions opt;
-    opt.width = c.width;
-    opt.height = c.height;
-    auto report = synth::scoreTracking(truth, tracked, opt, std::string(k.set) + " " + k.scenario);
-    EXPECT_TRUE(report.has_value()) << report.error();
-    return report ? *report : synth::AccuracyReport{};
+    return trackAndScore(c, settings, std::string(k.set) + " " + k.scenario);
 }
 
 class TrackerHeldOut : public ::testing::TestWithParam<HeldOutCase> {};

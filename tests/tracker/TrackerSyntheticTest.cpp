@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "synth/SyntheticDriver.h"
+#include "tests/tracker/TrackAndScore.h"
 #include "tools/synth/AccuracyScore.h"
 #include "tracker/Tracker.h"
 
@@ -38,23 +39,7 @@ synth::AccuracyReport runScenario(const std::string& scenario, int width, int he
     cfg.width = width;
     cfg.height = height;
     cfg.noiseSigma = 2.0;  // as the accuracy benchmark's default
-    synth::SyntheticDriver driver(cfg);
-    EXPECT_TRUE(driver.ok()) << driver.error();
-    Tracker tracker;
-    std::vector<MotionFrame> truth, tracked;
-    cv::Mat frame;
-    MotionFrame t;
-    while (driver.next(frame, t)) {
-        if (!seen(frames, t.frameIndex)) continue;
-        truth.push_back(t);
-        tracked.push_back(tracker.track(frame, t.frameIndex, t.timeS));
-    }
-    synth::ScoreOptions opt;
-    opt.width = width;
-    opt.height = height;
-    auto report = synth::scoreTracking(truth, tracked, opt, scenario);
-    EXPECT_TRUE(report.has_value()) << report.error();
-    return report ? *report : synth::AccuracyReport{};
+    return trackAndScore(cfg, TrackerSettings{}, scenario, [frames](std::int64_t i) { return seen(frames, i); });
 }
 
 TEST(TrackerSynthetic, SteeringMedianErrorBelowTwoPercent) {
