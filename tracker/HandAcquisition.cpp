@@ -103,7 +103,6 @@ std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrac
                 const cv::Point2f inward = unit(back - end);
                 const cv::Point2f palm = end + inward * std::min(rGuess, lenPx);
                 const cv::Point2f towards = toPx(pointBackAlongPath(e.path, tuning.armTowardsR1 * rGuess / sx));
-                if (dist(palm, face.pos) > tuning.maxHandReachFaceR * face.r) continue;  // out of reach: the room's
                 cands.push_back({palm, dist(towards, palm) > rGuess ? towards : palm + inward * rGuess, area,
                                  palm.x - face.pos.x, owners[s]});
             }
@@ -152,10 +151,10 @@ std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrac
                 ? cen + inward * rGuess
                 : palm + unit(cv::Point2f(tuning.defaultForearmSideways * imageSideSign(side, mirrored), 1.0f)) *
                              (tuning.defaultForearmReachR1 * rGuess);
-        // Out of the person's reach: the room's.
-        if (dist(palm, face.pos) > tuning.maxHandReachFaceR * face.r) continue;
         cands.push_back({palm, towards, area, cen.x - face.pos.x, -1});
     }
+    // Out of the person's reach: the room's.
+    std::erase_if(cands, [&](const HandCandidate& c) { return dist(c.palm, face.pos) > tuning.maxHandReachFaceR * face.r; });
     // Nearest the body first: a skin-coloured patch of the room may be larger than any arm, but
     // the person's hands are in front of the chest (the working area below the face).
     const cv::Point2f body = face.pos + cv::Point2f(0, tuning.lapBelowFaceR * face.r);
