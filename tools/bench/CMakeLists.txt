@@ -68,3 +68,12 @@ add_test(NAME handdrive_label_draws COMMAND handdrive-label --media ${CMAKE_SOUR
   --labels ${CMAKE_SOURCE_DIR}/tests/data/real/messi5.csv --tracked ${CMAKE_SOURCE_DIR}/tests/data/real/messi5.csv
   --grid 20 --zoom 1.5 --out ${CMAKE_BINARY_DIR}/handdrive_label_check.png)
 set_tests_properties(handdrive_label_draws PROPERTIES LABELS real PASS_REGULAR_EXPRESSION "3 labelled part\\(s\\) drawn")
+# A picture or a label file that cannot be read is one line naming it (exit status 2).
+add_test(NAME handdrive_label_bad_media COMMAND handdrive-label --media ${CMAKE_BINARY_DIR}/no-such-picture.jpg
+  --out ${CMAKE_BINARY_DIR}/handdrive_label_bad.png)
+set_tests_properties(handdrive_label_bad_media PROPERTIES LABELS real
+  PASS_REGULAR_EXPRESSION "handdrive-label: [^\n]*no-such-picture.jpg: cannot read as an image or a video\n")
+add_test(NAME handdrive_label_bad_labels COMMAND handdrive-label --media ${CMAKE_SOURCE_DIR}/tests/data/real/messi5.jpg
+  --labels ${CMAKE_BINARY_DIR}/no-such-labels.csv --out ${CMAKE_BINARY_DIR}/handdrive_label_bad.png)
+set_tests_properties(handdrive_label_bad_labels PROPERTIES LABELS real
+  PASS_REGULAR_EXPRESSION "handdrive-label: [^\n]*no-such-labels.csv: cannot open for reading\n")
