@@ -72,7 +72,12 @@ set_tests_properties(handdrive_label_draws PROPERTIES LABELS real PASS_REGULAR_E
 add_test(NAME handdrive_label_bad_media COMMAND handdrive-label --media ${CMAKE_BINARY_DIR}/no-such-picture.jpg
   --out ${CMAKE_BINARY_DIR}/handdrive_label_bad.png)
 set_tests_properties(handdrive_label_bad_media PROPERTIES LABELS real
-  PASS_REGULAR_EXPRESSION "handdrive-label: [^\n]*no-such-picture.jpg: cannot read as an image or a video\n")
+  PASS_REGULAR_EXPRESSION "handdrive-label: [^\n]*no-such-picture.jpg: no such file \\(expected a picture or a video\\)\n")
+# A file that exists but is neither a picture nor a video (a label file given as the media).
+add_test(NAME handdrive_label_undecodable_media COMMAND handdrive-label --media ${CMAKE_SOURCE_DIR}/tests/data/real/messi5.csv
+  --out ${CMAKE_BINARY_DIR}/handdrive_label_bad.png)
+set_tests_properties(handdrive_label_undecodable_media PROPERTIES LABELS real
+  PASS_REGULAR_EXPRESSION "handdrive-label: [^\n]*messi5.csv: cannot read as an image or a video\n")
 add_test(NAME handdrive_label_bad_labels COMMAND handdrive-label --media ${CMAKE_SOURCE_DIR}/tests/data/real/messi5.jpg
   --labels ${CMAKE_BINARY_DIR}/no-such-labels.csv --out ${CMAKE_BINARY_DIR}/handdrive_label_bad.png)
 set_tests_properties(handdrive_label_bad_labels PROPERTIES LABELS real

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,12 +35,19 @@ int fail(const std::string& message) { return hd::tools::failWith(kTool, message
 
 /// Frame `index` of an image (index 0 only) or a video file; empty with a reason in `why` on failure.
 cv::Mat loadFrame(const std::string& path, int index, std::string& why) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) {
+        why = path + ": no such file (expected a picture or a video)";
+        return {};
+    }
     cv::Mat image = cv::imread(path, cv::IMREAD_COLOR);
     if (!image.empty()) {
         if (index != 0) why = path + ": a still image has only frame 0";
         return index == 0 ? image : cv::Mat{};
     }
-    cv::VideoCapture video(path);
+    // FFmpeg only, as in FrameSource: CAP_ANY would also try GStreamer and gphoto2, which scans
+    // every USB device (and leaks what it scanned) before giving up on a file it cannot read.
+    cv::VideoCapture video(path, cv::CAP_FFMPEG);
     if (!video.isOpened()) {
         why = path + ": cannot read as an image or a video";
         return {};
