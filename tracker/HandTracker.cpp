@@ -252,7 +252,7 @@ void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTra
         t.histValid = false;
     }
     if (!acquiring && !nearOther && !nearFace && t.state == TrackState::Tracking)
-        followArmToItsEnd(img, t, o, face, skin);
+        followArmToItsEnd(img, h, t, o, face, skin);
 }
 
 // Beyond the paper: a hand is where its arm ends. An estimate that slid back onto its own
@@ -260,18 +260,25 @@ void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTra
 // its chain, across the other forearm to the real hand. When that run is longer than any
 // finger reaches (armEndRunR1), the hand is moved to its end. The run is sampled along a line in
 // the frame, three samples across, and must not reach the face, the neck or the other hand (skin
-// too) or run out of the frame or the search.
-void HandTracker::followArmToItsEnd(const cv::Mat& img, HandTrack& t, const HandTrack& o, const FaceTrack& face,
-                                    const SkinModel& skin) const {
+// too) or run out of the search.
+//
+// The hand is the end of the arm away from its shoulder (BodyAnchors), so with a face a move may
+// not bring the hand nearer its shoulder (beyond armEndShoulderSlackR1), and the run back through
+// the chain is tried as well: a chain started the wrong way (a forearm pointing at the camera
+// shows no direction) slips past a hand that then reaches down, and the estimate climbs the bare
+// forearm behind it. That run counts only when the run ahead led to the shoulder and the run
+// back goes on to the frame's bottom edge: the lowered hand is cut by it, its centre about R1
+// inside.
+std::optional<float> HandTracker::armRunEnd(const cv::Mat& img, const HandTrack& t, const HandTrack& o,
+                                            const FaceTrack& face, const SkinModel& skin, cv::Point2f u,
+                                            bool edgeEnds) const {
     const TrackerTuning& tune = tuning_;
-    if (t.rings.empty()) return;
-    const cv::Point2f u = unit(t.pos - cv::Point2f{t.rings[0].x, t.rings[0].y});
-    if (!(std::abs(u.x) + std::abs(u.y) > 0.0f)) return;
     const cv::Point2f n(-u.y, u.x);
     const float step = tune.armEndStepR1 * t.r;
     const int steps = static_cast<int>(tune.armEndSearchR1 / tune.armEndStepR1);
     cv::Mat samples(1, 3 * steps, CV_8UC3, cv::Scalar(0, 0, 0));
-    std::vector<bool> usable(static_cast<std::size_t>(steps), false), onUpperArm(static_cast<std::size_t>(steps), false);
+    std::vector<bool> usable(static_cast<std::size_t>(steps), false), onUpperArm(static_cast<std::size_t>(steps), false),
+        belowFrame(static_cast<std::size_t>(steps), false);
     for (int s = 0; s < steps; ++s) {
         const cv::Point2f q = t.pos + u * (step * static_cast<float>(s + 1));
         bool ok = true;
@@ -280,6 +287,7 @@ void HandTracker::followArmToItsEnd(const cv::Mat& img, HandTrack& t, const Hand
             const int x = cvRound(p.x), y = cvRound(p.y);
             if (x < 0 || y < 0 || x >= img.cols || y >= img.rows) {
                 ok = false;
+                if (y >= img.rows) belowFrame[static_cast<std::size_t>(s)] = true;
                 continue;
             }
             samples.at<cv::Vec3b>(0, 3 * s + a + 1) = img.at<cv::Vec3b>(y, x);
@@ -300,21 +308,54 @@ void HandTracker::followArmToItsEnd(const cv::Mat& img, HandTrack& t, const Hand
     const int level = hd::skinLevel(settings_.skinThreshold);
     int run = 0;
     for (int s = 0; s < steps; ++s) {
-        if (!usable[static_cast<std::size_t>(s)]) return;  // stopped by something else: no decision
+        const std::size_t i = static_cast<std::size_t>(s);
+        if (!usable[i]) {
+            // Skin down to the frame's bottom edge: a lowered hand cut by it (the sides and the
+            // top: more often the room's skin-coloured things). Anything else stopped the run: no
+            // decision.
+            if (!(edgeEnds && belowFrame[i] && step * static_cast<float>(run) >= tune.armEndRunR1 * t.r))
+                return std::nullopt;
+            return step * static_cast<float>(run) - t.r;
+        }
         int skinCount = 0;
         for (int a = 0; a < 3; ++a) {
             const cv::Vec3b c = ycc.at<cv::Vec3b>(0, 3 * s + a);
             skinCount += skin.probability(c[0], c[1], c[2]) > level;
         }
-        if (skinCount < tune.armEndMinSkinSamples || onUpperArm[static_cast<std::size_t>(s)]) break;
+        if (skinCount < tune.armEndMinSkinSamples || onUpperArm[i]) break;
         run = s + 1;
     }
-    if (run == steps) return;  // runs on out of the search: not a clear end
+    if (run == steps || edgeEnds) return std::nullopt;  // runs on out of the search: not a clear end
     const float reach = step * static_cast<float>(run);
-    if (reach < tune.armEndRunR1 * t.r) return;
+    if (reach < tune.armEndRunR1 * t.r) return std::nullopt;
     // The run ends at the finger tips or the knuckles: the palm is about one R1 back.
-    t.pos += u * (reach - t.r);
-    t.vel = {0, 0};
+    return reach - t.r;
+}
+
+void HandTracker::followArmToItsEnd(const cv::Mat& img, int h, HandTrack& t, const HandTrack& o,
+                                    const FaceTrack& face, const SkinModel& skin) const {
+    if (t.rings.empty()) return;
+    const cv::Point2f u = unit(t.pos - cv::Point2f{t.rings[0].x, t.rings[0].y});
+    if (!(std::abs(u.x) + std::abs(u.y) > 0.0f)) return;
+    const auto ahead = armRunEnd(img, t, o, face, skin, u, false);
+    if (!ahead) return;
+    const cv::Point2f shoulder = face.active ? shoulderOf(face, h, settings_.mirrored, tuning_) : cv::Point2f{};
+    const auto nearerShoulder = [&](cv::Point2f p) {
+        return face.active && dist(p, shoulder) < dist(t.pos, shoulder) - tuning_.armEndShoulderSlackR1 * t.r;
+    };
+    if (!nearerShoulder(t.pos + u * *ahead)) {
+        t.pos += u * *ahead;
+        t.vel = {0, 0};
+        return;
+    }
+    // The run ahead was long and led to the shoulder: the estimate is in the middle of a bare
+    // arm, and the run back through the chain may end at the hand. (Without that, skin down to
+    // the bottom edge is as likely a forearm whose elbow is out of the picture.)
+    const auto back = armRunEnd(img, t, o, face, skin, -u, true);
+    if (back && !nearerShoulder(t.pos - u * *back)) {
+        t.pos -= u * *back;
+        t.vel = {0, 0};
+    }
 }
 
 // ---------------------------------------------------------------------------------------------

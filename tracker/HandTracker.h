@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
@@ -55,7 +56,12 @@ private:
     void start(int h, cv::Point2f palm, cv::Point2f forearmTowards, float r);
     /// Finds both upper arms (BodyAnchors) for this frame; none are bare without a face.
     void findUpperArms(const cv::Mat& img, const FaceTrack& face, const SkinModel& skin);
-    void followArmToItsEnd(const cv::Mat& img, HandTrack& t, const HandTrack& o, const FaceTrack& face,
+    /// Distance along `u` (unit) from the hand to the palm at the end of the skin run that way,
+    /// or none when the run gives no clear end; `edgeEnds`: only a run whose skin goes on to the
+    /// frame's bottom edge ends (there).
+    std::optional<float> armRunEnd(const cv::Mat& img, const HandTrack& t, const HandTrack& o, const FaceTrack& face,
+                                   const SkinModel& skin, cv::Point2f u, bool edgeEnds) const;
+    void followArmToItsEnd(const cv::Mat& img, int h, HandTrack& t, const HandTrack& o, const FaceTrack& face,
                            const SkinModel& skin) const;
 
     const TrackerSettings& settings_;

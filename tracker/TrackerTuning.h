@@ -424,6 +424,10 @@ struct TrackerTuning {
     float armEndNeckHalfWidthFaceR = 0.6f;
     float armEndNeckDepthFaceR = 2.4f;
     float armEndOtherHandStopR1 = 1.3f;
+    /// With a face, a move may not bring the hand more than this many R1 closer to its shoulder
+    /// (BodyAnchors): the hand is the end of the arm away from it. Some slack, as a hand crossing
+    /// the other forearm (Fig. 7, 1-b) can end a little nearer its shoulder than its estimate.
+    float armEndShoulderSlackR1 = 2.0f;
 
     // ---- Forearm chains, Eq. 4 (ChainModel) -------------------------------------------------
     /// Largest turn of the forearm's direction per frame, degrees.

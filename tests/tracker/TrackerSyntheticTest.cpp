@@ -208,5 +208,25 @@ TEST(TrackerSynthetic, ShapeTemplatesCanBeRecalibratedFromATrackedHand) {
     EXPECT_FALSE(tracker.calibrateShape(PartId::LeftHand, HandShape::Unknown));
 }
 
+// Bare arms (tuning set sleeve-none-s3, drive, first 200 frames): the left hand rests with its
+// forearm pointing at the camera, so its chain starts downwards; when the hand drops to the
+// bottom edge (reverse), the chain slips past it and the estimate used to climb the bare arm to
+// the shoulder and stay there (median 28 % over the whole drive). The arm-end rule now refuses
+// a move towards the shoulder and follows the arm back down to the hand at the edge.
+TEST(TrackerSynthetic, BareArmLoweredToTheEdgeKeepsItsHand) {
+    synth::SynthConfig cfg;
+    cfg.seed = 3;
+    cfg.sleeve = synth::Sleeve::None;
+    cfg.scenario = "drive";
+    cfg.width = 320;
+    cfg.height = 240;
+    cfg.frames = 200;
+    cfg.noiseSigma = 2.0;
+    const auto r = trackAndScore(cfg, TrackerSettings{}, "sleeve-none-s3 drive");
+    EXPECT_LT(r.medianErrorPct, 2.0);
+    EXPECT_LT(r.p95ErrorPct, 5.0);
+    EXPECT_EQ(r.handFramesLost, 0);
+}
+
 }  // namespace
 }  // namespace hd
