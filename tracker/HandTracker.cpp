@@ -260,7 +260,7 @@ void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTra
 // its chain, across the other forearm to the real hand. When that run is longer than any
 // finger reaches (armEndRunR1), the hand is moved to its end. The run is sampled along a line in
 // the frame, three samples across, and must not reach the face, the neck or the other hand (skin
-// too) or run out of the search.
+// too), leave the frame (but see below) or run out of the search.
 //
 // The hand is the end of the arm away from its shoulder (BodyAnchors), so with a face a move may
 // not bring the hand nearer its shoulder (beyond armEndShoulderSlackR1), and the run back through
@@ -307,15 +307,16 @@ std::optional<float> HandTracker::armRunEnd(const cv::Mat& img, const HandTrack&
     cv::cvtColor(samples, ycc, cv::COLOR_BGR2YCrCb);
     const int level = hd::skinLevel(settings_.skinThreshold);
     int run = 0;
+    bool atEdge = false;
     for (int s = 0; s < steps; ++s) {
         const std::size_t i = static_cast<std::size_t>(s);
         if (!usable[i]) {
             // Skin down to the frame's bottom edge: a lowered hand cut by it (the sides and the
             // top: more often the room's skin-coloured things). Anything else stopped the run: no
             // decision.
-            if (!(edgeEnds && belowFrame[i] && step * static_cast<float>(run) >= tune.armEndRunR1 * t.r))
-                return std::nullopt;
-            return step * static_cast<float>(run) - t.r;
+            if (!(edgeEnds && belowFrame[i])) return std::nullopt;
+            atEdge = true;
+            break;
         }
         int skinCount = 0;
         for (int a = 0; a < 3; ++a) {
@@ -325,7 +326,9 @@ std::optional<float> HandTracker::armRunEnd(const cv::Mat& img, const HandTrack&
         if (skinCount < tune.armEndMinSkinSamples || onUpperArm[i]) break;
         run = s + 1;
     }
-    if (run == steps || edgeEnds) return std::nullopt;  // runs on out of the search: not a clear end
+    // Ended where it had to (at the edge, or before it when an edge was not asked for), and not
+    // run on out of the search: no clear end otherwise.
+    if (atEdge != edgeEnds || run == steps) return std::nullopt;
     const float reach = step * static_cast<float>(run);
     if (reach < tune.armEndRunR1 * t.r) return std::nullopt;
     // The run ends at the finger tips or the knuckles: the palm is about one R1 back.
