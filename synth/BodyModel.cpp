@@ -23,6 +23,12 @@ cv::Point2d placeElbow(const BodyLayout& body, int side, cv::Point2d shoulder, c
     const cv::Point2d ew = wrist - elbow;
     const double len = std::hypot(ew.x, ew.y);
     if (len > body.forearm) elbow = wrist - ew * (body.forearm / len);
+    if (body.armReach > 0.0) {
+        // A straight arm pointing at the camera: both segments foreshortened alike, so the elbow
+        // divides shoulder-wrist in the ratio of the two lengths.
+        const cv::Point2d straight = shoulder + (wrist - shoulder) * (body.upperArm / (body.upperArm + body.forearm));
+        elbow += (straight - elbow) * std::min(1.0, body.armReach);
+    }
     return elbow;
 }
 

@@ -42,6 +42,12 @@ struct BodyLayout {
     std::array<double, 4> pedalY{0.56, 0.73, 0.84, 0.93};
     double scalePivotY = 0.62;           ///< depth scaling is about (0, scalePivotY)
     double offsetX = 0.0;                ///< where the body's midline sits, body units right of the image centre
+    /// Arms stretched towards the camera, 0..1 (a driver sitting back from a far wheel): 0 = the
+    /// upper arm hangs and only the forearm points forward; 1 = shoulder, elbow and wrist in one
+    /// line (the upper arm foreshortened as much as the forearm) and the hands nearer the camera,
+    /// larger by reachHandGrowth.
+    double armReach = 0.0;
+    static constexpr double reachHandGrowth = 0.3;
     /// Shoulder joint of arm `side` (kRight on the image's left).
     cv::Point2d shoulder(int side) const { return {side == kRight ? -shoulderX : shoulderX, shoulderY}; }
 };

@@ -338,7 +338,10 @@ Scenario Scenario::perform(std::function<DriverCommand(double)> commands, double
 
 Pose Scenario::at(double t) const {
     if (durationS_ > 0.0) t = std::fmod(std::max(0.0, t), durationS_);
-    return script_(t);
+    Pose p = script_(t);
+    if (body_.armReach > 0.0)
+        for (double& s : p.handScale) s *= 1.0 + BodyLayout::reachHandGrowth * body_.armReach;
+    return p;
 }
 
 }  // namespace hd::synth

@@ -26,6 +26,8 @@ std::expected<void, std::string> validate(const SynthConfig& c) {
     if (!std::isfinite(c.noiseSigma) || c.noiseSigma < 0.0 || c.noiseSigma > 50.0)
         return std::unexpected("noise: expected a standard deviation of 0..50 grey levels");
     if (c.jpegQuality < 0 || c.jpegQuality > 100) return std::unexpected("jpeg quality: expected 1..100, or 0 for off");
+    if (!std::isfinite(c.armReach) || c.armReach < 0.0 || c.armReach > 1.0)
+        return std::unexpected("arm reach: expected 0 (the upper arm hangs) .. 1 (straight arms towards the camera)");
     if (!std::isfinite(c.faceHeightShare) || (c.faceHeightShare != 0.0 && (c.faceHeightShare < 0.08 || c.faceHeightShare > 0.35)))
         return std::unexpected("face height: expected a share of the frame height of 0.08..0.35, or 0 for the standard distance");
     return {};

@@ -57,6 +57,9 @@ struct SynthConfig {
     /// A camera's automatic exposure: every 2.5 s the whole picture's gain jumps to 0.65..1.4 and
     /// settles back to 1 with a time constant of 0.7 s (the camera hunting after a change).
     bool exposureChanges = false;
+    /// Arms stretched towards the camera, 0..1 (BodyLayout::armReach): 0 = the standard pose (the
+    /// upper arm hangs); 1 = straight arms pointing at the camera, hands 1.3x larger.
+    double armReach = 0.0;
 };
 
 /// Checks ranges and names; the error is one line naming the field and what was expected.

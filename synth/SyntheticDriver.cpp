@@ -159,7 +159,9 @@ void SyntheticDriver::Impl::build() {
             error = v.error();
             return;
         }
-        scenario = *Scenario::make(config.scenario, config.seed, config.varyPerson ? variedBody(config.seed) : BodyLayout{});
+        BodyLayout body = config.varyPerson ? variedBody(config.seed) : BodyLayout{};
+        body.armReach = config.armReach;
+        scenario = *Scenario::make(config.scenario, config.seed, body);
     }
     frameCount = config.frames > 0 ? config.frames
                                    : std::max<std::int64_t>(1, std::llround(scenario->durationS() * config.fps));

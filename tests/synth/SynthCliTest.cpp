@@ -56,6 +56,14 @@ TEST(SynthCli, VariationOptionsReachTheTruth) {
     EXPECT_LT(pa.x, 160.0f);
     EXPECT_GT(pb.x, 160.0f);
     EXPECT_LT(pb.radius, pa.radius);
+    // --reach stretches the arms towards the camera: the same palms, larger hands.
+    const auto reached = dir / "reached.csv";
+    const CliRun rr = run("--scenario steering --size 320x240 --frames 3 --reach 1 --truth " + reached.string());
+    ASSERT_EQ(rr.status, 0) << rr.output;
+    const auto c = hd::readMotionCsv(reached.string());
+    ASSERT_TRUE(c);
+    EXPECT_FLOAT_EQ((*c)[0][hd::PartId::RightHand].x, pa.x);
+    EXPECT_GT((*c)[0][hd::PartId::RightHand].radius, pa.radius);
     std::filesystem::remove_all(dir);
 }
 
@@ -102,7 +110,8 @@ TEST(SynthCli, BadOptionValuesAreOneLine) {
     for (const char* args : {"--seed banana --truth /tmp/x.csv", "--background wood --truth /tmp/x.csv",
                              "--skin green --truth /tmp/x.csv",
                              "--sleeve rolled --truth /tmp/x.csv",
-                             "--face-height 0.5 --truth /tmp/x.csv", "--frames 3", "--bogus"}) {
+                             "--face-height 0.5 --truth /tmp/x.csv", "--reach 1.5 --truth /tmp/x.csv", "--frames 3",
+                             "--bogus"}) {
         const CliRun r = run(args);
         EXPECT_NE(r.status, 0) << args;
         EXPECT_EQ(countLines(r.output), 1) << args << ": " << r.output;

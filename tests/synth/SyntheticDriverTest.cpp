@@ -397,6 +397,50 @@ TEST(SyntheticDriver, HandsOnArmsLaysEachHandOnTheOtherForearm) {
     EXPECT_TRUE(piled[1]);
 }
 
+TEST(SyntheticDriver, ArmReachStraightensTheArmsAndBringsTheHandsNearer) {
+    // Arms stretched towards the camera: at reach 1 the elbow lies on the shoulder-wrist line (both
+    // segments foreshortened alike), the hands are drawn larger and their palms stay where the
+    // scenario puts them; reach 0 is the standard drawing, and only 0..1 is accepted.
+    SynthConfig base = smallConfig("steering");
+    base.sleeve = Sleeve::None;
+    SyntheticDriver d0(base);
+    cv::Mat f0, f;
+    MotionFrame t0, t;
+    ASSERT_TRUE(d0.render(10, f0, t0));
+    SynthConfig stretched = base;
+    stretched.armReach = 1.0;
+    SyntheticDriver d(stretched);
+    ASSERT_TRUE(d.ok()) << d.error();
+    ASSERT_TRUE(d.render(10, f, t));
+    for (PartId id : {PartId::RightHand, PartId::LeftHand}) {
+        EXPECT_NEAR(t[id].x, t0[id].x, 1e-3) << toString(id);
+        EXPECT_NEAR(t[id].y, t0[id].y, 1e-3) << toString(id);
+        EXPECT_NEAR(t[id].radius / t0[id].radius, 1.0 + BodyLayout::reachHandGrowth, 1e-3) << toString(id);
+        EXPECT_EQ(t[id].z, t0[id].z) << toString(id);  // z stays relative to the first frame
+        EXPECT_TRUE(layer::isSkin(d.lastLayers().at<std::uint8_t>(cv::Point(cvRound(t[id].x), cvRound(t[id].y)))));
+    }
+    EXPECT_GT(cv::norm(f, f0, cv::NORM_L1), 0.0);  // the arms are drawn differently
+    BodyLayout body;
+    body.armReach = 1.0;
+    const Pose& pose = d.lastPose();
+    for (int side : {kRight, kLeft}) {
+        const ArmPose arm = poseArm(body, side, pose.palm[static_cast<std::size_t>(side)],
+                                    pose.handScale[static_cast<std::size_t>(side)]);
+        const cv::Point2d sw = arm.wrist - arm.shoulder, se = arm.elbow - arm.shoulder;
+        EXPECT_NEAR(sw.cross(se), 0.0, 1e-9) << side;  // on the line
+        EXPECT_NEAR(std::hypot(se.x, se.y) / std::hypot(sw.x, sw.y), body.upperArm / (body.upperArm + body.forearm), 1e-9);
+        const ArmPose hanging = poseArm(BodyLayout{}, side, arm.palm, 1.0);
+        EXPECT_GT(std::abs(sw.cross(hanging.elbow - hanging.shoulder)), 1e-4) << side;  // the standard arm bends
+    }
+    SynthConfig bad = base;
+    for (double reach : {-0.1, 1.5, std::nan("")}) {
+        bad.armReach = reach;
+        SyntheticDriver b(bad);
+        EXPECT_FALSE(b.ok()) << reach;
+        EXPECT_NE(b.error().find("arm reach"), std::string::npos) << b.error();
+    }
+}
+
 TEST(SyntheticDriver, CrossArmsCrossesTheForearmsButNotTheHands) {
     // 1-b: the forearm segments (wrist to elbow) intersect in an X, while the hands stay apart.
     SyntheticDriver d(smallConfig("cross_arms"));

@@ -117,6 +117,8 @@ int main(int argc, char** argv) {
     bool tellMirrored = false;
     app.add_flag("--tell-mirrored", tellMirrored, "with --mirrored: tell HandDrive's tracker, as `handdrive --mirrored` does");
     app.add_option("--face-height", faceHeight, "distance: face height as a share of the frame, 0.08..0.35 (0 = standard)");
+    double reach = 0.0;
+    app.add_option("--reach", reach, "arms stretched towards the camera, 0..1 (0 = standard)");
     std::string clothing = "auto";
     app.add_option("--clothing", clothing, "blue, grey, red, green, black, white, skin, or auto");
     bool lighting = false, exposure = false;
@@ -158,6 +160,7 @@ int main(int argc, char** argv) {
             config.varyPerson = varyPerson;
             config.sleeve = *sl;
             config.faceHeightShare = faceHeight;
+            config.armReach = reach;
             config.mirrored = mirrored;
             config.clothing = clothing;
             config.lightingChanges = lighting;
@@ -220,6 +223,7 @@ int main(int argc, char** argv) {
     std::cout << "Synthetic set: background " << background << ", noise " << noise << ", seed " << seed << ", skin " << skin << (varyPerson ? ", varied person" : "")
               << (*sl != Sleeve::Long ? std::string(", sleeve ") + toString(*sl) : std::string())
               << (faceHeight > 0.0 ? ", face height " + std::to_string(faceHeight).substr(0, 4) : std::string())
+              << (reach > 0.0 ? ", arm reach " + std::to_string(reach).substr(0, 4) : std::string())
               << (mirrored ? ", mirrored" : "") << (clothing != "auto" ? ", clothing " + clothing : std::string())
               << (lighting ? ", lighting" : "") << (exposure ? ", exposure" : "")
               << (bystanders > 0 ? ", bystanders " + std::to_string(bystanders) : std::string())

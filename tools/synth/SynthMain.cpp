@@ -89,6 +89,7 @@ int main(int argc, char** argv) {
     app.add_flag("--mirrored", config.mirrored, "a selfie camera: flip the picture (and the truth) left-right");
     app.add_option("--face-height", config.faceHeightShare, "distance: the face's height as a share of the frame, 0.08..0.35 (0 = standard)");
     app.add_option("--sleeve", sleeve, "sleeve length: long (cuff at the elbow), elbow, short, none (bare arms)");
+    app.add_option("--reach", config.armReach, "arms stretched towards the camera, 0..1 (0 = the upper arm hangs; 1 = straight arms, hands 1.3x larger)");
     app.add_option("--codec", codec, "mjpg (fast, lossy) or ffv1 (lossless)");
     app.add_option("--sheet", sheetPath, "also write a contact sheet (PNG) of 12 evenly spaced frames, for a quick look");
     app.add_flag("--draw-truth", markTruth, "draw the ground truth onto the written frames (for looking, not for tracking)");
