@@ -42,6 +42,7 @@ sets=(
   "bystanders-s3|tuning|--bystanders 1 --seed 3"
   "skin-clothing-s4|tuning|--clothing skin --seed 4"
   "exposure-s2|tuning|--exposure --seed 2"
+  "reach-short-s3|tuning|--reach 1 --sleeve short --seed 3"
   "plain-s5|heldout|--seed 5"
   "plain-s6|heldout|--seed 6"
   "photo|heldout|--background photo --noise 3"
@@ -57,6 +58,8 @@ sets=(
   "bystanders|heldout|--bystanders 2"
   "skin-clothing|heldout|--clothing skin"
   "exposure|heldout|--exposure --lighting"
+  "reach|heldout|--reach 0.7"
+  "reach-none-s5|heldout|--reach 1 --sleeve none --seed 5 --vary-person"
 )
 
 printf '%-16s %-8s %-9s %-8s %8s %6s %6s %14s %7s %6s %7s\n' set kind tracker size "median%" fig7 swaps "lost (share)" shape% roll face%
