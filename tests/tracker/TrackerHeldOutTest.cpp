@@ -59,6 +59,11 @@ synth::SynthConfig withExposure(synth::SynthConfig c) {
     return c;
 }
 
+synth::SynthConfig withReach(synth::SynthConfig c, double reach) {
+    c.armReach = reach;
+    return c;
+}
+
 synth::AccuracyReport run(const HeldOutCase& k) {
     synth::SynthConfig c = k.config;
     c.scenario = k.scenario;
@@ -105,6 +110,11 @@ const HeldOutCase kCases[] = {
      true},                                                                                         // 1.77 %
     {"bystanders", "cross_hands", withBystanders(config(Background::Plain, 1), 2), false, 2.0, 0, 0.05, true},  // 1.54 %
     {"exposure", "cross_arms", withExposure(config(Background::Plain, 1)), false, 2.0, 1, 0.05, false},        // 0.57 %, 1 swap
+// Added with the sets for arms stretched towards the camera (2026-12-21, before any tuning on them):
+    {"reach", "hands_over_face", withReach(config(Background::Plain, 1), 0.7), false, 2.0, 0, 0.05, true},     // 1.44 %
+    {"reach", "cross_hands", withReach(config(Background::Plain, 1), 0.7), false, 8.0, 2, 0.05, false},        // 7.38 %, 2 swaps
+    {"reach-none-s5", "pedals", withReach(config(Background::Plain, 5, Sleeve::None, 0.0, false, true), 1.0), false, 2.0, 0,
+     0.05, true},                                                                                   // 1.65 %
 };
 // clang-format on
 
