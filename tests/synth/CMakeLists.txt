@@ -18,7 +18,7 @@ gtest_discover_tests(synth_tests)
 # `handdrive-synth --perform` on a drive made by `handdrive drive --autopilot`.
 add_executable(synth_perform_tests PerformTest.cpp)
 target_include_directories(synth_perform_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-target_link_libraries(synth_perform_tests PRIVATE handdrive_synth_perform GTest::gtest_main handdrive_warnings)
+target_link_libraries(synth_perform_tests PRIVATE handdrive_synth_perform handdrive_tracker GTest::gtest_main handdrive_warnings)
 target_compile_definitions(synth_perform_tests PRIVATE
   HANDDRIVE_SYNTH_EXE="$<TARGET_FILE:handdrive-synth>"
   HANDDRIVE_EXE="$<TARGET_FILE:handdrive>"

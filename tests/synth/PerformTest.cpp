@@ -18,6 +18,7 @@
 #include "input/KeyboardDriver.h"
 #include "tools/synth/PerformedDrive.h"
 #include "tools/synth/TelemetryCsv.h"
+#include "tracker/MotionCsv.h"
 
 namespace hd::synth {
 namespace {
@@ -236,6 +237,21 @@ TEST(PerformCli, PerformsAnAutopilotDrive) {
     EXPECT_GT(turning, 60);  // the bend at 21..27 s
     EXPECT_GE(sameSign, turning * 95 / 100);
     EXPECT_GT(brakeFrames, 15);  // the braking zone before the bend
+    // --reach stretches the performing person's arms too: the same palms, larger hands.
+    const auto plainTruth = dir / "plain.csv", reachTruth = dir / "reach.csv";
+    ASSERT_EQ(hd::test::runCli(HANDDRIVE_SYNTH_EXE, "--perform " + telemetry.string() +
+                                                        " --size 320x240 --frames 3 --truth " + plainTruth.string())
+                  .status,
+              0);
+    ASSERT_EQ(hd::test::runCli(HANDDRIVE_SYNTH_EXE, "--perform " + telemetry.string() +
+                                                        " --size 320x240 --frames 3 --reach 1 --truth " + reachTruth.string())
+                  .status,
+              0);
+    const auto plainRows = hd::readMotionCsv(plainTruth.string()), reachRows = hd::readMotionCsv(reachTruth.string());
+    ASSERT_TRUE(plainRows && reachRows);
+    ASSERT_EQ(reachRows->size(), 3u);
+    EXPECT_FLOAT_EQ((*reachRows)[0][hd::PartId::RightHand].x, (*plainRows)[0][hd::PartId::RightHand].x);
+    EXPECT_GT((*reachRows)[0][hd::PartId::RightHand].radius, (*plainRows)[0][hd::PartId::RightHand].radius);
     std::filesystem::remove_all(dir);
 }
 

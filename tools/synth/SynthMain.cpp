@@ -131,9 +131,10 @@ int main(int argc, char** argv) {
         if (duration == 0.0 && framesOpt->count() == 0)
             config.frames = static_cast<std::int64_t>(std::floor(performer->durationS() * config.fps + 1e-9)) + 1;
         *command = performer->at(0.0).command;
+        hd::synth::BodyLayout body = performer->settings().body;
+        body.armReach = config.armReach;  // the named scenarios get it from the config; this one is built here
         scenario = hd::synth::Scenario::perform([command](double) { return *command; },
-                                                static_cast<double>(config.frames) / config.fps + 1.0,
-                                                performer->settings().body);
+                                                static_cast<double>(config.frames) / config.fps + 1.0, body);
     }
 
     hd::synth::SyntheticDriver driver = scenario ? hd::synth::SyntheticDriver(config, std::move(*scenario))
