@@ -109,10 +109,14 @@ void LivePipeline::captureLoop() {
             sourceEnded_ = true;
             break;
         }
+        {
+            // Counted before it is published: the tracking thread may take it (and count it
+            // tracked) the moment it is, and tracked must never read more than captured.
+            std::lock_guard lock(mutex_);
+            ++latency_.framesCaptured;
+        }
         frames_.publish({std::move(*f), takenAt});
         ++n;
-        std::lock_guard lock(mutex_);
-        ++latency_.framesCaptured;
     }
 }
 
