@@ -147,8 +147,10 @@ TEST_F(LivePipelineTest, DrivesFromAVideoAndStopsCleanly) {
     const auto firstTick = pipeline_->snapshot()->tickedAt;
     ASSERT_TRUE(waitFor([&](const SimSnapshot& s) { return s.tickedAt > firstTick; }));
     EXPECT_GT(pipeline_->gestureSerial(), 0u);
-    EXPECT_GT(pipeline_->latency().framesCaptured, 0);
-    EXPECT_LE(pipeline_->latency().framesTracked, pipeline_->latency().framesCaptured);
+    // One reading of both counters: frames go on flowing between two calls.
+    const LiveLatency counted = pipeline_->latency();
+    EXPECT_GT(counted.framesCaptured, 0);
+    EXPECT_LE(counted.framesTracked, counted.framesCaptured);
     waitFor([](const SimSnapshot&) { return false; }, 500ms);  // a little more driving, checked for NaN
     pipeline_->stop();
     pipeline_->stop();  // twice is fine
