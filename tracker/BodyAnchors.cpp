@@ -117,7 +117,7 @@ std::vector<BlobFarEnd> farEndsAlongBlob(const cv::Mat& blob, const std::vector<
             const std::uint8_t* row = blob.ptr<std::uint8_t>(y);
             for (int x = 0; x < w; ++x) {
                 if (!row[x]) continue;
-                const float d = std::hypot(static_cast<float>(x) - sources[s].x, static_cast<float>(y) - sources[s].y);
+                const float d = length(static_cast<float>(x) - sources[s].x, static_cast<float>(y) - sources[s].y);
                 if (d < best) {
                     best = d;
                     ends[s].start = {x, y};
@@ -190,7 +190,7 @@ cv::Point2f pointBackAlongPath(const std::vector<cv::Point>& path, float back) {
     CV_Assert(!path.empty());
     float along = 0.0f;
     for (std::size_t k = 1; k < path.size(); ++k) {
-        along += std::hypot(static_cast<float>(path[k].x - path[k - 1].x), static_cast<float>(path[k].y - path[k - 1].y));
+        along += length(static_cast<float>(path[k].x - path[k - 1].x), static_cast<float>(path[k].y - path[k - 1].y));
         if (along >= back) return cv::Point2f(path[k]);
     }
     return cv::Point2f(path.back());

@@ -10,9 +10,9 @@ namespace hd {
 namespace {
 
 cv::Point2f unitOr(cv::Point2f v, cv::Point2f fallback) {
-    const float n = std::hypot(v.x, v.y);
+    const float n = length(v.x, v.y);
     if (n > 0.0f && std::isfinite(n)) return v / n;
-    const float nf = std::hypot(fallback.x, fallback.y);
+    const float nf = length(fallback.x, fallback.y);
     if (nf > 0.0f && std::isfinite(nf)) return fallback / nf;
     return {0.0f, 1.0f};
 }
@@ -23,7 +23,7 @@ cv::Point2f placeRing(cv::Point2f parent, float parentRadius, cv::Point2f ringMe
                       cv::Point2f fallbackDir) {
     const float touch = parentRadius + ringRadius;
     const cv::Point2f d = ringMeasured - parent;
-    const float dPrime = std::hypot(d.x, d.y);
+    const float dPrime = length(d.x, d.y);
     if (!(dPrime > 0.0f) || !std::isfinite(dPrime)) return parent + unitOr({0, 0}, fallbackDir) * touch;
     // Eq. 4 as a weighted mean of X1 and X2': identical to X1 + (R1 + R2) (X2' - X1) / D', the point
     // of the ray X1 -> X2' at touching distance (also when X2' lies inside the parent, D' < R1 + R2).
@@ -131,7 +131,7 @@ void fitForearm(const cv::Mat& img, HandTrack& hand, const std::vector<Competito
     // Topology: the forearm leads from the hand to its own elbow, which moves slowly; a chain
     // that points away from it has been captured by the other arm (Fig. 7, 1-b and 2-a).
     const cv::Point2f toElbow = t.elbow - t.pos;
-    if (std::hypot(toElbow.x, toElbow.y) > t.r) u = limitTurn(u, unit(toElbow), tuning.maxElbowAngleDeg);
+    if (length(toElbow.x, toElbow.y) > t.r) u = limitTurn(u, unit(toElbow), tuning.maxElbowAngleDeg);
     // Eq. 4 down the chain, each ring's X2' taken on the forearm's line.
     std::vector<cv::Point2f> onLine;
     float d = t.r;

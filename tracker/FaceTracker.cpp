@@ -47,7 +47,7 @@ std::optional<float> eyeLineRoll(const SearchWindow& w, cv::Point2f centre, floa
     if (l.mass > tuning.maxEyeClusterRatio * rr.mass || rr.mass > tuning.maxEyeClusterRatio * l.mass)
         return std::nullopt;
     const cv::Point2f d = rr.p - l.p;
-    if (std::hypot(d.x, d.y) < tuning.minEyeSpacingFaceR * r) return std::nullopt;
+    if (length(d.x, d.y) < tuning.minEyeSpacingFaceR * r) return std::nullopt;
     return static_cast<float>(std::atan2(-d.y, d.x) * 180.0 / CV_PI);
 }
 
@@ -201,7 +201,7 @@ void FaceTracker::track(const cv::Mat& img, bool acquiring, const FrameClock& cl
     if (face.fromCascade) {
         // On a leash to where the cascade last saw the face (see the re-verification below).
         const cv::Point2f d = face.pos - face.anchor;
-        const float len = std::hypot(d.x, d.y), leash = tune.faceLeashFaceR * face.r;
+        const float len = length(d.x, d.y), leash = tune.faceLeashFaceR * face.r;
         if (len > leash) face.pos = face.anchor + d * (leash / len);
     }
     face.vel = acquiring ? cv::Point2f{0, 0}

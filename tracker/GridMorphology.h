@@ -6,7 +6,9 @@
 // border (cells outside the grid never change the result); the unit tests compare them cell by
 // cell. Why not call OpenCV: on a 40x40 grid its per-call set-up (filter engine, border
 // handling, dispatch) costs 3-8 us, measured, while the operation itself is well under 1 us, and
-// a frame needs about twenty of them. These loops are separable min/max passes over rows.
+// a frame needs about twenty of them. A grid of at most 64 x 64 cells is done on bit rows (one
+// 64-bit word a row: a few shifts, ANDs and ORs); a larger one by separable min/max passes over
+// byte rows. Both count any non-zero cell as set and write 0 or 255.
 
 #include <opencv2/core/mat.hpp>
 

@@ -20,11 +20,22 @@ void resizeNearest(const cv::Mat& src, cv::Mat& dst, cv::Size size) {
         xOffset[static_cast<std::size_t>(x)] =
             static_cast<std::size_t>(std::min(static_cast<int>(std::floor(x * ifx)), src.cols - 1)) * pixel;
     dst.create(size, src.type());
-    for (int y = 0; y < size.height; ++y) {
-        const int sy = std::min(static_cast<int>(std::floor(y * ify)), src.rows - 1);
-        const std::uint8_t* in = src.ptr<std::uint8_t>(sy);
-        std::uint8_t* out = dst.ptr<std::uint8_t>(y);
-        for (int x = 0; x < size.width; ++x) std::memcpy(out + static_cast<std::size_t>(x) * pixel, in + xOffset[static_cast<std::size_t>(x)], pixel);
+    // A copy of a size known here is a move or two; one of a run-time size is a call to memcpy
+    // per cell, which cost more than the rest of the sampling.
+    auto rows = [&]<std::size_t kPixel>() {
+        for (int y = 0; y < size.height; ++y) {
+            const int sy = std::min(static_cast<int>(std::floor(y * ify)), src.rows - 1);
+            const std::uint8_t* in = src.ptr<std::uint8_t>(sy);
+            std::uint8_t* out = dst.ptr<std::uint8_t>(y);
+            for (int x = 0; x < size.width; ++x)
+                std::memcpy(out + static_cast<std::size_t>(x) * kPixel, in + xOffset[static_cast<std::size_t>(x)], kPixel);
+        }
+    };
+    switch (pixel) {
+        case 1: rows.operator()<1>(); break;
+        case 2: rows.operator()<2>(); break;
+        case 3: rows.operator()<3>(); break;
+        default: rows.operator()<4>(); break;
     }
 }
 

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "tracker/GridMorphology.h"
+#include "tracker/PointMath.h"
 
 namespace hd {
 
@@ -16,7 +17,7 @@ ShapeHistogram radialHistogram(const std::vector<cv::Point2f>& contour, cv::Poin
     if (contour.empty() || !(scale > 0.0f)) return h;
     const float binWidth = kShapeMaxRadius / kShapeBins;
     for (const cv::Point2f& p : contour) {
-        const float r = std::hypot(p.x - centre.x, p.y - centre.y) / scale;
+        const float r = length(p.x - centre.x, p.y - centre.y) / scale;
         const int b = std::clamp(static_cast<int>(r / binWidth), 0, kShapeBins - 1);
         h[static_cast<std::size_t>(b)] += 1.0f;
     }
@@ -27,23 +28,29 @@ ShapeHistogram radialHistogram(const std::vector<cv::Point2f>& contour, cv::Poin
 
 ShapeHistogram maskShapeHistogram(const cv::Mat& mask) {
     if (mask.empty() || mask.type() != CV_8UC1) return {};
-    const cv::Moments m = cv::moments(mask, true);
-    if (m.m00 <= 0.0) return {};
-    const cv::Point2f c(static_cast<float>(m.m10 / m.m00), static_cast<float>(m.m01 / m.m00));
-    const float scale = static_cast<float>(std::sqrt(m.m00 / CV_PI));
-    // Contour pixels: set pixels with at least one unset 4-neighbour (or on the border).
-    std::vector<cv::Point2f> contour;
+    // The area and centroid (the zeroth and first moments; integers, so exactly cv::moments's
+    // binary ones) and the contour pixels: set pixels with at least one unset 4-neighbour (or on
+    // the border), in one pass.
+    double m00 = 0, m10 = 0, m01 = 0;
+    thread_local std::vector<cv::Point2f> contour;
+    contour.clear();
     for (int y = 0; y < mask.rows; ++y) {
         const std::uint8_t* row = mask.ptr<std::uint8_t>(y);
         const std::uint8_t* up = y > 0 ? mask.ptr<std::uint8_t>(y - 1) : nullptr;
         const std::uint8_t* down = y + 1 < mask.rows ? mask.ptr<std::uint8_t>(y + 1) : nullptr;
         for (int x = 0; x < mask.cols; ++x) {
             if (!row[x]) continue;
+            m00 += 1;
+            m10 += x;
+            m01 += y;
             const bool edge = x == 0 || x + 1 == mask.cols || !up || !down || !row[x - 1] || !row[x + 1] ||
                               !up[x] || !down[x];
             if (edge) contour.emplace_back(static_cast<float>(x), static_cast<float>(y));
         }
     }
+    if (m00 <= 0.0) return {};
+    const cv::Point2f c(static_cast<float>(m10 / m00), static_cast<float>(m01 / m00));
+    const float scale = static_cast<float>(std::sqrt(m00 / CV_PI));
     return radialHistogram(contour, c, scale);
 }
 
@@ -143,7 +150,7 @@ float fingerReach(const cv::Mat& mask, cv::Point2f palmCentre, float palmRadius,
     if (mask.empty() || mask.type() != CV_8UC1 || !(palmRadius >= 1.0f) || !std::isfinite(palmCentre.x) ||
         !std::isfinite(palmCentre.y))
         return 0.0f;
-    const float n = std::hypot(awayFromForearm.x, awayFromForearm.y);
+    const float n = length(awayFromForearm.x, awayFromForearm.y);
     const cv::Point2f u = n > 0.0f ? awayFromForearm / n : cv::Point2f(0, 0);
     // A limb as wide as a forearm (it survives an erosion that removes fingers) that leaves the palm
     // further than a finger tip reaches (the forearm when the chain's direction is wrong, e.g. a
@@ -159,13 +166,13 @@ float fingerReach(const cv::Mat& mask, cv::Point2f palmCentre, float palmRadius,
         for (int i = 0; i < mask.cols; ++i) {
             if (!row[i]) continue;
             const cv::Point2f q(static_cast<float>(i) - palmCentre.x, static_cast<float>(j) - palmCentre.y);
-            const float r = std::hypot(q.x, q.y);
+            const float r = length(q.x, q.y);
             if (q.dot(u) < 0.0f || r <= limb) continue;
             far += q / r;
             ++farCount;
         }
     }
-    const float farN = std::hypot(far.x, far.y);
+    const float farN = length(far.x, far.y);
     const bool hasLimb = farCount >= 3 && farN > 0.0f;
     const cv::Point2f v = hasLimb ? far / farN : cv::Point2f(0, 0);
     std::vector<float> d;
@@ -175,7 +182,7 @@ float fingerReach(const cv::Mat& mask, cv::Point2f palmCentre, float palmRadius,
             if (!row[i]) continue;
             const cv::Point2f q(static_cast<float>(i) - palmCentre.x, static_cast<float>(j) - palmCentre.y);
             if (q.dot(u) < 0.0f) continue;  // the forearm side
-            const float r = std::hypot(q.x, q.y);
+            const float r = length(q.x, q.y);
             if (hasLimb && q.dot(v) > kLimbCos * r) continue;  // the limb's sector
             d.push_back(r);
         }

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "tracker/Centroid.h"
+#include "tracker/PointMath.h"
 
 namespace hd {
 
@@ -18,7 +19,7 @@ Measurement measurePart(const SearchWindow& w, cv::Point2f start, float r, float
                         const TrackerTuning& tuning, float palmWeight) {
     const float shapeReach = tuning.shapeMaskReachR1;
     Measurement m;
-    if (!w.valid() || !(r > tuning.minPartRadiusPx)) return m;
+    if (!w.valid() || !(r > tuning.minPartRadiusPx) || !std::isfinite(start.x) || !std::isfinite(start.y)) return m;
     // The centre moves less than r/2 over the iterations; the shape mask looks further out, to the
     // finger tips.
     const float reach =
@@ -41,27 +42,46 @@ Measurement measurePart(const SearchWindow& w, cv::Point2f start, float r, float
         if (d2 < (maxD * tuning.competitorCullScale * c.r) * (maxD * tuning.competitorCullScale * c.r))
             near.push_back(c);
     }
-    // limit2[cell]: squared normalised distance of the nearest competitor (cells out of reach: -1).
+    // The cells that can count, once: skin or edge cells within reach of the start, in row order,
+    // each with the squared normalised distance of its nearest competitor (a cell counts for self
+    // only where self is nearer). The iterations then visit these cells only, plus the disk's
+    // cells for the fill, instead of the whole window every time.
     const int cols = w.skin.cols, rows = w.skin.rows;
-    thread_local std::vector<float> limit2;
-    limit2.assign(static_cast<std::size_t>(cols * rows), -1.0f);
+    struct Cell {
+        float limit2;
+        int column;
+        bool skin, core, edge;
+    };
+    thread_local std::vector<Cell> cells;
+    thread_local std::vector<int> rowStart;  // cells of row j: [rowStart[j], rowStart[j + 1])
+    thread_local std::vector<float> xs, ys;  // frame x of column i, y of row j
+    cells.clear();
+    rowStart.assign(static_cast<std::size_t>(rows) + 1, 0);
+    xs.resize(static_cast<std::size_t>(cols));
+    ys.resize(static_cast<std::size_t>(rows));
+    for (int i = 0; i < cols; ++i) xs[static_cast<std::size_t>(i)] = w.fx(i);
+    for (int j = 0; j < rows; ++j) ys[static_cast<std::size_t>(j)] = w.fy(j);
     for (int j = 0; j < rows; ++j) {
+        rowStart[static_cast<std::size_t>(j)] = static_cast<int>(cells.size());
         const std::uint8_t* sk = w.skin.ptr<std::uint8_t>(j);
+        const std::uint8_t* co = w.core.ptr<std::uint8_t>(j);
         const std::uint8_t* e = w.edge.empty() ? nullptr : w.edge.ptr<std::uint8_t>(j);
-        const float py = w.fy(j);
+        const float py = ys[static_cast<std::size_t>(j)];
         if (std::abs(py - start.y) > reach) continue;
         for (int i = 0; i < cols; ++i) {
             if (!sk[i] && !(e && e[i])) continue;
-            const cv::Point2f q(w.fx(i), py);
+            const cv::Point2f q(xs[static_cast<std::size_t>(i)], py);
             if (std::abs(q.x - start.x) > reach) continue;
             float best = std::numeric_limits<float>::max();
             for (const Competitor& c : near) best = std::min(best, c.dist2(q) / (c.r * c.r));
-            limit2[static_cast<std::size_t>(j * cols + i)] = best;
+            cells.push_back({best, i, sk[i] != 0, co[i] != 0, e && e[i]});
         }
     }
+    rowStart[static_cast<std::size_t>(rows)] = static_cast<int>(cells.size());
     cv::Point2f x = start;
     const float cellArea = w.cellX * w.cellY;
     const float r2 = r * r, max2 = maxD * maxD;
+    const float rowReach2 = std::max(max2, wantMask ? shapeReach * shapeReach : 0.0f) * r2;
     // The masks are gathered on the last pass only. A part that converges early gets one more
     // pass at its converged centre for them (without it a hand held still had no shape mask);
     // that pass changes nothing else of the measurement.
@@ -76,34 +96,44 @@ Measurement measurePart(const SearchWindow& w, cv::Point2f start, float r, float
             m.coreMask = cv::Mat::zeros(w.skin.size(), CV_8UC1);
         }
         for (int j = 0; j < rows; ++j) {
-            const std::uint8_t* sk = w.skin.ptr<std::uint8_t>(j);
-            const std::uint8_t* co = w.core.ptr<std::uint8_t>(j);
-            const std::uint8_t* e = w.edge.empty() ? nullptr : w.edge.ptr<std::uint8_t>(j);
-            const float py = w.fy(j);
+            const float py = ys[static_cast<std::size_t>(j)];
             const float dy = py - x.y;
-            if (dy * dy > std::max(max2, wantMask ? shapeReach * shapeReach : 0.0f) * r2) continue;
-            const float* lim = &limit2[static_cast<std::size_t>(j * cols)];
-            for (int i = 0; i < cols; ++i) {
-                const float px = w.fx(i);
-                const float dx = px - x.x;
-                const float dd = dx * dx + dy * dy;
-                if (dd <= r2) {
-                    ++diskCells;
-                    if (sk[i]) ++diskSkin;
+            if (dy * dy > rowReach2) continue;
+            if (dy * dy <= r2) {
+                // The disk's cells in this row are one run of columns (dx * dx grows with |dx|);
+                // the run is bracketed with a cell to spare and each cell still tested exactly.
+                const float half = std::sqrt(r2 - dy * dy);
+                const float from = std::floor((x.x - half - xs[0]) / w.cellX) - 1.0f;
+                const float to = std::ceil((x.x + half - xs[0]) / w.cellX) + 1.0f;
+                const int i0 = static_cast<int>(std::clamp(from, 0.0f, static_cast<float>(cols)));
+                const int i1 = static_cast<int>(std::clamp(to, -1.0f, static_cast<float>(cols - 1)));
+                const std::uint8_t* sk = w.skin.ptr<std::uint8_t>(j);
+                for (int i = i0; i <= i1; ++i) {
+                    const float dx = xs[static_cast<std::size_t>(i)] - x.x;
+                    if (dx * dx + dy * dy <= r2) {
+                        ++diskCells;
+                        if (sk[i]) ++diskSkin;
+                    }
                 }
-                if (lim[i] < 0.0f) continue;  // neither skin nor edge, or out of reach
-                const float d2 = dd / r2;
-                if (lim[i] < d2) continue;
+            }
+            const int kEnd = rowStart[static_cast<std::size_t>(j) + 1];
+            for (int k = rowStart[static_cast<std::size_t>(j)]; k < kEnd; ++k) {
+                const Cell& cell = cells[static_cast<std::size_t>(k)];
+                const int i = cell.column;
+                const float px = xs[static_cast<std::size_t>(i)];
+                const float dx = px - x.x;
+                const float d2 = (dx * dx + dy * dy) / r2;
+                if (cell.limit2 < d2) continue;
                 if (d2 > max2) {
-                    if (last && wantMask && sk[i] && d2 <= shapeReach * shapeReach)
+                    if (last && wantMask && cell.skin && d2 <= shapeReach * shapeReach)
                         m.ownMask.at<std::uint8_t>(j, i) = 255;
                     continue;
                 }
-                if (co[i]) {
+                if (cell.core) {
                     col.add(px, py);
                     if (last && wantMask) m.coreMask.at<std::uint8_t>(j, i) = 255;
                 }
-                if (sk[i]) {
+                if (cell.skin) {
                     ++skinCount;
                     sxx += dx * dx;
                     syy += dy * dy;
@@ -111,7 +141,7 @@ Measurement measurePart(const SearchWindow& w, cv::Point2f start, float r, float
                     if (d2 <= 1.0f) ++diskOwn;
                     if (last && wantMask) m.ownMask.at<std::uint8_t>(j, i) = 255;
                 }
-                if (e && e[i]) edg.add(px, py);
+                if (cell.edge) edg.add(px, py);
             }
         }
         if (finalPass) {
@@ -140,7 +170,7 @@ Measurement measurePart(const SearchWindow& w, cv::Point2f start, float r, float
         m.mu11 = sxy / n - mx * my;
         cv::Point2f step = *blended - x;
         // Stay within the precomputed reach.
-        const float sl = std::hypot(step.x, step.y);
+        const float sl = length(step.x, step.y);
         if (sl > tuning.maxStepR * r) step *= tuning.maxStepR * r / sl;
         x += step;
         if (sl < tuning.convergedStepCells * w.cellX) finalPass = true;

@@ -9,12 +9,19 @@
 
 namespace hd {
 
+/// Length of (dx, dy): std::hypot's value, inlined. For finite floats these are the bits of
+/// glibc's hypotf, which computes it the same way in double (TrackerMathTest checks); the
+/// per-cell loops call it often enough that the library call showed in profiles.
+inline float length(float dx, float dy) {
+    return static_cast<float>(std::sqrt(static_cast<double>(dx) * dx + static_cast<double>(dy) * dy));
+}
+
 /// Distance between two points, pixels.
-inline float dist(cv::Point2f a, cv::Point2f b) { return std::hypot(a.x - b.x, a.y - b.y); }
+inline float dist(cv::Point2f a, cv::Point2f b) { return length(a.x - b.x, a.y - b.y); }
 
 /// v normalised; `fallback` when v is (nearly) zero.
 inline cv::Point2f unit(cv::Point2f v, cv::Point2f fallback = {0, 1}) {
-    const float n = std::hypot(v.x, v.y);
+    const float n = length(v.x, v.y);
     return n > 1e-6f ? v / n : fallback;
 }
 

@@ -179,9 +179,12 @@ void SkinModel::rebuildLut() {
             const float value01 = std::sqrt(std::clamp(v, 0.0f, 1.0f)) * bgWeight;
             const auto value = static_cast<std::uint8_t>(std::lround(255.0f * value01));
             for (int cr = i * 8; cr < i * 8 + 8; ++cr)
-                for (int cb = j * 8; cb < j * 8 + 8; ++cb)
-                    lut_[static_cast<std::size_t>(cr)][static_cast<std::size_t>(cb)] = nearNeutral(cr, cb) ? 0 : value;
+                std::fill_n(&lut_[static_cast<std::size_t>(cr)][static_cast<std::size_t>(j * 8)], 8, value);
         }
+    // Neutral chroma (greys, whites) is never skin: the small disk around (128, 128).
+    for (int cr = 128 - 7; cr <= 128 + 7; ++cr)
+        for (int cb = 128 - 7; cb <= 128 + 7; ++cb)
+            if (nearNeutral(cr, cb)) lut_[static_cast<std::size_t>(cr)][static_cast<std::size_t>(cb)] = 0;
 }
 
 void SkinModel::backProject(const cv::Mat& ycrcb, cv::Mat& prob) const {

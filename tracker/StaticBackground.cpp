@@ -6,6 +6,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "tracker/GridResample.h"
+
 namespace hd {
 
 void StaticBackground::reset() {
@@ -30,7 +32,7 @@ void StaticBackground::update(const cv::Mat& bgr, int step) {
     if (sinceSample_ < tuning_.staticUpdateFrames) return;
     const int elapsed = sinceSample_;
     sinceSample_ = 0;
-    cv::resize(bgr, cells_, grid_, 0, 0, cv::INTER_NEAREST);
+    resizeNearest(bgr, cells_, grid_);  // cv::resize's INTER_NEAREST cells, without its set-up
     cv::cvtColor(cells_, ycc_, cv::COLOR_BGR2YCrCb);
     const bool first = mean_.empty();
     if (first) {

@@ -23,7 +23,9 @@ bool same(const cv::Mat& a, const cv::Mat& b) {
 
 TEST(GridMorphology, MatchesOpenCvOnRandomMasks) {
     int cases = 0;
-    for (const cv::Size size : {cv::Size(40, 40), cv::Size(24, 17), cv::Size(2, 2), cv::Size(1, 7), cv::Size(33, 40)})
+    // 64 columns or rows is the widest grid done on bit rows; 65 and 70 take the byte passes.
+    for (const cv::Size size : {cv::Size(40, 40), cv::Size(24, 17), cv::Size(2, 2), cv::Size(1, 7), cv::Size(33, 40),
+                                cv::Size(64, 64), cv::Size(63, 9), cv::Size(65, 12), cv::Size(9, 70)})
         for (const double density : {0.1, 0.5, 0.9})
             for (std::uint64_t seed = 1; seed <= 3; ++seed) {
                 const cv::Mat m = randomMask(size.height, size.width, density, seed);
@@ -48,7 +50,7 @@ TEST(GridMorphology, MatchesOpenCvOnRandomMasks) {
                 EXPECT_TRUE(same(want, got)) << "gradient " << size << " " << density;
                 ++cases;
             }
-    EXPECT_EQ(cases, 45);
+    EXPECT_EQ(cases, 81);
 }
 
 TEST(GridMorphology, InPlaceIsAllowed) {

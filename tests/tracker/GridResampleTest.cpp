@@ -30,6 +30,14 @@ TEST(GridResample, MatchesOpenCvNearest) {
     cv::resize(grey, want, cv::Size(37, 29), 0, 0, cv::INTER_NEAREST);
     resizeNearest(grey, got, cv::Size(37, 29));
     EXPECT_EQ(cv::norm(want, got, cv::NORM_INF), 0.0);
+    for (const int type : {CV_8UC2, CV_8UC4}) {  // each pixel size has its own copy loop
+        cv::Mat m(90, 120, type);
+        cv::randu(m, 0, 256);
+        cv::resize(m, want, cv::Size(33, 21), 0, 0, cv::INTER_NEAREST);
+        resizeNearest(m, got, cv::Size(33, 21));
+        ASSERT_EQ(got.type(), type);
+        EXPECT_EQ(cv::norm(want, got, cv::NORM_INF), 0.0) << type;
+    }
 }
 
 }  // namespace

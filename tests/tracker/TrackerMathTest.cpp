@@ -2,12 +2,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include <opencv2/imgproc.hpp>
 
 #include "tracker/Centroid.h"
 #include "tracker/ChainModel.h"
 #include "tracker/HandShapeClassifier.h"
+#include "tracker/PointMath.h"
 #include "tracker/SkinModel.h"
 
 namespace hd {
@@ -65,6 +67,29 @@ TEST(Blend, ZeroOrNegativeWeights) {
 }
 
 // ---- z ------------------------------------------------------------------------------------
+// length() replaced std::hypot in the tracker's loops on the promise of the same bits: every
+// figure the tracker reports depends on it.
+TEST(Length, GivesStdHypotsBits) {
+    cv::RNG rng(11);
+    int checked = 0;
+    for (int k = 0; k < 200000; ++k) {
+        // Grid-sized offsets, and any finite floats (tiny, huge, negative) from random bits.
+        float x = static_cast<float>(rng.uniform(-2000.0, 2000.0)), y = static_cast<float>(rng.uniform(-2000.0, 2000.0));
+        if (k % 2) {
+            const std::uint32_t a = rng.next(), b = rng.next();
+            std::memcpy(&x, &a, sizeof x);
+            std::memcpy(&y, &b, sizeof y);
+            if (!std::isfinite(x) || !std::isfinite(y)) continue;
+        }
+        const float want = std::hypot(x, y), got = length(x, y);
+        ASSERT_EQ(std::memcmp(&want, &got, sizeof want), 0) << x << ", " << y << ": " << want << " vs " << got;
+        ++checked;
+    }
+    EXPECT_GT(checked, 190000);
+    EXPECT_EQ(length(3.0f, -4.0f), 5.0f);
+    EXPECT_EQ(dist({1.0f, 1.0f}, {4.0f, 5.0f}), 5.0f);
+}
+
 TEST(Depth, ZIsRadiusRatio) {
     EXPECT_FLOAT_EQ(zFromRadius(12, 10), 1.2f);
     EXPECT_FLOAT_EQ(zFromRadius(10, 10), 1.0f);
