@@ -189,7 +189,8 @@ Measurement measurePart(const SearchWindow& w, cv::Point2f start, float r, float
             for (int j = 0; j < dt.rows; ++j) {
                 const float* d = dt.ptr<float>(j);
                 for (int i = 0; i < dt.cols; ++i)
-                    if (d[i] >= tuning.palmPeakFraction * static_cast<float>(maxV)) peak.add(w.fx(i), w.fy(j), d[i]);
+                    if (d[i] >= tuning.palmPeakFraction * static_cast<float>(maxV))
+                        peak.add(xs[static_cast<std::size_t>(i)], ys[static_cast<std::size_t>(j)], d[i]);
             }
             const Centroid pc = peak.result();
             if (pc.valid()) {

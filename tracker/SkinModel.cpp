@@ -11,9 +11,12 @@ namespace {
 
 // Grey, white and black have no chroma (Cr = Cb = 128): eye whites, teeth, walls, a grey sweater.
 // Skin never sits there, however pale, so such pixels are kept out of the model and never match it.
+// Chroma within this many levels of (128, 128) is neutral (greys, whites): never skin.
+constexpr int kNeutralChroma = 7;
+
 bool nearNeutral(int cr, int cb) {
     const int dr = cr - 128, db = cb - 128;
-    return dr * dr + db * db < 7 * 7;
+    return dr * dr + db * db < kNeutralChroma * kNeutralChroma;
 }
 
 }  // namespace
@@ -181,9 +184,9 @@ void SkinModel::rebuildLut() {
             for (int cr = i * 8; cr < i * 8 + 8; ++cr)
                 std::fill_n(&lut_[static_cast<std::size_t>(cr)][static_cast<std::size_t>(j * 8)], 8, value);
         }
-    // Neutral chroma (greys, whites) is never skin: the small disk around (128, 128).
-    for (int cr = 128 - 7; cr <= 128 + 7; ++cr)
-        for (int cb = 128 - 7; cb <= 128 + 7; ++cb)
+    // Neutral chroma is never skin: the small disk around (128, 128), cleared after the blocks.
+    for (int cr = 128 - kNeutralChroma; cr <= 128 + kNeutralChroma; ++cr)
+        for (int cb = 128 - kNeutralChroma; cb <= 128 + kNeutralChroma; ++cb)
             if (nearNeutral(cr, cb)) lut_[static_cast<std::size_t>(cr)][static_cast<std::size_t>(cb)] = 0;
 }
 
