@@ -1,5 +1,6 @@
 #include "tracker/FaceDetector.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -27,23 +28,65 @@ struct FaceDetector::Impl {
     cv::CascadeClassifier verifier;  ///< a second, differently trained cascade (alt2) beside the first
     int width = 160;
 
-    /// Faces too small for the reduced scan, on the full frame: every candidate from `smallest` px
-    /// up to what the reduced scan would have seen, confirmed by the verifier, the driver picked.
-    std::optional<cv::Rect> detectSmall(const cv::Mat& grey, int largest) {
+    /// Faces too small for the reduced scan, on the full frame turned by `rollDeg` about its
+    /// middle (0: upright): every candidate from `smallest` px up to what the reduced scan would
+    /// have seen, confirmed by the verifier, the driver picked.
+    std::optional<cv::Rect> detectSmall(const cv::Mat& grey, int largest, double rollDeg) {
+        if (rollDeg == 0.0) return detectAtRoll(grey, grey, 0.0, largest);
+        const cv::Point2f centre(0.5f * static_cast<float>(grey.cols), 0.5f * static_cast<float>(grey.rows));
+        cv::Mat turned;
+        cv::warpAffine(grey, turned, cv::getRotationMatrix2D(centre, rollDeg, 1.0), grey.size(), cv::INTER_LINEAR,
+                       cv::BORDER_REPLICATE);
+        return detectAtRoll(turned, grey, rollDeg, largest);
+    }
+
+    /// The driver's face on `grey` (the frame turned by `rollDeg` about its middle, or upright):
+    /// confirmed candidates; of two that overlap, the one with more cascade hits (a larger window
+    /// half over a face and half over a crowd behind it also gets hits: messi5 of the real set);
+    /// none whose centre is in the bottom kLowFaceShare of the frame (the driver's chest and hands
+    /// are below the face; skin-coloured clothing turned by 20 degrees gave confirmed "faces" in
+    /// the lap); of the rest, the largest and most central. In `upright`'s pixels: the candidate's
+    /// square about its centre turned back.
+    std::optional<cv::Rect> detectAtRoll(const cv::Mat& grey, const cv::Mat& upright, double rollDeg, int largest) {
         std::vector<cv::Rect> faces;
-        cascade.detectMultiScale(grey, faces, 1.2, 4, 0, cv::Size(kSmallestFacePx, kSmallestFacePx), cv::Size(largest, largest));
-        std::optional<cv::Rect> best;
+        std::vector<int> hits;
+        cascade.detectMultiScale(grey, faces, hits, 1.2, 4, 0, cv::Size(kSmallestFacePx, kSmallestFacePx),
+                                 cv::Size(largest, largest));
+        const cv::Point2d middle(0.5 * grey.cols, 0.5 * grey.rows);
+        cv::Mat back;
+        cv::invertAffineTransform(
+            cv::getRotationMatrix2D(cv::Point2f(static_cast<float>(middle.x), static_cast<float>(middle.y)), rollDeg, 1.0), back);
+        auto uprightCentre = [&](const cv::Rect& f) {
+            const double cx = f.x + 0.5 * f.width, cy = f.y + 0.5 * f.height;
+            return cv::Point2d(back.at<double>(0, 0) * cx + back.at<double>(0, 1) * cy + back.at<double>(0, 2),
+                               back.at<double>(1, 0) * cx + back.at<double>(1, 1) * cy + back.at<double>(1, 2));
+        };
+        std::vector<std::size_t> confirmed;
+        for (std::size_t k = 0; k < faces.size(); ++k)
+            if (uprightCentre(faces[k]).y <= (1.0 - kLowFaceShare) * upright.rows && verified(grey, faces[k]))
+                confirmed.push_back(k);
+        std::optional<cv::Point2d> bestCentre;
+        int bestSide = 0;
         double bestScore = 0.0;
-        const cv::Point2d centre(0.5 * grey.cols, 0.5 * grey.rows);
         const double halfDiag = 0.5 * std::hypot(grey.cols, grey.rows);
-        for (const cv::Rect& f : faces) {
-            if (!verified(grey, f)) continue;
+        for (const std::size_t k : confirmed) {
+            const cv::Rect& f = faces[k];
+            const bool outvoted = std::any_of(confirmed.begin(), confirmed.end(), [&](std::size_t j) {
+                const int overlap = (faces[j] & f).area();
+                return j != k && hits[j] > hits[k] && 4 * overlap >= std::min(faces[j].area(), f.area());
+            });
+            if (outvoted) continue;
             // The driver: large and central (a face in a poster or a passer-by at the edge loses).
-            const cv::Point2d c(f.x + 0.5 * f.width, f.y + 0.5 * f.height);
-            const double score = f.area() * (1.0 - 0.5 * std::hypot(c.x - centre.x, c.y - centre.y) / halfDiag);
-            if (score > bestScore) bestScore = score, best = f;
+            const cv::Point2d c = uprightCentre(f);
+            const double score = f.area() * (1.0 - 0.5 * std::hypot(c.x - middle.x, c.y - middle.y) / halfDiag);
+            if (score > bestScore) bestScore = score, bestCentre = c, bestSide = f.width;
         }
-        return best;
+        if (!bestCentre) return std::nullopt;
+        const cv::Rect face = cv::Rect(static_cast<int>(std::lround(bestCentre->x - 0.5 * bestSide)),
+                                       static_cast<int>(std::lround(bestCentre->y - 0.5 * bestSide)), bestSide, bestSide) &
+                              cv::Rect(0, 0, upright.cols, upright.rows);
+        if (face.empty()) return std::nullopt;
+        return face;
     }
 
     /// The verifier must also see a face in the candidate's neighbourhood (padded by half its size).
@@ -57,7 +100,13 @@ struct FaceDetector::Impl {
     }
 
     static constexpr int kSmallestFacePx = 20;  ///< a person sitting back far enough for both hands at 320x240
-    static constexpr int kSmallScanEvery = 4;   ///< detector attempts per full-frame small-face scan
+    /// The full-frame scan's cycle of detector attempts: upright, turned one way, turned the other,
+    /// then one attempt with the reduced scan alone. A tilted head gets no frontal hits upright
+    /// (mediapipe_sitting of the real set); one turned scan per attempt keeps the longest attempt
+    /// as long as the upright scan's.
+    static constexpr int kSmallScanCycle = 4;
+    static constexpr double kTurnedScanDeg = 20.0;  ///< frontal cascades find faces to about +-15 deg of roll
+    static constexpr double kLowFaceShare = 0.25;   ///< no driver's face is centred in this bottom share of the frame
     int attempts = 0;
 };
 
@@ -130,17 +179,19 @@ std::optional<cv::Rect> FaceDetector::detect(const cv::Mat& bgr) {
         const int minSide = std::max(16, grey.rows / 8);
         impl_->cascade.detectMultiScale(grey, faces, 1.15, 3, 0, cv::Size(minSide, minSide));
         if (faces.empty()) {
-            // Nothing the reduced scan can see: every fourth attempt, look for a smaller face on a
-            // frame at most 640 pixels wide (a 20 px face there; the scan costs tens of ms, so it
-            // runs at most every few seconds while no face is found).
-            if (s >= 1.0 || impl_->attempts++ % Impl::kSmallScanEvery != 0) return std::nullopt;
+            // Nothing the reduced scan can see: three attempts in four, look for a smaller face on
+            // a frame at most 640 pixels wide (a 20 px face there), upright or turned (the scan
+            // costs tens of ms, so it runs only on a retry while no face is found).
+            const int phase = impl_->attempts++ % Impl::kSmallScanCycle;
+            if (s >= 1.0 || phase == Impl::kSmallScanCycle - 1) return std::nullopt;
+            const double roll = phase == 0 ? 0.0 : (phase == 1 ? Impl::kTurnedScanDeg : -Impl::kTurnedScanDeg);
             const double fs = std::min(1.0, 640.0 / bgr.cols);
             // Up to three times the smallest face the reduced scan looks for: a face just over
             // that size gets too few hits there to count (2-4 at 25 px, measured on the synthetic
             // faces), and a skin-coloured wall behind it can merge it with the wall for the skin
             // fallback.
             const int largest = static_cast<int>(std::ceil(3.0 * minSide * fs / s)) + 8;
-            const auto distant = impl_->detectSmall(equalisedGrey(bgr, fs), largest);
+            const auto distant = impl_->detectSmall(equalisedGrey(bgr, fs), largest, roll);
             if (!distant) return std::nullopt;
             return toFullFrame(*distant, fs, bgr);
         }

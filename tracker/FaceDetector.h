@@ -2,9 +2,11 @@
 // FaceDetector: finds the face to start (or restart) tracking. A Haar cascade from Debian's
 // opencv-data on a reduced copy of the frame; it is never run on every frame (a full-frame scan
 // of 640x480 costs ~170 ms here, the reduced 160-pixel-wide scan a few ms). When the reduced scan
-// finds nothing, every fourth attempt also scans a frame of at most 640 pixels' width for faces
-// down to 20 px (a person sitting back), confirms each with a second cascade (alt2), and picks the
-// driver: large and central.
+// finds nothing, three attempts in four also scan a frame of at most 640 pixels' width for faces
+// down to 20 px (a person sitting back): upright, then turned by +20 degrees, then by -20 (a
+// tilted head), one per attempt. Each candidate is confirmed by a second cascade (alt2); one that
+// overlaps a candidate with more cascade hits is dropped; the driver is the largest and most
+// central of the rest.
 
 #include <memory>
 #include <optional>

@@ -28,6 +28,6 @@ gtest_discover_tests(synth_perform_tests)
 
 # The real test set's manifest and labels (tools/bench/RealSet), and the committed set itself.
 add_executable(real_set_tests RealSetTest.cpp)
-target_link_libraries(real_set_tests PRIVATE handdrive_real_set opencv_imgcodecs opencv_videoio GTest::gtest_main handdrive_warnings)
+target_link_libraries(real_set_tests PRIVATE handdrive_real_set handdrive_tracker opencv_imgcodecs opencv_videoio GTest::gtest_main handdrive_warnings)
 target_compile_definitions(real_set_tests PRIVATE HANDDRIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(real_set_tests)

@@ -96,6 +96,36 @@ TEST(FaceDetector, FindsAFaceTooSmallForTheReducedScan) {
     }
 }
 
+TEST(FaceDetector, FindsARolledFaceTooSmallForTheReducedScan) {
+    if (findFaceCascade().empty()) GTEST_SKIP() << "no Haar cascade (install opencv-data)";
+    cv::Point2d centre;
+    double radius = 0.0;
+    const cv::Mat upright = farAway(1.0, centre, radius);
+    // The head tilted by 22 degrees: the whole frame turned about its middle.
+    const cv::Point2f middle(0.5f * static_cast<float>(upright.cols), 0.5f * static_cast<float>(upright.rows));
+    const cv::Mat turn = cv::getRotationMatrix2D(middle, 22.0, 1.0);
+    cv::Mat frame;
+    cv::warpAffine(upright, frame, turn, upright.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    const cv::Point2d turned(turn.at<double>(0, 0) * centre.x + turn.at<double>(0, 1) * centre.y + turn.at<double>(0, 2),
+                             turn.at<double>(1, 0) * centre.x + turn.at<double>(1, 1) * centre.y + turn.at<double>(1, 2));
+    // Upright, the frontal cascade sees no face there at all: only the turned scans can find it.
+    cv::CascadeClassifier cascade(findFaceCascade());
+    cv::Mat grey;
+    cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
+    cv::equalizeHist(grey, grey);
+    std::vector<cv::Rect> upFaces;
+    cascade.detectMultiScale(grey, upFaces, 1.2, 4, 0, cv::Size(20, 20));
+    for (const cv::Rect& r : upFaces)
+        EXPECT_GT(std::hypot(r.x + 0.5 * r.width - turned.x, r.y + 0.5 * r.height - turned.y), radius)
+            << "the upright scan finds the tilted face: this test no longer tests the turned scans";
+    // Upright, turned one way, turned the other: one scan per attempt.
+    FaceDetector detector("", 160);
+    std::optional<cv::Rect> face;
+    for (int attempt = 0; attempt < 3 && !face; ++attempt) face = detector.detect(frame);
+    ASSERT_TRUE(face.has_value()) << "a face of " << 2 * radius << " px tilted by 22 deg not found in 3 attempts";
+    EXPECT_LT(std::hypot(face->x + 0.5 * face->width - turned.x, face->y + 0.5 * face->height - turned.y), radius);
+}
+
 TEST(FaceDetector, APlainWallHasNoFace) {
     if (findFaceCascade().empty()) GTEST_SKIP() << "no Haar cascade (install opencv-data)";
     FaceDetector detector("", 160);

@@ -1,5 +1,6 @@
 // RealSet: the real test set's manifest and label files (tools/bench/RealSet.h), and the set
-// committed under tests/data/real/ itself: every item's media and labels load.
+// committed under tests/data/real/ itself: every item's media and labels load, and the face
+// detector finds every still's face (the set is held out: this guards, nothing is tuned on it).
 #include "tools/bench/RealSet.h"
 
 #include <filesystem>
@@ -9,6 +10,8 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
+
+#include "tracker/Tracker.h"
 
 namespace {
 
@@ -111,6 +114,39 @@ TEST(RealSet, CommittedSetLoads) {
         }
         for (const auto& frame : *labels) EXPECT_NE(frame[hd::PartId::Face].state, hd::TrackState::Lost) << item.name;
     }
+}
+
+// Acquisition on real photographs (issue 9 item 1): the tracker, given a still as 60 frames at
+// 30 fps (as tools/bench/tracker_real tracks it), reports the face and both hands on every still
+// by itself, the face within its labelled radius. A 37 px face in front of a crowd (messi5) and a
+// head tilted by about 20 degrees (mediapipe_sitting) were not acquired before 2026-12-22. The
+// hands' accuracy is not guarded here (tracker_real reports it; the goal is not met yet).
+TEST(RealSet, TrackerAcquiresEveryStill) {
+    const auto items = readRealSet(std::string(HANDDRIVE_SOURCE_DIR) + "/tests/data/real/items.csv");
+    ASSERT_TRUE(items) << items.error();
+    int stills = 0;
+    for (const auto& item : *items) {
+        const cv::Mat image = cv::imread(item.mediaPath, cv::IMREAD_COLOR);
+        if (image.empty()) continue;  // the video
+        ++stills;
+        const auto labels = hd::bench::readRealLabels(item.labelsPath, image.cols, image.rows);
+        ASSERT_TRUE(labels) << labels.error();
+        const hd::PartEstimate& truth = (*labels)[0][hd::PartId::Face];
+        hd::TrackerSettings settings;
+        settings.mirrored = item.mirroring == hd::bench::Mirroring::Yes;
+        hd::Tracker tracker(settings);
+        if (tracker.faceDetectorMessage().find("no Haar cascade") != std::string::npos)
+            GTEST_SKIP() << tracker.faceDetectorMessage();
+        hd::MotionFrame m;
+        for (int i = 0; i < 60; ++i) m = tracker.track(image, i, i / 30.0);
+        for (const hd::PartId part : hd::kAllParts)
+            EXPECT_NE(m[part].state, hd::TrackState::Lost) << item.name << ": " << hd::toString(part) << " not found";
+        if (m[hd::PartId::Face].state == hd::TrackState::Lost) continue;
+        EXPECT_LT(std::hypot(m[hd::PartId::Face].x - truth.x, m[hd::PartId::Face].y - truth.y), truth.radius)
+            << item.name << ": face at " << m[hd::PartId::Face].x << "," << m[hd::PartId::Face].y << ", labelled at "
+            << truth.x << "," << truth.y << " (radius " << truth.radius << ")";
+    }
+    EXPECT_GE(stills, 8);
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 // 160x120, 320x240, 640x480 and 1280x720, in steady state (after the tracker has found the person),
 // beside the paper's figures and beside one full-frame cv::cvtColor BGR->YCrCb of the same frames,
 // measured in the same run. Frames come from the synthetic `steering` scenario, rendered up front.
+// Then the face search while no face is in view (the cost the tracker pays every retry until a
+// person sits down): the detector on a textured frame with no face, mean and worst per attempt.
 //
 //   tracker_latency [--frames 150] [--warmup 30] [--scenario steering]
 
@@ -18,6 +20,7 @@
 
 #include "synth/SyntheticDriver.h"
 #include "tools/synth/ToolCli.h"
+#include "tracker/FaceDetector.h"
 #include "tracker/Tracker.h"
 
 namespace {
@@ -130,5 +133,33 @@ int main(int argc, char** argv) {
     std::printf("640x480 tracking / one full-frame cvtColor: %.2f (goal <= 1.0)\n",
                 rows[2].cvtMs > 0 ? rows[2].trackMs / rows[2].cvtMs : 0.0);
     std::printf("acquire ms: the first frame of a fresh tracker (median of 11), which runs again only while a part is lost\n");
+
+    // No face in view: every retry scans the reduced frame; every fourth also scans for small
+    // faces on the full frame, and where none is upright, on the frame turned both ways. A
+    // blurred random texture (fixed seed) keeps the cascades busy, as a cluttered room does.
+    std::printf("\nFace search with no face in view (blurred random texture; a retry every detectorRetryFrames)\n");
+    std::printf("%-10s %10s %10s %9s\n", "frame", "mean ms", "worst ms", "attempts");
+    for (const cv::Size size : {cv::Size(320, 240), cv::Size(640, 480), cv::Size(1280, 720)}) {
+        cv::Mat texture(size, CV_8UC3);
+        cv::RNG rng(7);
+        rng.fill(texture, cv::RNG::UNIFORM, 0, 256);
+        cv::GaussianBlur(texture, texture, cv::Size(0, 0), 1.5);
+        hd::FaceDetector detector("", hd::TrackerSettings{}.detectorWidth);
+        if (!detector.available()) {
+            std::printf("%s\n", detector.message().c_str());
+            break;
+        }
+        std::vector<double> ms;
+        int found = 0;
+        for (int k = 0; k < 8; ++k) {
+            const auto t0 = Clock::now();
+            found += detector.detect(texture).has_value() ? 1 : 0;
+            ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+        }
+        double sum = 0.0;
+        for (double v : ms) sum += v;
+        std::printf("%4dx%-5d %10.2f %10.2f %6zu%s\n", size.width, size.height, sum / static_cast<double>(ms.size()),
+                    *std::max_element(ms.begin(), ms.end()), ms.size(), found ? " (a face was reported!)" : "");
+    }
     return 0;
 }
