@@ -134,9 +134,9 @@ int main(int argc, char** argv) {
                 rows[2].cvtMs > 0 ? rows[2].trackMs / rows[2].cvtMs : 0.0);
     std::printf("acquire ms: the first frame of a fresh tracker (median of 11), which runs again only while a part is lost\n");
 
-    // No face in view: every retry scans the reduced frame; every fourth also scans for small
-    // faces on the full frame, and where none is upright, on the frame turned both ways. A
-    // blurred random texture (fixed seed) keeps the cascades busy, as a cluttered room does.
+    // No face in view: every retry scans the reduced frame; three in four also scan for small
+    // faces on the full frame, upright, turned one way or turned the other. A blurred random
+    // texture (fixed seed) keeps the cascades busy, as a cluttered room does.
     std::printf("\nFace search with no face in view (blurred random texture; a retry every detectorRetryFrames)\n");
     std::printf("%-10s %10s %10s %9s\n", "frame", "mean ms", "worst ms", "attempts");
     for (const cv::Size size : {cv::Size(320, 240), cv::Size(640, 480), cv::Size(1280, 720)}) {
