@@ -32,42 +32,42 @@ struct FaceDetector::Impl {
     /// middle (0: upright): every candidate from `smallest` px up to what the reduced scan would
     /// have seen, confirmed by the verifier, the driver picked.
     std::optional<cv::Rect> detectSmall(const cv::Mat& grey, int largest, double rollDeg) {
-        if (rollDeg == 0.0) return detectAtRoll(grey, grey, 0.0, largest);
-        const cv::Point2f centre(0.5f * static_cast<float>(grey.cols), 0.5f * static_cast<float>(grey.rows));
-        cv::Mat turned;
-        cv::warpAffine(grey, turned, cv::getRotationMatrix2D(centre, rollDeg, 1.0), grey.size(), cv::INTER_LINEAR,
-                       cv::BORDER_REPLICATE);
-        return detectAtRoll(turned, grey, rollDeg, largest);
+        if (rollDeg == 0.0) return detectAtRoll(grey, cv::Mat(), largest);
+        const cv::Point2f middle(0.5f * static_cast<float>(grey.cols), 0.5f * static_cast<float>(grey.rows));
+        const cv::Mat turn = cv::getRotationMatrix2D(middle, rollDeg, 1.0);
+        cv::Mat turned, back;
+        cv::warpAffine(grey, turned, turn, grey.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+        cv::invertAffineTransform(turn, back);
+        return detectAtRoll(turned, back, largest);
     }
 
-    /// The driver's face on `grey` (the frame turned by `rollDeg` about its middle, or upright):
+    /// The driver's face on `grey` (the frame turned about its middle, or upright; `back` maps
+    /// its pixels to the upright frame's, empty when upright; both frames have the same size):
     /// confirmed candidates; of two that overlap, the one with more cascade hits (a larger window
     /// half over a face and half over a crowd behind it also gets hits: messi5 of the real set);
     /// none whose centre is in the bottom kLowFaceShare of the frame (the driver's chest and hands
     /// are below the face; skin-coloured clothing turned by 20 degrees gave confirmed "faces" in
-    /// the lap); of the rest, the largest and most central. In `upright`'s pixels: the candidate's
+    /// the lap); of the rest, the largest and most central. In upright pixels: the candidate's
     /// square about its centre turned back.
-    std::optional<cv::Rect> detectAtRoll(const cv::Mat& grey, const cv::Mat& upright, double rollDeg, int largest) {
+    std::optional<cv::Rect> detectAtRoll(const cv::Mat& grey, const cv::Mat& back, int largest) {
         std::vector<cv::Rect> faces;
         std::vector<int> hits;
         cascade.detectMultiScale(grey, faces, hits, 1.2, 4, 0, cv::Size(kSmallestFacePx, kSmallestFacePx),
                                  cv::Size(largest, largest));
-        const cv::Point2d middle(0.5 * grey.cols, 0.5 * grey.rows);
-        cv::Mat back;
-        cv::invertAffineTransform(
-            cv::getRotationMatrix2D(cv::Point2f(static_cast<float>(middle.x), static_cast<float>(middle.y)), rollDeg, 1.0), back);
         auto uprightCentre = [&](const cv::Rect& f) {
             const double cx = f.x + 0.5 * f.width, cy = f.y + 0.5 * f.height;
+            if (back.empty()) return cv::Point2d(cx, cy);
             return cv::Point2d(back.at<double>(0, 0) * cx + back.at<double>(0, 1) * cy + back.at<double>(0, 2),
                                back.at<double>(1, 0) * cx + back.at<double>(1, 1) * cy + back.at<double>(1, 2));
         };
         std::vector<std::size_t> confirmed;
         for (std::size_t k = 0; k < faces.size(); ++k)
-            if (uprightCentre(faces[k]).y <= (1.0 - kLowFaceShare) * upright.rows && verified(grey, faces[k]))
+            if (uprightCentre(faces[k]).y <= (1.0 - kLowFaceShare) * grey.rows && verified(grey, faces[k]))
                 confirmed.push_back(k);
         std::optional<cv::Point2d> bestCentre;
         int bestSide = 0;
         double bestScore = 0.0;
+        const cv::Point2d middle(0.5 * grey.cols, 0.5 * grey.rows);
         const double halfDiag = 0.5 * std::hypot(grey.cols, grey.rows);
         for (const std::size_t k : confirmed) {
             const cv::Rect& f = faces[k];
@@ -84,7 +84,7 @@ struct FaceDetector::Impl {
         if (!bestCentre) return std::nullopt;
         const cv::Rect face = cv::Rect(static_cast<int>(std::lround(bestCentre->x - 0.5 * bestSide)),
                                        static_cast<int>(std::lround(bestCentre->y - 0.5 * bestSide)), bestSide, bestSide) &
-                              cv::Rect(0, 0, upright.cols, upright.rows);
+                              cv::Rect(0, 0, grey.cols, grey.rows);
         if (face.empty()) return std::nullopt;
         return face;
     }

@@ -1,6 +1,6 @@
 // RealSet: the real test set's manifest and label files (tools/bench/RealSet.h), and the set
-// committed under tests/data/real/ itself: every item's media and labels load, and the face
-// detector finds every still's face (the set is held out: this guards, nothing is tuned on it).
+// committed under tests/data/real/ itself: every item's media and labels load, and the tracker
+// acquires every still (the set is held out: this guards, nothing is tuned on it).
 #include "tools/bench/RealSet.h"
 
 #include <filesystem>
