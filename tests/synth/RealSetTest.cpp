@@ -116,6 +116,29 @@ TEST(RealSet, CommittedSetLoads) {
     }
 }
 
+// The real tuning set (tests/data/real_tuning/): every item loads, is a still with one labelled
+// frame, the face in view and at least one hand (a hand outside the picture is labelled lost).
+TEST(RealSet, CommittedTuningSetLoads) {
+    const auto items = readRealSet(std::string(HANDDRIVE_SOURCE_DIR) + "/tests/data/real_tuning/items.csv");
+    ASSERT_TRUE(items) << items.error();
+    EXPECT_GE(items->size(), 12u);
+    int handsInView = 0;
+    for (const auto& item : *items) {
+        const cv::Mat still = cv::imread(item.mediaPath, cv::IMREAD_COLOR);
+        ASSERT_FALSE(still.empty()) << item.mediaPath;
+        const auto labels = hd::bench::readRealLabels(item.labelsPath, still.cols, still.rows);
+        ASSERT_TRUE(labels) << labels.error();
+        ASSERT_EQ(labels->size(), 1u) << item.name << ": a still has one labelled frame";
+        const hd::MotionFrame& f = (*labels)[0];
+        EXPECT_NE(f[hd::PartId::Face].state, hd::TrackState::Lost) << item.name;
+        const int hands = (f[hd::PartId::RightHand].state != hd::TrackState::Lost) +
+                          (f[hd::PartId::LeftHand].state != hd::TrackState::Lost);
+        EXPECT_GE(hands, 1) << item.name;
+        handsInView += hands;
+    }
+    EXPECT_EQ(handsInView, 18);
+}
+
 // Acquisition on real photographs (issue 9 item 1): the tracker, given a still as 60 frames at
 // 30 fps (as tools/bench/tracker_real tracks it), reports the face and both hands on every still
 // by itself, the face within its labelled radius. A 37 px face in front of a crowd (messi5) and a

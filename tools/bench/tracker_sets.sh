@@ -12,7 +12,8 @@
 # the four Fig. 7 scenarios and over all ten; hand-frames reported lost while the truth hand is in
 # view (and their share of all hand-frames); pooled shape accuracy; worst per-scenario median face
 # roll error (deg) and face-centre error (% of the diagonal). Each run's full table is kept in OUT_DIR.
-# With "all" or "heldout", the real set's summary (tools/bench/tracker_real) follows.
+# The real sets' summaries follow (tools/bench/tracker_real): the real tuning set with "tuning" and "all",
+# the held-out real set with "heldout" and "all".
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 which="${1:-all}"
@@ -95,13 +96,15 @@ for entry in "${sets[@]}"; do
     }' "$out/$name.txt"
 done
 
-# The real set (tests/data/real/, held out as a whole): its summary lines, the full table in OUT_DIR.
-if [[ "$which" != tuning && -z "${TRACKER_SETS_ONLY:-}" ]]; then
-  real="$build/tools/bench/tracker_real"
-  if [[ -x "$real" ]]; then
-    "$real" >"$out/real.txt" 2>"$out/real.err" || true
-    grep '^summary' "$out/real.txt" || echo "tracker_sets: tracker_real printed no summary, see $out/real.err" >&2
-  else
-    echo "tracker_sets: $real not built: no real-set row" >&2
-  fi
+# The real sets: tests/data/real_tuning/ (tuned on) with "tuning" and "all", tests/data/real/
+# (held out as a whole) with "heldout" and "all"; their summary lines, the full tables in OUT_DIR.
+real="$build/tools/bench/tracker_real"
+run_real() {  # name items.csv kind
+  if [[ ! -x "$real" ]]; then echo "tracker_sets: $real not built: no $1 row" >&2; return; fi
+  "$real" --set "$2" >"$out/$1.txt" 2>"$out/$1.err" || true
+  grep '^summary' "$out/$1.txt" | sed "s/^/$1 ($3): /" || echo "tracker_sets: tracker_real printed no summary, see $out/$1.err" >&2
+}
+if [[ -z "${TRACKER_SETS_ONLY:-}" ]]; then
+  [[ "$which" == heldout ]] || run_real real-tuning "$root/tests/data/real_tuning/items.csv" tuning
+  [[ "$which" == tuning ]] || run_real real "$root/tests/data/real/items.csv" heldout
 fi
