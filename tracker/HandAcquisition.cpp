@@ -15,6 +15,20 @@ float newHandRadius(const HandPair& hands, const FaceTrack& face, const TrackerT
     return hands[0].rCal > 0 ? hands[0].rCal : (hands[1].rCal > 0 ? hands[1].rCal : tuning.newHandFaceR * face.r);
 }
 
+// Seen on the real tuning set: a hand raised beside the face has its elbow below, nearer the lap,
+// so the lap rule put the hand at the elbow. An elbow is not held above the shoulders with the hand
+// hanging below it, so an end well above them is the hand. The other conditions keep the rule off
+// what only looks like it in a skin-coloured room (the tuning set skin-s2): a patch cut by the
+// frame's edges, a shelf lying across the picture, a patch beside the head.
+bool isRaisedForearm(cv::Point2f upper, cv::Point2f lower, const FaceTrack& face, float handRadius, cv::Size frame,
+                     float margin, const TrackerTuning& tuning) {
+    const float shouldersY = face.pos.y + tuning.shoulderBelowFaceR * face.r;
+    return dist(upper, lower) > tuning.raisedForearmMinR1 * handRadius &&
+           upper.y < shouldersY - tuning.raisedHandAboveShouldersFaceR * face.r && lower.y > face.pos.y + face.r &&
+           std::abs(lower.y - upper.y) > std::abs(lower.x - upper.x) && upper.y > margin && upper.x > margin &&
+           upper.x < static_cast<float>(frame.width) - margin && lower.y < static_cast<float>(frame.height) - margin;
+}
+
 std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrack& face, const HandPair& hands,
                                               const SkinModel& skin, int skinThreshold, bool mirrored, float handRadius,
                                               const std::array<UpperArm, 2>& upperArms, const StaticBackground& statics,
@@ -104,13 +118,15 @@ std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrac
                 const cv::Point2f palm = end + inward * std::min(rGuess, lenPx);
                 const cv::Point2f towards = toPx(pointBackAlongPath(e.path, tuning.armTowardsR1 * rGuess / sx));
                 cands.push_back({palm, dist(towards, palm) > rGuess ? towards : palm + inward * rGuess, area,
-                                 palm.x - face.pos.x, owners[s]});
+                                 palm.x - face.pos.x, owners[s], lenPx, palm});
             }
             if (anchored) continue;
         }
         // The blob is forearm + hand (the sleeve ends it at the elbow). Of its two ends along
         // the principal axis, the hand is the one nearer the body's working area in front of
-        // the chest: elbows hang outwards, hands hold the wheel or rest near the lap.
+        // the chest: elbows hang outwards, hands hold the wheel or rest near the lap. A raised
+        // forearm's hand is its upper end instead, and the forearm takes its place in the order
+        // by its elbow end (the hand is far from the lap, the elbow is not).
         double sxx = 0, syy = 0, sxy = 0;
         for (int y = bb.y; y < bb.y + bb.height; ++y)
             for (int x = bb.x; x < bb.x + bb.width; ++x) {
@@ -139,7 +155,9 @@ std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrac
                 }
             }
         const cv::Point2f lap = face.pos + cv::Point2f(0, tuning.lapBelowFaceR * face.r);
-        const cv::Point2f far = dist(eMin, lap) < dist(eMax, lap) ? eMin : eMax;
+        const cv::Point2f upper = eMin.y < eMax.y ? eMin : eMax, lower = eMin.y < eMax.y ? eMax : eMin;
+        const bool raised = isRaisedForearm(upper, lower, face, rGuess, img.size(), 2.0f * std::max(sx, sy), tuning);
+        const cv::Point2f far = raised ? upper : (dist(eMin, lap) < dist(eMax, lap) ? eMin : eMax);
         const cv::Point2f inward = unit(cen - far);
         const float blobLen = dist(far, cen);
         const cv::Point2f palm = far + inward * std::min(rGuess, blobLen);
@@ -151,7 +169,7 @@ std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrac
                 ? cen + inward * rGuess
                 : palm + unit(cv::Point2f(tuning.defaultForearmSideways * imageSideSign(side, mirrored), 1.0f)) *
                              (tuning.defaultForearmReachR1 * rGuess);
-        cands.push_back({palm, towards, area, cen.x - face.pos.x, -1});
+        cands.push_back({palm, towards, area, cen.x - face.pos.x, -1, 0.0f, raised ? lower : palm});
     }
     // Out of the person's reach: the room's.
     std::erase_if(cands, [&](const HandCandidate& c) { return dist(c.palm, face.pos) > tuning.maxHandReachFaceR * face.r; });
@@ -159,7 +177,7 @@ std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrac
     // the person's hands are in front of the chest (the working area below the face).
     const cv::Point2f body = face.pos + cv::Point2f(0, tuning.lapBelowFaceR * face.r);
     std::sort(cands.begin(), cands.end(), [&](const HandCandidate& a, const HandCandidate& b) {
-        return dist(a.palm, body) < dist(b.palm, body);
+        return dist(a.bodyEnd, body) < dist(b.bodyEnd, body);
     });
     return cands;
 }

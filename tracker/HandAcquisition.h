@@ -27,13 +27,26 @@ struct HandCandidate {
     float area;           ///< blob area, reduced-frame cells
     float side;           ///< image x relative to the face, pixels (< 0: the image's left)
     int hand = -1;        ///< the hand whose bare upper arm the blob hangs from (0 right, 1 left; -1: none)
+    float armLengthPx = 0;  ///< with `hand`: the forearm's length from that arm's elbow along the blob, pixels
+    cv::Point2f bodyEnd;    ///< the point that places it in the order (the palm; a raised forearm's elbow end)
 };
+
+/// A forearm held up (a wave, a gesture beside the face), as the two ends of a skin blob along its
+/// principal axis: the upper end more than tuning.raisedHandAboveShouldersFaceR face radii above
+/// the shoulders' line (BodyAnchors), the lower end (the elbow) more than one face radius below the
+/// face's centre, the blob taller than wide between them and longer than tuning.raisedForearmMinR1
+/// hand radii, and neither end within `margin` pixels of the frame's edges (the upper end of its top
+/// and sides, the lower end of its bottom: a wall cut by the frame). Its hand is then the upper end.
+/// Pixels.
+bool isRaisedForearm(cv::Point2f upper, cv::Point2f lower, const FaceTrack& face, float handRadius, cv::Size frame,
+                     float margin, const TrackerTuning& tuning);
 
 /// R1 of a new hand: the calibrated R1 of the right hand, else of the left, else a fraction of
 /// the face's radius.
 float newHandRadius(const HandPair& hands, const FaceTrack& face, const TrackerTuning& tuning);
 
-/// The candidates of `img` (8UC3), largest first. `handRadius`: newHandRadius(); `skinThreshold`:
+/// The candidates of `img` (8UC3), nearest the body first (bodyEnd to a point lapBelowFaceR below the
+/// face). `handRadius`: newHandRadius(); `skinThreshold`:
 /// 0..255; `mirrored`: TrackerSettings::mirrored; `upperArms`: findUpperArm() of each hand. Skin
 /// that `statics` found static is left out, and a candidate beyond tuning.maxHandReachFaceR of the
 /// face is out of reach.

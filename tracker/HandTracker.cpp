@@ -69,16 +69,25 @@ void HandTracker::acquire(const cv::Mat& img, const FaceTracker& face, const Ski
     std::array<bool, 2> used{false, false};
     std::vector<bool> taken(cands.size(), false);
     // A bare arm that hangs from a shoulder is that shoulder's hand (BodyAnchors); other blobs go
-    // by side (right hand on the image's left when unmirrored), then anything left.
+    // by side (right hand on the image's left when unmirrored), then anything left. Of the blobs
+    // that start at one elbow, the hand ends the one that runs farthest from it (the masks may cut
+    // a stub of the elbow's own skin off the forearm: seen on the real tuning set), unless it runs
+    // on farther than an arm can reach (into a skin-coloured room).
+    const float maxArmPx = tuning_.maxForearmFromElbowFaceR * face.face().r;
     for (int h = 0; h < 2; ++h) {
         if (hands_[static_cast<std::size_t>(h)].active) continue;
+        std::size_t best = cands.size();
         for (std::size_t c = 0; c < cands.size(); ++c) {
             if (taken[c] || cands[c].hand != h) continue;
-            start(h, cands[c].palm, cands[c].towards, rGuess);
-            taken[c] = true;
-            used[static_cast<std::size_t>(h)] = true;
-            break;
+            const bool fits = cands[c].armLengthPx <= maxArmPx;
+            if (best == cands.size() ||
+                (fits && (cands[best].armLengthPx > maxArmPx || cands[c].armLengthPx > cands[best].armLengthPx)))
+                best = c;
         }
+        if (best == cands.size()) continue;
+        start(h, cands[best].palm, cands[best].towards, rGuess);
+        taken[best] = true;
+        used[static_cast<std::size_t>(h)] = true;
     }
     // A hand held in front of its bare upper arm was masked with the arm: its blobs as before.
     const bool stillNeeded = !hands_[0].active || !hands_[1].active;

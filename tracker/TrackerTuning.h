@@ -296,6 +296,13 @@ struct TrackerTuning {
     float lapBelowFaceR = 5.0f;
     /// A blob longer than this many R1 from its hand end shows a forearm beyond the palm.
     float forearmSeenR1 = 1.5f;
+    /// A raised forearm (isRaisedForearm): its upper end more than raisedHandAboveShouldersFaceR
+    /// face radii above the shoulders' line, the blob longer than raisedForearmMinR1 along its axis.
+    float raisedHandAboveShouldersFaceR = 0.6f;
+    float raisedForearmMinR1 = 3.0f;
+    /// A forearm that runs on for more than this many face radii from its elbow along the blob runs
+    /// into the room (a skin-coloured wall): it is not preferred as the longest.
+    float maxForearmFromElbowFaceR = 5.0f;
     /// Default forearm direction (a sleeve over it): (sideways x this, 1) towards the person's
     /// side, and the chain points that way this many R1.
     float defaultForearmSideways = 0.5f;

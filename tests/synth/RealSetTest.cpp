@@ -1,8 +1,11 @@
-// RealSet: the real test set's manifest and label files (tools/bench/RealSet.h), and the set
-// committed under tests/data/real/ itself: every item's media and labels load, and the tracker
-// acquires every still (the set is held out: this guards, nothing is tuned on it).
+// RealSet: the real test set's manifest and label files (tools/bench/RealSet.h), and the sets
+// committed under tests/data/ themselves: every item's media and labels load; the tracker acquires
+// every still of tests/data/real/ (held out: this guards, nothing is tuned on it) and finds the
+// raised hands of tests/data/real_tuning/ that the acquisition was tuned on.
 #include "tools/bench/RealSet.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -137,6 +140,36 @@ TEST(RealSet, CommittedTuningSetLoads) {
         handsInView += hands;
     }
     EXPECT_EQ(handsInView, 18);
+}
+
+// Raised bare forearms of the real tuning set (issue 9 item 2): the hand, not the elbow. A hand
+// held up beside the face (rock_0cc7ad09, right) was put at the elbow by the lap rule, and one whose
+// forearm is cut in two by the upper-arm mask (four_07fdea90, left) at the elbow's stub; before
+// 2026-12-22: 16.64 and 29.51 % of the diagonal off. Both must be within 3 %.
+TEST(RealSet, RaisedForearmsOfTheTuningSetEndAtTheHand) {
+    const auto items = readRealSet(std::string(HANDDRIVE_SOURCE_DIR) + "/tests/data/real_tuning/items.csv");
+    ASSERT_TRUE(items) << items.error();
+    const std::pair<std::string, hd::PartId> cases[] = {{"hagrid_rock_0cc7ad09", hd::PartId::RightHand},
+                                                        {"hagrid_four_07fdea90", hd::PartId::LeftHand}};
+    for (const auto& [name, part] : cases) {
+        const auto item = std::find_if(items->begin(), items->end(), [&](const auto& i) { return i.name == name; });
+        ASSERT_NE(item, items->end()) << name;
+        const cv::Mat image = cv::imread(item->mediaPath, cv::IMREAD_COLOR);
+        ASSERT_FALSE(image.empty()) << item->mediaPath;
+        const auto labels = hd::bench::readRealLabels(item->labelsPath, image.cols, image.rows);
+        ASSERT_TRUE(labels) << labels.error();
+        hd::Tracker tracker{hd::TrackerSettings{}};
+        if (tracker.faceDetectorMessage().find("no Haar cascade") != std::string::npos)
+            GTEST_SKIP() << tracker.faceDetectorMessage();
+        hd::MotionFrame m;
+        for (int i = 0; i < 60; ++i) m = tracker.track(image, i, i / 30.0);
+        const hd::PartEstimate& truth = (*labels)[0][part];
+        ASSERT_NE(m[part].state, hd::TrackState::Lost) << name;
+        const double diagonal = std::hypot(image.cols, image.rows);
+        EXPECT_LT(std::hypot(m[part].x - truth.x, m[part].y - truth.y), 0.03 * diagonal)
+            << name << ": " << hd::toString(part) << " at " << m[part].x << "," << m[part].y << ", labelled at "
+            << truth.x << "," << truth.y;
+    }
 }
 
 // Acquisition on real photographs (issue 9 item 1): the tracker, given a still as 60 frames at

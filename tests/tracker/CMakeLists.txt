@@ -8,6 +8,7 @@ add_executable(tracker_tests
   GridMorphologyTest.cpp
   GridResampleTest.cpp
   BodyAnchorsTest.cpp
+  HandAcquisitionTest.cpp
   StaticBackgroundTest.cpp
   DrawnScene.cpp
 )

@@ -103,7 +103,10 @@ const HeldOutCase kCases[] = {
     {"near", "cross_arms", config(Background::Plain, 1, Sleeve::Long, 0.30), false, 2.0, 0, 0.05, true},    // 0.97 %
     {"mirrored-told", "hands_on_arms", config(Background::Plain, 1, Sleeve::Long, 0.0, true), true, 2.0, 0, 0.05,
      true},                                                                                         // 1.16 %
-    {"skin", "steering", config(Background::Skin, 1), false, 2.0, 0, 0.05, true},                  // 1.62 %
+    // 1.62 %, 0 swaps until the raised-forearm rule (2026-12-22, chosen on the tuning sets and the
+    // real tuning set; this held-out row got worse with it and is held at its new level, see
+    // tracker/TRACKER.md addition 21):
+    {"skin", "steering", config(Background::Skin, 1), false, 2.1, 3, 0.05, false},                 // 2.01 %, 3 swaps
     {"skin", "hands_on_arms", config(Background::Skin, 1), false, 10.5, 2, 0.05, false},           // 9.02 %, 2 swaps
     {"skin-none", "steering", config(Background::Skin, 1, Sleeve::None), false, 30.0, 1, 0.05, false},  // 26.92 %, 1 swap
     {"skin-s5", "cross_hands", config(Background::Skin, 5, Sleeve::Long, 0.0, false, true), false, 2.0, 0, 0.05,

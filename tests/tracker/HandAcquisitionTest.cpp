@@ -1,0 +1,54 @@
+// HandAcquisition: which end of a forearm blob is the hand when the forearm is raised.
+
+#include <gtest/gtest.h>
+
+#include "tracker/HandAcquisition.h"
+#include "tracker/TrackerTuning.h"
+
+namespace hd {
+namespace {
+
+// A face of radius 40 at (320, 150) in 640x480: its shoulders' line at y = 150 + 1.9 * 40 = 226.
+FaceTrack face() {
+    FaceTrack f;
+    f.active = true;
+    f.state = TrackState::Tracking;
+    f.pos = {320, 150};
+    f.r = 40;
+    return f;
+}
+
+constexpr float kHandR = 20.0f;
+constexpr float kMargin = 13.0f;  // two cells of a 96-cell reduction of 640 pixels
+const cv::Size kFrame(640, 480);
+
+TEST(HandAcquisition, ARaisedForearmsHandIsItsUpperEnd) {
+    const TrackerTuning tuning;
+    // A hand beside the face (fingertips at y 140), the elbow at chest height (y 300).
+    EXPECT_TRUE(isRaisedForearm({220, 140}, {200, 300}, face(), kHandR, kFrame, kMargin, tuning));
+    // Tilted by 40 degrees from the vertical: still raised.
+    EXPECT_TRUE(isRaisedForearm({470, 150}, {380, 257}, face(), kHandR, kFrame, kMargin, tuning));
+}
+
+TEST(HandAcquisition, AForearmNotRaisedKeepsTheLapRule) {
+    const TrackerTuning tuning;
+    // The upper end at the shoulders (a hanging arm's top, or a forearm resting on the wheel).
+    EXPECT_FALSE(isRaisedForearm({220, 220}, {200, 400}, face(), kHandR, kFrame, kMargin, tuning));
+    // Lying across the picture (wider than tall): a shelf, or a forearm across the chest.
+    EXPECT_FALSE(isRaisedForearm({100, 150}, {260, 250}, face(), kHandR, kFrame, kMargin, tuning));
+    // Too short for a forearm (a hand alone): either end gives the same palm.
+    EXPECT_FALSE(isRaisedForearm({220, 150}, {215, 200}, face(), kHandR, kFrame, kMargin, tuning));
+    // The lower end at the face's height: a patch beside the head, not an elbow.
+    EXPECT_FALSE(isRaisedForearm({420, 40}, {440, 170}, face(), kHandR, kFrame, kMargin, tuning));
+}
+
+TEST(HandAcquisition, APatchCutByTheFrameIsNoRaisedForearm) {
+    const TrackerTuning tuning;
+    // Skin-coloured wall running off the frame's top, its side, or its bottom.
+    EXPECT_FALSE(isRaisedForearm({200, 5}, {190, 300}, face(), kHandR, kFrame, kMargin, tuning));
+    EXPECT_FALSE(isRaisedForearm({3, 120}, {40, 300}, face(), kHandR, kFrame, kMargin, tuning));
+    EXPECT_FALSE(isRaisedForearm({150, 100}, {120, 478}, face(), kHandR, kFrame, kMargin, tuning));
+}
+
+}  // namespace
+}  // namespace hd
