@@ -45,11 +45,10 @@ bool isRaisedForearm(cv::Point2f upper, cv::Point2f lower, const FaceTrack& face
 /// the face's radius.
 float newHandRadius(const HandPair& hands, const FaceTrack& face, const TrackerTuning& tuning);
 
-/// The candidates of `img` (8UC3), nearest the body first (bodyEnd to a point lapBelowFaceR below the
-/// face). `handRadius`: newHandRadius(); `skinThreshold`:
-/// 0..255; `mirrored`: TrackerSettings::mirrored; `upperArms`: findUpperArm() of each hand. Skin
-/// that `statics` found static is left out, and a candidate beyond tuning.maxHandReachFaceR of the
-/// face is out of reach.
+/// The candidates of `img` (8UC3), nearest the body first (bodyEnd to a point lapBelowFaceR below
+/// the face). `handRadius`: newHandRadius(); `skinThreshold`: 0..255; `mirrored`:
+/// TrackerSettings::mirrored; `upperArms`: findUpperArm() of each hand. Skin that `statics` found
+/// static is left out, and a candidate beyond tuning.maxHandReachFaceR of the face is out of reach.
 std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrack& face, const HandPair& hands,
                                               const SkinModel& skin, int skinThreshold, bool mirrored, float handRadius,
                                               const std::array<UpperArm, 2>& upperArms, const StaticBackground& statics,
