@@ -74,16 +74,16 @@ void HandTracker::acquire(const cv::Mat& img, const FaceTracker& face, const Ski
     // a stub of the elbow's own skin off the forearm: seen on the real tuning set), unless it runs
     // on farther than an arm can reach (into a skin-coloured room).
     const float maxArmPx = tuning_.maxForearmFromElbowFaceR * face.face().r;
+    const auto longerArm = [&](const HandCandidate& a, const HandCandidate& b) {
+        const bool aFits = a.armLengthPx <= maxArmPx, bFits = b.armLengthPx <= maxArmPx;
+        if (aFits != bFits) return aFits;
+        return aFits && a.armLengthPx > b.armLengthPx;  // of two too long, the first in the order
+    };
     for (int h = 0; h < 2; ++h) {
         if (hands_[static_cast<std::size_t>(h)].active) continue;
         std::size_t best = cands.size();
-        for (std::size_t c = 0; c < cands.size(); ++c) {
-            if (taken[c] || cands[c].hand != h) continue;
-            const bool fits = cands[c].armLengthPx <= maxArmPx;
-            if (best == cands.size() ||
-                (fits && (cands[best].armLengthPx > maxArmPx || cands[c].armLengthPx > cands[best].armLengthPx)))
-                best = c;
-        }
+        for (std::size_t c = 0; c < cands.size(); ++c)
+            if (!taken[c] && cands[c].hand == h && (best == cands.size() || longerArm(cands[c], cands[best]))) best = c;
         if (best == cands.size()) continue;
         start(h, cands[best].palm, cands[best].towards, rGuess);
         taken[best] = true;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -20,6 +21,18 @@ namespace {
 
 using hd::bench::Mirroring;
 using hd::bench::readRealSet;
+
+// A still tracked as tools/bench/tracker_real tracks it: 60 identical frames at 30 fps; the last
+// frame's estimate. Empty when the tracker has no Haar cascade (the caller then skips).
+std::optional<hd::MotionFrame> trackStill(const cv::Mat& image, Mirroring mirroring) {
+    hd::TrackerSettings settings;
+    settings.mirrored = mirroring == Mirroring::Yes;
+    hd::Tracker tracker(settings);
+    if (tracker.faceDetectorMessage().find("no Haar cascade") != std::string::npos) return std::nullopt;
+    hd::MotionFrame m;
+    for (int i = 0; i < 60; ++i) m = tracker.track(image, i, i / 30.0);
+    return m;
+}
 
 TEST(RealSet, ReadsItemsJoinsPathsAndSkipsComments) {
     std::istringstream in(
@@ -158,11 +171,9 @@ TEST(RealSet, RaisedForearmsOfTheTuningSetEndAtTheHand) {
         ASSERT_FALSE(image.empty()) << item->mediaPath;
         const auto labels = hd::bench::readRealLabels(item->labelsPath, image.cols, image.rows);
         ASSERT_TRUE(labels) << labels.error();
-        hd::Tracker tracker{hd::TrackerSettings{}};
-        if (tracker.faceDetectorMessage().find("no Haar cascade") != std::string::npos)
-            GTEST_SKIP() << tracker.faceDetectorMessage();
-        hd::MotionFrame m;
-        for (int i = 0; i < 60; ++i) m = tracker.track(image, i, i / 30.0);
+        const auto tracked = trackStill(image, item->mirroring);
+        if (!tracked) GTEST_SKIP() << "no Haar cascade (install opencv-data)";
+        const hd::MotionFrame& m = *tracked;
         const hd::PartEstimate& truth = (*labels)[0][part];
         ASSERT_NE(m[part].state, hd::TrackState::Lost) << name;
         const double diagonal = std::hypot(image.cols, image.rows);
@@ -188,13 +199,9 @@ TEST(RealSet, TrackerAcquiresEveryStill) {
         const auto labels = hd::bench::readRealLabels(item.labelsPath, image.cols, image.rows);
         ASSERT_TRUE(labels) << labels.error();
         const hd::PartEstimate& truth = (*labels)[0][hd::PartId::Face];
-        hd::TrackerSettings settings;
-        settings.mirrored = item.mirroring == hd::bench::Mirroring::Yes;
-        hd::Tracker tracker(settings);
-        if (tracker.faceDetectorMessage().find("no Haar cascade") != std::string::npos)
-            GTEST_SKIP() << tracker.faceDetectorMessage();
-        hd::MotionFrame m;
-        for (int i = 0; i < 60; ++i) m = tracker.track(image, i, i / 30.0);
+        const auto tracked = trackStill(image, item.mirroring);
+        if (!tracked) GTEST_SKIP() << "no Haar cascade (install opencv-data)";
+        const hd::MotionFrame& m = *tracked;
         for (const hd::PartId part : hd::kAllParts)
             EXPECT_NE(m[part].state, hd::TrackState::Lost) << item.name << ": " << hd::toString(part) << " not found";
         if (m[hd::PartId::Face].state == hd::TrackState::Lost) continue;
