@@ -290,8 +290,11 @@ struct TrackerTuning {
     /// standard distance R1 spans more than that already and the 96 cells stay.
     float acquireMinCellsPerR1 = 3.0f;
     int acquireMaxWidthCells = 192;
-    /// Smallest blob taken for a hand, in disks of the new hand's radius (pi R1^2).
-    float minHandBlobDisks = 0.8f;
+    /// Smallest blob taken for a hand, in disks of the new hand's radius (pi R1^2). A fist seen
+    /// from the front covers less than its disk: 0.76 disks where the face came from the cascade,
+    /// whose radius (and so the guessed R1) is the larger (skin-s2 640x480, steering, frame 0:
+    /// the right fist, 43 cells against 0.8 disks' 45, was never acquired).
+    float minHandBlobDisks = 0.7f;
     /// The lap, which hands rest near: this many face radii below the face.
     float lapBelowFaceR = 5.0f;
     /// A blob longer than this many R1 from its hand end shows a forearm beyond the palm.

@@ -185,6 +185,34 @@ TEST(TrackerSynthetic, FarPersonBothHandsFoundAtOnce) {
     EXPECT_EQ(bothTracked, 27);
 }
 
+// A skin-coloured room (tuning set skin-s2, 640x480, steering): the cascade finds this face, and
+// its radius (so the guessed R1) is larger than the skin fallback's for the same face; the right
+// fist's blob was 0.76 disks of that R1, under the smallest hand blob (0.8 disks then), and the
+// right hand was acquired on a wall patch instead (38 % of the diagonal off for the whole clip).
+TEST(TrackerSynthetic, FistBesideASkinColouredRoomIsAcquired) {
+    synth::SynthConfig cfg;
+    cfg.scenario = "steering";
+    cfg.width = 640;
+    cfg.height = 480;
+    cfg.seed = 2;
+    cfg.background = synth::Background::Skin;
+    cfg.noiseSigma = 2.0;
+    cfg.frames = 30;
+    synth::SyntheticDriver driver(cfg);
+    ASSERT_TRUE(driver.ok()) << driver.error();
+    Tracker tracker;
+    cv::Mat frame;
+    MotionFrame t;
+    int onTheFist = 0;
+    while (driver.next(frame, t)) {
+        const MotionFrame m = tracker.track(frame, t.frameIndex, t.timeS);
+        const PartEstimate& hand = m[PartId::RightHand];
+        const PartEstimate& truth = t[PartId::RightHand];
+        onTheFist += hand.state == TrackState::Tracking && std::hypot(hand.x - truth.x, hand.y - truth.y) < truth.radius;
+    }
+    EXPECT_EQ(onTheFist, 30);
+}
+
 TEST(TrackerSynthetic, ShapeTemplatesCanBeRecalibratedFromATrackedHand) {
     // calibrateShape takes the hand's last shape histogram as the new template; it needs a hand
     // measured with a shape vote, and refuses the face and Unknown.
