@@ -94,7 +94,10 @@ std::expected<Clip, std::string> loadClip(const hd::bench::RealItem& item, int s
         for (const hd::MotionFrame& label : *labels) {
             if (label.frameIndex >= static_cast<std::int64_t>(clip.order.size()))
                 return std::unexpected(item.labelsPath + ": labels frame " + std::to_string(label.frameIndex) + " of a video with " +
-                                       std::to_string(clip.order.size()) + " frames");
+                                       std::to_string(clip.order.size()) + " frames" +
+                                       (clip.order.size() == static_cast<std::size_t>(kMaxVideoFrames)
+                                            ? " read (at most " + std::to_string(kMaxVideoFrames) + " are read)"
+                                            : std::string()));
             clip.labels[static_cast<std::size_t>(label.frameIndex)] = label;
         }
     }
