@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <tuple>
+#include <utility>
 
 #include <opencv2/imgproc.hpp>
 
@@ -20,6 +23,42 @@ float newHandRadius(const HandPair& hands, const FaceTrack& face, const TrackerT
 // hanging below it, so an end well above them is the hand. The other conditions keep the rule off
 // what only looks like it in a skin-coloured room (the tuning set skin-s2): a patch cut by the
 // frame's edges, a shelf lying across the picture, a patch beside the head.
+namespace {
+
+cv::Point2f cellCentre(int x, int y, float sx, float sy) {
+    return {(static_cast<float>(x) + 0.5f) * sx, (static_cast<float>(y) + 0.5f) * sy};
+}
+
+// The cell of blob `k` (of `labels`, within its bounding box `bb`) nearest `target`, and the mean of
+// its cells within `zonePx` of that cell; frame pixels (cells of sx by sy pixels).
+std::pair<cv::Point2f, cv::Point2f> nearestCellAndZone(const cv::Mat& labels, int k, cv::Rect bb, float sx, float sy,
+                                                       cv::Point2f target, float zonePx) {
+    cv::Point2f nearest = target;
+    float best = std::numeric_limits<float>::max();
+    for (int y = bb.y; y < bb.y + bb.height; ++y)
+        for (int x = bb.x; x < bb.x + bb.width; ++x)
+            if (labels.at<int>(y, x) == k) {
+                const cv::Point2f p = cellCentre(x, y, sx, sy);
+                if (const float d = dist(p, target); d < best) {
+                    best = d;
+                    nearest = p;
+                }
+            }
+    cv::Point2f sum(0, 0);
+    int count = 0;
+    for (int y = bb.y; y < bb.y + bb.height; ++y)
+        for (int x = bb.x; x < bb.x + bb.width; ++x)
+            if (labels.at<int>(y, x) == k) {
+                const cv::Point2f p = cellCentre(x, y, sx, sy);
+                if (dist(p, nearest) > zonePx) continue;
+                sum += p;
+                ++count;
+            }
+    return {nearest, count > 0 ? sum * (1.0f / static_cast<float>(count)) : nearest};
+}
+
+}  // namespace
+
 bool isRaisedForearm(cv::Point2f upper, cv::Point2f lower, const FaceTrack& face, float handRadius, cv::Size frame,
                      float margin, const TrackerTuning& tuning) {
     const float shouldersY = face.pos.y + tuning.shoulderBelowFaceR * face.r;
@@ -157,8 +196,13 @@ std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrac
         const cv::Point2f lap = face.pos + cv::Point2f(0, tuning.lapBelowFaceR * face.r);
         const cv::Point2f upper = eMin.y < eMax.y ? eMin : eMax, lower = eMin.y < eMax.y ? eMax : eMin;
         const bool raised = isRaisedForearm(upper, lower, face, rGuess, img.size(), 2.0f * std::max(sx, sy), tuning);
-        const cv::Point2f far = raised ? upper : (dist(eMin, lap) < dist(eMax, lap) ? eMin : eMax);
-        const cv::Point2f inward = unit(cen - far);
+        cv::Point2f far = raised ? upper : (dist(eMin, lap) < dist(eMax, lap) ? eMin : eMax);
+        cv::Point2f inwardTo = cen;
+        // Larger than any arm: the room's, perhaps with a hand touching it where it comes nearest
+        // the lap (skin-none-s4, skin-s2: the ends along its axis lay in the room, far from the hand).
+        if (!raised && area > tuning.maxArmBlobDisks * static_cast<float>(CV_PI) * rGuess * rGuess / (sx * sy))
+            std::tie(far, inwardTo) = nearestCellAndZone(labels, k, bb, sx, sy, lap, tuning.bigBlobHandZoneR1 * rGuess);
+        const cv::Point2f inward = unit(inwardTo - far);
         const float blobLen = dist(far, cen);
         const cv::Point2f palm = far + inward * std::min(rGuess, blobLen);
         // The forearm direction: along the blob when a forearm is seen beyond the palm;

@@ -256,5 +256,22 @@ TEST(TrackerSynthetic, BareArmLoweredToTheEdgeKeepsItsHand) {
     EXPECT_EQ(r.handFramesLost, 0);
 }
 
+// A skin-coloured room and bare arms (tuning set skin-none-s4, hands_on_arms, 320x240): a hand
+// touching the room's skin-coloured things is one blob with them, far larger than an arm, and the
+// hand was put at the end of that blob's axis, in the room (median 22.76 %). Such a blob's hand is
+// now the cell nearest the lap (measured 5.56 %).
+TEST(TrackerSynthetic, HandTouchingASkinColouredRoomIsFoundWhereItMeetsTheBody) {
+    synth::SynthConfig cfg;
+    cfg.seed = 4;
+    cfg.background = synth::Background::Skin;
+    cfg.sleeve = synth::Sleeve::None;
+    cfg.scenario = "hands_on_arms";
+    cfg.width = 320;
+    cfg.height = 240;
+    cfg.noiseSigma = 2.0;
+    const auto r = trackAndScore(cfg, TrackerSettings{}, "skin-none-s4 hands_on_arms");
+    EXPECT_LT(r.medianErrorPct, 8.0);
+}
+
 }  // namespace
 }  // namespace hd
