@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,28 @@ synth::AccuracyReport runScenario(const std::string& scenario, int width, int he
     cfg.height = height;
     cfg.noiseSigma = 2.0;  // as the accuracy benchmark's default
     return trackAndScore(cfg, TrackerSettings{}, scenario, [frames](std::int64_t i) { return seen(frames, i); });
+}
+
+// Frames of the clip, from frame `from` on, in which every part of `parts` is tracked within
+// `radii` times its true radius of its true position.
+int framesWithPartsNearTruth(const synth::SynthConfig& cfg, std::int64_t from, std::initializer_list<PartId> parts,
+                             float radii) {
+    synth::SyntheticDriver driver(cfg);
+    EXPECT_TRUE(driver.ok()) << driver.error();
+    Tracker tracker;
+    cv::Mat frame;
+    MotionFrame t;
+    int count = 0;
+    while (driver.next(frame, t)) {
+        const MotionFrame m = tracker.track(frame, t.frameIndex, t.timeS);
+        if (t.frameIndex < from) continue;
+        bool all = true;
+        for (PartId id : parts)
+            all = all && m[id].state == TrackState::Tracking &&
+                  std::hypot(m[id].x - t[id].x, m[id].y - t[id].y) < radii * t[id].radius;
+        count += all;
+    }
+    return count;
 }
 
 TEST(TrackerSynthetic, SteeringMedianErrorBelowTwoPercent) {
@@ -168,21 +191,7 @@ TEST(TrackerSynthetic, FarPersonBothHandsFoundAtOnce) {
     cfg.faceHeightShare = 0.12;
     cfg.noiseSigma = 2.0;
     cfg.frames = 30;
-    synth::SyntheticDriver driver(cfg);
-    ASSERT_TRUE(driver.ok()) << driver.error();
-    Tracker tracker;
-    cv::Mat frame;
-    MotionFrame t;
-    int bothTracked = 0;
-    while (driver.next(frame, t)) {
-        const MotionFrame m = tracker.track(frame, t.frameIndex, t.timeS);
-        if (t.frameIndex < 3) continue;
-        const auto near = [&](PartId id) {
-            return m[id].state == TrackState::Tracking && std::hypot(m[id].x - t[id].x, m[id].y - t[id].y) < 2.0f * t[id].radius;
-        };
-        bothTracked += near(PartId::RightHand) && near(PartId::LeftHand);
-    }
-    EXPECT_EQ(bothTracked, 27);
+    EXPECT_EQ(framesWithPartsNearTruth(cfg, 3, {PartId::RightHand, PartId::LeftHand}, 2.0f), 27);
 }
 
 // A skin-coloured room (tuning set skin-s2, 640x480, steering): the cascade finds this face, and
@@ -198,19 +207,7 @@ TEST(TrackerSynthetic, FistBesideASkinColouredRoomIsAcquired) {
     cfg.background = synth::Background::Skin;
     cfg.noiseSigma = 2.0;
     cfg.frames = 30;
-    synth::SyntheticDriver driver(cfg);
-    ASSERT_TRUE(driver.ok()) << driver.error();
-    Tracker tracker;
-    cv::Mat frame;
-    MotionFrame t;
-    int onTheFist = 0;
-    while (driver.next(frame, t)) {
-        const MotionFrame m = tracker.track(frame, t.frameIndex, t.timeS);
-        const PartEstimate& hand = m[PartId::RightHand];
-        const PartEstimate& truth = t[PartId::RightHand];
-        onTheFist += hand.state == TrackState::Tracking && std::hypot(hand.x - truth.x, hand.y - truth.y) < truth.radius;
-    }
-    EXPECT_EQ(onTheFist, 30);
+    EXPECT_EQ(framesWithPartsNearTruth(cfg, 0, {PartId::RightHand}, 1.0f), 30);
 }
 
 TEST(TrackerSynthetic, ShapeTemplatesCanBeRecalibratedFromATrackedHand) {
