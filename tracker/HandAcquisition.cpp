@@ -14,15 +14,6 @@
 
 namespace hd {
 
-float newHandRadius(const HandPair& hands, const FaceTrack& face, const TrackerTuning& tuning) {
-    return hands[0].rCal > 0 ? hands[0].rCal : (hands[1].rCal > 0 ? hands[1].rCal : tuning.newHandFaceR * face.r);
-}
-
-// Seen on the real tuning set: a hand raised beside the face has its elbow below, nearer the lap,
-// so the lap rule put the hand at the elbow. An elbow is not held above the shoulders with the hand
-// hanging below it, so an end well above them is the hand. The other conditions keep the rule off
-// what only looks like it in a skin-coloured room (the tuning set skin-s2): a patch cut by the
-// frame's edges, a shelf lying across the picture, a patch beside the head.
 namespace {
 
 cv::Point2f cellCentre(int x, int y, float sx, float sy) {
@@ -59,6 +50,15 @@ std::pair<cv::Point2f, cv::Point2f> nearestCellAndZone(const cv::Mat& labels, in
 
 }  // namespace
 
+float newHandRadius(const HandPair& hands, const FaceTrack& face, const TrackerTuning& tuning) {
+    return hands[0].rCal > 0 ? hands[0].rCal : (hands[1].rCal > 0 ? hands[1].rCal : tuning.newHandFaceR * face.r);
+}
+
+// Seen on the real tuning set: a hand raised beside the face has its elbow below, nearer the lap,
+// so the lap rule put the hand at the elbow. An elbow is not held above the shoulders with the hand
+// hanging below it, so an end well above them is the hand. The other conditions keep the rule off
+// what only looks like it in a skin-coloured room (the tuning set skin-s2): a patch cut by the
+// frame's edges, a shelf lying across the picture, a patch beside the head.
 bool isRaisedForearm(cv::Point2f upper, cv::Point2f lower, const FaceTrack& face, float handRadius, cv::Size frame,
                      float margin, const TrackerTuning& tuning) {
     const float shouldersY = face.pos.y + tuning.shoulderBelowFaceR * face.r;

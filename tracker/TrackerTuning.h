@@ -297,10 +297,11 @@ struct TrackerTuning {
     float minHandBlobDisks = 0.7f;
     /// The lap, which hands rest near: this many face radii below the face.
     float lapBelowFaceR = 5.0f;
-    /// A blob of more than this many disks of the new hand's R1 is larger than any arm (a bare
-    /// forearm with its hand covers about 3, with the upper arm 6): the room's skin-coloured
-    /// things, perhaps with a hand touching them. Its hand is the cell nearest the lap, and the
-    /// palm lies one R1 in, towards the blob's cells within bigBlobHandZoneR1 of that cell.
+    /// A blob of more than this many disks of the new hand's R1 is larger than any arm (by the
+    /// body's proportions a bare forearm with its hand covers about 3, with the upper arm 6): the
+    /// room's skin-coloured things, perhaps with a hand touching them. Its hand is the cell
+    /// nearest the lap, and the palm lies one R1 in, towards the blob's cells within
+    /// bigBlobHandZoneR1 of that cell.
     float maxArmBlobDisks = 10.0f;
     float bigBlobHandZoneR1 = 2.0f;
     /// A blob longer than this many R1 from its hand end shows a forearm beyond the palm.
