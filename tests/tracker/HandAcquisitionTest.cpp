@@ -1,8 +1,17 @@
 // HandAcquisition: which end of a forearm blob is the hand when the forearm is raised.
 
+#include <cmath>
+#include <vector>
+
 #include <gtest/gtest.h>
 
+#include <opencv2/imgproc.hpp>
+
 #include "tracker/HandAcquisition.h"
+#include "tracker/SearchWindow.h"
+#include "tracker/SkinModel.h"
+#include "tracker/StaticBackground.h"
+#include "tracker/TrackerSettings.h"
 #include "tracker/TrackerTuning.h"
 
 namespace hd {
@@ -48,6 +57,27 @@ TEST(HandAcquisition, APatchCutByTheFrameIsNoRaisedForearm) {
     EXPECT_FALSE(isRaisedForearm({200, 5}, {190, 300}, face(), kHandR, kFrame, kMargin, tuning));
     EXPECT_FALSE(isRaisedForearm({3, 120}, {40, 300}, face(), kHandR, kFrame, kMargin, tuning));
     EXPECT_FALSE(isRaisedForearm({150, 100}, {120, 478}, face(), kHandR, kFrame, kMargin, tuning));
+}
+
+// A hand resting against a skin-coloured patch of the room (a door, a wall) is one blob with it.
+// The blob is far larger than any arm, so its hand is where it comes nearest the lap (face + 5 face
+// radii: (320, 350)), not an end of its axis (the patch's top or bottom, in the room).
+TEST(HandAcquisition, AHandTouchingARoomSizedBlobIsWhereTheBlobMeetsTheBody) {
+    const TrackerTuning tuning;
+    cv::Mat img(kFrame, CV_8UC3, cv::Scalar(90, 110, 60));
+    const cv::Scalar skin(120, 150, 205);  // BGR, inside the skin prior
+    cv::rectangle(img, cv::Rect(450, 150, 190, 330), skin, cv::FILLED);
+    const cv::Point2f hand(440, 350);
+    cv::circle(img, cv::Point(hand), static_cast<int>(kHandR), skin, cv::FILLED);
+    const SkinModel model;
+    const StaticBackground statics(tuning);
+    const std::vector<HandCandidate> cands =
+        findHandCandidates(img, face(), HandPair{}, model, skinLevel(TrackerSettings{}.skinThreshold), false, kHandR,
+                           {}, statics, tuning);
+    ASSERT_FALSE(cands.empty());
+    bool atTheHand = false;
+    for (const HandCandidate& c : cands) atTheHand = atTheHand || std::hypot(c.palm.x - hand.x, c.palm.y - hand.y) < kHandR;
+    EXPECT_TRUE(atTheHand) << "first candidate at " << cands.front().palm.x << ", " << cands.front().palm.y;
 }
 
 }  // namespace
