@@ -117,7 +117,10 @@ std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrac
     cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::Mat());
     cv::Mat labels, stats, cents;
     const int n = cv::connectedComponentsWithStats(mask, labels, stats, cents, 8, CV_32S);
-    const float minArea = tuning.minHandBlobDisks * static_cast<float>(CV_PI) * rGuess * rGuess / (sx * sy);
+    const float diskCells = static_cast<float>(CV_PI) * rGuess * rGuess / (sx * sy);  // a hand's disk
+    const float minArea = tuning.minHandBlobDisks * diskCells, maxArmArea = tuning.maxArmBlobDisks * diskCells;
+    // The lap, which hands rest near: a blob's hand end, and the order of the candidates.
+    const cv::Point2f lap = face.pos + cv::Point2f(0, tuning.lapBelowFaceR * face.r);
     std::vector<HandCandidate> cands;
     for (int k = 1; k < n; ++k) {
         const float area = static_cast<float>(stats.at<int>(k, cv::CC_STAT_AREA));
@@ -182,7 +185,7 @@ std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrac
         for (int y = bb.y; y < bb.y + bb.height; ++y)
             for (int x = bb.x; x < bb.x + bb.width; ++x) {
                 if (labels.at<int>(y, x) != k) continue;
-                const cv::Point2f p((static_cast<float>(x) + 0.5f) * sx, (static_cast<float>(y) + 0.5f) * sy);
+                const cv::Point2f p = cellCentre(x, y, sx, sy);
                 const float proj = (p - cen).dot(axis);
                 if (proj < pMin) {
                     pMin = proj;
@@ -193,14 +196,13 @@ std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrac
                     eMax = p;
                 }
             }
-        const cv::Point2f lap = face.pos + cv::Point2f(0, tuning.lapBelowFaceR * face.r);
         const cv::Point2f upper = eMin.y < eMax.y ? eMin : eMax, lower = eMin.y < eMax.y ? eMax : eMin;
         const bool raised = isRaisedForearm(upper, lower, face, rGuess, img.size(), 2.0f * std::max(sx, sy), tuning);
         cv::Point2f far = raised ? upper : (dist(eMin, lap) < dist(eMax, lap) ? eMin : eMax);
         cv::Point2f inwardTo = cen;
         // Larger than any arm: the room's, perhaps with a hand touching it where it comes nearest
         // the lap (skin-none-s4, skin-s2: the ends along its axis lay in the room, far from the hand).
-        if (!raised && area > tuning.maxArmBlobDisks * static_cast<float>(CV_PI) * rGuess * rGuess / (sx * sy))
+        if (!raised && area > maxArmArea)
             std::tie(far, inwardTo) = nearestCellAndZone(labels, k, bb, sx, sy, lap, tuning.bigBlobHandZoneR1 * rGuess);
         const cv::Point2f inward = unit(inwardTo - far);
         const float blobLen = dist(far, cen);
@@ -219,9 +221,8 @@ std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrac
     std::erase_if(cands, [&](const HandCandidate& c) { return dist(c.palm, face.pos) > tuning.maxHandReachFaceR * face.r; });
     // Nearest the body first: a skin-coloured patch of the room may be larger than any arm, but
     // the person's hands are in front of the chest (the working area below the face).
-    const cv::Point2f body = face.pos + cv::Point2f(0, tuning.lapBelowFaceR * face.r);
     std::sort(cands.begin(), cands.end(), [&](const HandCandidate& a, const HandCandidate& b) {
-        return dist(a.bodyEnd, body) < dist(b.bodyEnd, body);
+        return dist(a.bodyEnd, lap) < dist(b.bodyEnd, lap);
     });
     return cands;
 }

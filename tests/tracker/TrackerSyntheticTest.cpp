@@ -30,9 +30,9 @@ bool seen(Frames frames, std::int64_t index) {
     return true;
 }
 
-synth::AccuracyReport runScenario(const std::string& scenario, int width, int height, std::uint64_t seed = 1,
-                                  synth::Background background = synth::Background::Plain,
-                                  Frames frames = Frames::All) {
+// One scenario's clip as the accuracy benchmark makes it by default (noise 2).
+synth::SynthConfig clip(const std::string& scenario, int width, int height, std::uint64_t seed = 1,
+                        synth::Background background = synth::Background::Plain) {
     synth::SynthConfig cfg;
     cfg.seed = seed;
     cfg.background = background;
@@ -40,6 +40,13 @@ synth::AccuracyReport runScenario(const std::string& scenario, int width, int he
     cfg.width = width;
     cfg.height = height;
     cfg.noiseSigma = 2.0;  // as the accuracy benchmark's default
+    return cfg;
+}
+
+synth::AccuracyReport runScenario(const std::string& scenario, int width, int height, std::uint64_t seed = 1,
+                                  synth::Background background = synth::Background::Plain,
+                                  Frames frames = Frames::All) {
+    const synth::SynthConfig cfg = clip(scenario, width, height, seed, background);
     return trackAndScore(cfg, TrackerSettings{}, scenario, [frames](std::int64_t i) { return seen(frames, i); });
 }
 
@@ -183,13 +190,8 @@ TEST(TrackerSynthetic, DroppedFramesStillTracked) {
 // is a dozen cells of the 96-cell search frame and was never found; the search frame is made
 // finer until a hand's R1 spans acquireMinCellsPerR1 cells.
 TEST(TrackerSynthetic, FarPersonBothHandsFoundAtOnce) {
-    synth::SynthConfig cfg;
-    cfg.scenario = "pedals";
-    cfg.width = 640;
-    cfg.height = 480;
-    cfg.seed = 2;
+    synth::SynthConfig cfg = clip("pedals", 640, 480, 2);
     cfg.faceHeightShare = 0.12;
-    cfg.noiseSigma = 2.0;
     cfg.frames = 30;
     EXPECT_EQ(framesWithPartsNearTruth(cfg, 3, {PartId::RightHand, PartId::LeftHand}, 2.0f), 27);
 }
@@ -199,13 +201,7 @@ TEST(TrackerSynthetic, FarPersonBothHandsFoundAtOnce) {
 // fist's blob was 0.76 disks of that R1, under the smallest hand blob (0.8 disks then), and the
 // right hand was acquired on a wall patch instead (38 % of the diagonal off for the whole clip).
 TEST(TrackerSynthetic, FistBesideASkinColouredRoomIsAcquired) {
-    synth::SynthConfig cfg;
-    cfg.scenario = "steering";
-    cfg.width = 640;
-    cfg.height = 480;
-    cfg.seed = 2;
-    cfg.background = synth::Background::Skin;
-    cfg.noiseSigma = 2.0;
+    synth::SynthConfig cfg = clip("steering", 640, 480, 2, synth::Background::Skin);
     cfg.frames = 30;
     EXPECT_EQ(framesWithPartsNearTruth(cfg, 0, {PartId::RightHand}, 1.0f), 30);
 }
@@ -239,14 +235,9 @@ TEST(TrackerSynthetic, ShapeTemplatesCanBeRecalibratedFromATrackedHand) {
 // the shoulder and stay there (median 28 % over the whole drive). The arm-end rule now refuses
 // a move towards the shoulder and follows the arm back down to the hand at the edge.
 TEST(TrackerSynthetic, BareArmLoweredToTheEdgeKeepsItsHand) {
-    synth::SynthConfig cfg;
-    cfg.seed = 3;
+    synth::SynthConfig cfg = clip("drive", 320, 240, 3);
     cfg.sleeve = synth::Sleeve::None;
-    cfg.scenario = "drive";
-    cfg.width = 320;
-    cfg.height = 240;
     cfg.frames = 200;
-    cfg.noiseSigma = 2.0;
     const auto r = trackAndScore(cfg, TrackerSettings{}, "sleeve-none-s3 drive");
     EXPECT_LT(r.medianErrorPct, 2.0);
     EXPECT_LT(r.p95ErrorPct, 5.0);
@@ -258,14 +249,8 @@ TEST(TrackerSynthetic, BareArmLoweredToTheEdgeKeepsItsHand) {
 // hand was put at the end of that blob's axis, in the room (median 22.76 %). Such a blob's hand is
 // now the cell nearest the lap (measured 5.56 %).
 TEST(TrackerSynthetic, HandTouchingASkinColouredRoomIsFoundWhereItMeetsTheBody) {
-    synth::SynthConfig cfg;
-    cfg.seed = 4;
-    cfg.background = synth::Background::Skin;
+    synth::SynthConfig cfg = clip("hands_on_arms", 320, 240, 4, synth::Background::Skin);
     cfg.sleeve = synth::Sleeve::None;
-    cfg.scenario = "hands_on_arms";
-    cfg.width = 320;
-    cfg.height = 240;
-    cfg.noiseSigma = 2.0;
     const auto r = trackAndScore(cfg, TrackerSettings{}, "skin-none-s4 hands_on_arms");
     EXPECT_LT(r.medianErrorPct, 8.0);
 }
