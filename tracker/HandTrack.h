@@ -15,6 +15,8 @@
 namespace hd {
 
 struct HandTrack {
+    static constexpr int kLongAgoFrames = 1000;  ///< "long ago" for frame counters (about 33 s)
+
     bool active = false;
     TrackState state = TrackState::Lost;
     cv::Point2f pos;        ///< palm centre, pixels
@@ -25,6 +27,7 @@ struct HandTrack {
     float conf = 0;         ///< confidence 0..1
     int missFrames = 0;     ///< frames in a row without own skin
     int overlapFrames = 0;  ///< frames in a row this hand has overlapped the other one
+    int sinceOverlapFrames = kLongAgoFrames;  ///< frames since it last overlapped the other one
     float chainMass = 0;    ///< forearm skin the rings saw this frame (ring areas)
     std::vector<SupportRing> rings;
     cv::Point2f elbow;  ///< far end of the chain when last seen clear of the other hand

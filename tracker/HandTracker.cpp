@@ -142,13 +142,24 @@ void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTra
     // claim it as soon as the estimate lags the hand by about R1, and the skin centroid then
     // settles on one of the forearms. There the hand's own motion (handMotion) predicts it and
     // the skin measurement only nudges it (overArmSkinPull).
+    //
+    // Just out of an overlap with the other hand (Fig. 7, 1-a), a crossing hand may go on under the
+    // other forearm instead (exposure-s2 cross_hands). The flow at its estimate then follows that
+    // forearm's edges, which stand still, and the estimate stayed at the crossing while the hand
+    // went on. A flow much slower than the hand was moving leaves it to its velocity and its own
+    // skin (the competitors take the forearm's).
     const bool onOtherArm =
         o.active && !touchingOther && !acquiring && nearRings(t.pos, o.rings, tune.onOtherArmR1 * t.r);
+    const bool justCrossed = t.sinceOverlapFrames < tune.crossingFrames;
     bool moving = false;  // predicted by handMotion
     if (onOtherArm) {
         if (const auto moved = handMotion(img, t, tune)) {
-            pred = t.pos + *moved;
-            moving = true;
+            const bool passingUnder = justCrossed && length(moved->x, moved->y) <
+                                                         tune.crossingStillFlowShare * length(t.vel.x, t.vel.y) * stepF;
+            if (!passingUnder) {
+                pred = t.pos + *moved;
+                moving = true;
+            }
         }
     }
     const bool nearOther = o.active && dist(pred, o.pos) < tune.handsOverlapScale * (t.r + o.r);
@@ -161,6 +172,7 @@ void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTra
     // letting them compete deadlocks each estimate on the other's path. Both then read the
     // merged blob and lean on their motion prediction; identities are checked when they part.
     t.overlapFrames = nearOther ? t.overlapFrames + step : 0;
+    t.sinceOverlapFrames = nearOther ? 0 : std::min(t.sinceOverlapFrames + step, HandTrack::kLongAgoFrames);
     // The other hand, both forearms (this hand's own too: its forearm must not pull it), the face
     // and the neck.
     std::vector<Competitor> others;
@@ -230,6 +242,10 @@ void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTra
         // R1 follows the part's size: equivalent radius of its own skin (palm + finger bases).
         const float rMeas = std::sqrt(m.area / static_cast<float>(CV_PI));
         float rNew = acquiring ? rMeas : tune.handRadiusKeep * t.r + tune.handRadiusGain * rMeas;
+        // Over the other forearm just after a crossing, part of the hand may lie under that forearm:
+        // the R1 of what is left would shrink (26.7 -> 18.7 px on exposure-s2 cross_hands, the
+        // calibrated floor) and narrow the search until the hand is left behind.
+        if (moving && justCrossed) rNew = t.r;
         if (t.rCal > 0) rNew = std::clamp(rNew, tune.handRadiusMinCal * t.rCal, tune.handRadiusMaxCal * t.rCal);
         t.r = std::max(tune.minHandRadiusPx, rNew);
         if (!acquiring && t.calFrames < tune.calibrationFrames) {

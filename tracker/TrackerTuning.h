@@ -395,6 +395,12 @@ struct TrackerTuning {
     /// of its difference only (measured on the synthetic set: 0.05-0.1 keep every identity on the
     /// plain background, 0.2 does not; 0.05 is worse cluttered).
     float overArmSkinPull = 0.1f;
+    /// Up to crossingFrames after the hands overlapped (0.5 s), a hand over the other forearm may be
+    /// passing under it. Its flow is then that forearm's edges standing still: a flow below
+    /// crossingStillFlowShare of its velocity leaves it to the velocity and its own skin, and it
+    /// keeps its R1 (what the competitors leave of its skin is smaller than the hand).
+    int crossingFrames = 15;
+    float crossingStillFlowShare = 0.5f;
     /// Velocity update of a seen hand: vel x keep + (pos - prev) x gain, pixels per frame.
     float handVelocityKeep = 0.6f;
     float handVelocityGain = 0.4f;
