@@ -106,6 +106,58 @@ TEST(RealSet, LabelsAreCheckedForRadiusAndBounds) {
     EXPECT_EQ(bad2.error(), noRadius + ": frame 0, face: expected a positive radius_px");
 }
 
+// A clip as tracker_real tracks it (loadRealClip): a still is repeated and scored at its end; a
+// video's labels must lie within the frames read, and the error says when the reading stopped
+// short of the video.
+TEST(RealSet, ClipsRepeatAStillAndCheckAVideosLabels) {
+    const std::string header = "frame,time_s,part,x_px,y_px,z,radius_px,state,shape,roll_deg\n";
+    auto labelsAt = [&](const std::string& name, int frame) {
+        const std::string f = std::to_string(frame);
+        return writeTemp(name, header + f + ",0,right_hand,10,20,1,5,tracking,unknown,\n" + f +
+                                   ",0,left_hand,40,20,1,5,tracking,unknown,\n" + f + ",0,face,30,10,1,8,tracking,,\n");
+    };
+    const cv::Mat frame(48, 64, CV_8UC3, cv::Scalar(90, 120, 160));
+    const std::string still = (std::filesystem::temp_directory_path() / "realclip_still.png").string();
+    ASSERT_TRUE(cv::imwrite(still, frame));
+    const hd::bench::RealItem stillItem{"still", still, labelsAt("realclip_still.csv", 0), Mirroring::No};
+    const auto clip = hd::bench::loadRealClip(stillItem, 6, 2);
+    ASSERT_TRUE(clip) << clip.error();
+    EXPECT_TRUE(clip->still);
+    ASSERT_EQ(clip->frames.size(), 1u);
+    ASSERT_EQ(clip->order.size(), 6u);
+    EXPECT_DOUBLE_EQ(clip->timesS[3], 0.1);
+    EXPECT_FALSE(clip->labels[3]);
+    EXPECT_TRUE(clip->labels[4] && clip->labels[5]);
+    const auto tooMany = hd::bench::loadRealClip(stillItem, 6, 7);
+    ASSERT_FALSE(tooMany);
+    EXPECT_EQ(tooMany.error(), "still: expected 1 <= score frames <= still frames");
+
+    const std::string video = (std::filesystem::temp_directory_path() / "realclip_video.avi").string();
+    {
+        cv::VideoWriter writer(video, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30.0, frame.size());
+        ASSERT_TRUE(writer.isOpened());
+        for (int i = 0; i < 5; ++i) writer.write(frame);
+    }
+    const std::string late = labelsAt("realclip_late.csv", 4);
+    const auto whole = hd::bench::loadRealClip({"video", video, late, Mirroring::No}, 6, 2);
+    ASSERT_TRUE(whole) << whole.error();
+    EXPECT_FALSE(whole->still);
+    EXPECT_EQ(whole->frames.size(), 5u);
+    EXPECT_TRUE(whole->labels[4]);
+    const auto cut = hd::bench::loadRealClip({"video", video, late, Mirroring::No}, 6, 2, 3);
+    ASSERT_FALSE(cut);
+    EXPECT_EQ(cut.error(), late + ": labels frame 4 of a video with 3 frames read (at most 3 are read)");
+    const std::string past = labelsAt("realclip_past.csv", 9);
+    const auto beyond = hd::bench::loadRealClip({"video", video, past, Mirroring::No}, 6, 2);
+    ASSERT_FALSE(beyond);
+    EXPECT_EQ(beyond.error(), past + ": labels frame 9 of a video with 5 frames");
+
+    const std::string missing = (std::filesystem::temp_directory_path() / "realclip_missing.jpg").string();
+    const auto none = hd::bench::loadRealClip({"missing", missing, late, Mirroring::No}, 6, 2);
+    ASSERT_FALSE(none);
+    EXPECT_EQ(none.error(), missing + ": cannot read as an image or a video");
+}
+
 // The committed set: every item's media loads (a still at most 640 wide, a video too), and its
 // labels load and lie inside the frame; a still shows the face and both hands.
 TEST(RealSet, CommittedSetLoads) {

@@ -49,7 +49,7 @@ target_link_libraries(osc_bench PRIVATE handdrive_net handdrive_sim CLI11::CLI11
 # the goals. handdrive_real_set reads the set's manifest and labels (unit-tested in tests/synth).
 add_library(handdrive_real_set RealSet.cpp)
 target_include_directories(handdrive_real_set PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(handdrive_real_set PUBLIC handdrive_tracker PRIVATE handdrive_warnings)
+target_link_libraries(handdrive_real_set PUBLIC handdrive_tracker PRIVATE opencv_imgcodecs opencv_videoio handdrive_warnings)
 add_executable(tracker_real TrackerReal.cpp)
 target_link_libraries(tracker_real PRIVATE handdrive_real_set handdrive_tracker handdrive_synth_tools opencv_imgcodecs opencv_videoio
   CLI11::CLI11 handdrive_warnings)

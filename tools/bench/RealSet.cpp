@@ -3,6 +3,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+
 #include "tracker/CsvFields.h"
 #include "tracker/MotionCsv.h"
 
@@ -82,6 +85,55 @@ std::expected<std::vector<MotionFrame>, std::string> readRealLabels(const std::s
                 return std::unexpected(where + ": position outside the " + std::to_string(width) + "x" + std::to_string(height) + " frame");
         }
     return frames;
+}
+
+std::expected<RealClip, std::string> loadRealClip(const RealItem& item, int stillFrames, int scoreFrames,
+                                                  int maxVideoFrames) {
+    constexpr double kStillFps = 30.0;
+    if (stillFrames < 1 || scoreFrames < 1 || scoreFrames > stillFrames)
+        return std::unexpected(item.name + ": expected 1 <= score frames <= still frames");
+    RealClip clip;
+    cv::Mat image = cv::imread(item.mediaPath, cv::IMREAD_COLOR);
+    if (image.empty()) {
+        cv::VideoCapture video(item.mediaPath);
+        if (!video.isOpened()) return std::unexpected(item.mediaPath + ": cannot read as an image or a video");
+        double fps = video.get(cv::CAP_PROP_FPS);
+        if (!(fps > 1.0 && fps < 240.0)) fps = kStillFps;
+        cv::Mat frame;
+        while (static_cast<int>(clip.frames.size()) < maxVideoFrames && video.read(frame)) {
+            clip.order.push_back(clip.frames.size());
+            clip.timesS.push_back(static_cast<double>(clip.frames.size()) / fps);
+            clip.frames.push_back(frame.clone());
+        }
+        if (clip.frames.empty()) return std::unexpected(item.mediaPath + ": the video has no frame");
+        clip.still = false;
+    } else {
+        clip.frames.push_back(image);
+        for (int i = 0; i < stillFrames; ++i) {
+            clip.order.push_back(0);
+            clip.timesS.push_back(i / kStillFps);
+        }
+    }
+    const cv::Mat& first = clip.frames.front();
+    auto labels = readRealLabels(item.labelsPath, first.cols, first.rows);
+    if (!labels) return std::unexpected(labels.error());
+    clip.labels.assign(clip.order.size(), std::nullopt);
+    if (clip.still) {
+        if (labels->size() != 1 || labels->front().frameIndex != 0)
+            return std::unexpected(item.labelsPath + ": a still image takes exactly one labelled frame, frame 0");
+        for (std::size_t i = clip.order.size() - static_cast<std::size_t>(scoreFrames); i < clip.order.size(); ++i)
+            clip.labels[i] = labels->front();
+        return clip;
+    }
+    const bool cut = clip.order.size() == static_cast<std::size_t>(maxVideoFrames);
+    for (const MotionFrame& label : *labels) {
+        if (label.frameIndex >= static_cast<std::int64_t>(clip.order.size()))
+            return std::unexpected(item.labelsPath + ": labels frame " + std::to_string(label.frameIndex) +
+                                   " of a video with " + std::to_string(clip.order.size()) + " frames" +
+                                   (cut ? " read (at most " + std::to_string(maxVideoFrames) + " are read)" : ""));
+        clip.labels[static_cast<std::size_t>(label.frameIndex)] = label;
+    }
+    return clip;
 }
 
 }  // namespace hd::bench

@@ -20,19 +20,15 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <expected>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/videoio.hpp>
 
 #include "tools/bench/HandDriveUnderTest.h"
 #include "tools/bench/RealSet.h"
@@ -43,66 +39,9 @@
 namespace {
 
 constexpr std::string_view kTool = "tracker_real";
-constexpr double kStillFps = 30.0;
 constexpr double kHandGoalPct = 3.0;  // issue 9: hands within 3 % of the diagonal
-constexpr int kMaxVideoFrames = 900;  // 30 s at 30 fps: the set is meant to be a few seconds a video
 
 int fail(const std::string& message) { return hd::tools::failWith(kTool, message); }
-
-/// The frames an item is tracked on and, per frame, the labels it is scored against (if any).
-struct Clip {
-    std::vector<cv::Mat> frames;  // distinct frames; `order` says which one each step shows
-    std::vector<std::size_t> order;
-    std::vector<double> timesS;
-    std::vector<std::optional<hd::MotionFrame>> labels;  // per step: scored against this, or not scored
-    bool still = true;
-};
-
-std::expected<Clip, std::string> loadClip(const hd::bench::RealItem& item, int stillFrames, int scoreFrames) {
-    Clip clip;
-    cv::Mat image = cv::imread(item.mediaPath, cv::IMREAD_COLOR);
-    if (image.empty()) {
-        cv::VideoCapture video(item.mediaPath);
-        if (!video.isOpened()) return std::unexpected(item.mediaPath + ": cannot read as an image or a video");
-        double fps = video.get(cv::CAP_PROP_FPS);
-        if (!(fps > 1.0 && fps < 240.0)) fps = kStillFps;
-        cv::Mat frame;
-        while (static_cast<int>(clip.frames.size()) < kMaxVideoFrames && video.read(frame)) {
-            clip.order.push_back(clip.frames.size());
-            clip.timesS.push_back(static_cast<double>(clip.frames.size()) / fps);
-            clip.frames.push_back(frame.clone());
-        }
-        if (clip.frames.empty()) return std::unexpected(item.mediaPath + ": the video has no frame");
-        clip.still = false;
-    } else {
-        clip.frames.push_back(image);
-        for (int i = 0; i < stillFrames; ++i) {
-            clip.order.push_back(0);
-            clip.timesS.push_back(i / kStillFps);
-        }
-    }
-    const cv::Mat& first = clip.frames.front();
-    auto labels = hd::bench::readRealLabels(item.labelsPath, first.cols, first.rows);
-    if (!labels) return std::unexpected(labels.error());
-    clip.labels.assign(clip.order.size(), std::nullopt);
-    if (clip.still) {
-        if (labels->size() != 1 || labels->front().frameIndex != 0)
-            return std::unexpected(item.labelsPath + ": a still image takes exactly one labelled frame, frame 0");
-        for (std::size_t i = clip.order.size() - static_cast<std::size_t>(scoreFrames); i < clip.order.size(); ++i)
-            clip.labels[i] = labels->front();
-    } else {
-        for (const hd::MotionFrame& label : *labels) {
-            if (label.frameIndex >= static_cast<std::int64_t>(clip.order.size()))
-                return std::unexpected(item.labelsPath + ": labels frame " + std::to_string(label.frameIndex) + " of a video with " +
-                                       std::to_string(clip.order.size()) + " frames" +
-                                       (clip.order.size() == static_cast<std::size_t>(kMaxVideoFrames)
-                                            ? " read (at most " + std::to_string(kMaxVideoFrames) + " are read)"
-                                            : std::string()));
-            clip.labels[static_cast<std::size_t>(label.frameIndex)] = label;
-        }
-    }
-    return clip;
-}
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -131,7 +70,7 @@ double distancePct(const hd::PartEstimate& a, const hd::PartEstimate& b, double 
     return 100.0 * std::hypot(a.x - b.x, a.y - b.y) / diagonal;
 }
 
-ItemScore runItem(hd::synth::TrackerUnderTest& tracker, const hd::bench::RealItem& item, const Clip& clip,
+ItemScore runItem(hd::synth::TrackerUnderTest& tracker, const hd::bench::RealItem& item, const hd::bench::RealClip& clip,
                   const std::string& csvOut) {
     ItemScore score;
     score.name = item.name;
@@ -265,9 +204,9 @@ int main(int argc, char** argv) {
         std::filesystem::create_directories(outDir, ec);
         if (ec) return fail(outDir + ": cannot create the folder (" + ec.message() + ")");
     }
-    std::vector<Clip> clips;
+    std::vector<hd::bench::RealClip> clips;
     for (const auto& item : *items) {
-        auto clip = loadClip(item, stillFrames, scoreFrames);
+        auto clip = hd::bench::loadRealClip(item, stillFrames, scoreFrames);
         if (!clip) return fail(clip.error());
         clips.push_back(std::move(*clip));
     }
