@@ -153,9 +153,14 @@ TEST(RealSet, ClipsRepeatAStillAndCheckAVideosLabels) {
     EXPECT_EQ(beyond.error(), past + ": labels frame 9 of a video with 5 frames");
 
     const std::string missing = (std::filesystem::temp_directory_path() / "realclip_missing.jpg").string();
+    std::filesystem::remove(missing);
     const auto none = hd::bench::loadRealClip({"missing", missing, late, Mirroring::No}, 6, 2);
     ASSERT_FALSE(none);
-    EXPECT_EQ(none.error(), missing + ": cannot read as an image or a video");
+    EXPECT_EQ(none.error(), missing + ": no such file");
+    const std::string garbage = writeTemp("realclip_garbage.jpg", "not a picture\n");
+    const auto unreadable = hd::bench::loadRealClip({"garbage", garbage, late, Mirroring::No}, 6, 2);
+    ASSERT_FALSE(unreadable);
+    EXPECT_EQ(unreadable.error(), garbage + ": cannot read as an image or a video (no frame decodes)");
 }
 
 // The committed set: every item's media loads (a still at most 640 wide, a video too), and its

@@ -92,10 +92,14 @@ std::expected<RealClip, std::string> loadRealClip(const RealItem& item, int stil
     constexpr double kStillFps = 30.0;
     if (stillFrames < 1 || scoreFrames < 1 || scoreFrames > stillFrames)
         return std::unexpected(item.name + ": expected 1 <= score frames <= still frames");
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(item.mediaPath, ec)) return std::unexpected(item.mediaPath + ": no such file");
     RealClip clip;
     cv::Mat image = cv::imread(item.mediaPath, cv::IMREAD_COLOR);
     if (image.empty()) {
-        cv::VideoCapture video(item.mediaPath);
+        // FFmpeg only: OpenCV's other backends (gphoto2 scans the USB devices, and leaks what it
+        // scanned) have nothing to say about a file.
+        cv::VideoCapture video(item.mediaPath, cv::CAP_FFMPEG);
         if (!video.isOpened()) return std::unexpected(item.mediaPath + ": cannot read as an image or a video");
         double fps = video.get(cv::CAP_PROP_FPS);
         if (!(fps > 1.0 && fps < 240.0)) fps = kStillFps;
@@ -105,7 +109,8 @@ std::expected<RealClip, std::string> loadRealClip(const RealItem& item, int stil
             clip.timesS.push_back(static_cast<double>(clip.frames.size()) / fps);
             clip.frames.push_back(frame.clone());
         }
-        if (clip.frames.empty()) return std::unexpected(item.mediaPath + ": the video has no frame");
+        if (clip.frames.empty())
+            return std::unexpected(item.mediaPath + ": cannot read as an image or a video (no frame decodes)");
         clip.still = false;
     } else {
         clip.frames.push_back(image);
