@@ -247,10 +247,6 @@ TEST(TrackerSynthetic, BareArmLoweredToTheEdgeKeepsItsHand) {
     EXPECT_EQ(r.handFramesLost, 0);
 }
 
-// A skin-coloured room and bare arms (tuning set skin-none-s4, hands_on_arms, 320x240): a hand
-// touching the room's skin-coloured things is one blob with them, far larger than an arm, and the
-// hand was put at the end of that blob's axis, in the room (median 22.76 %). Such a blob's hand is
-// now the cell nearest the lap (measured 5.56 %).
 // The tuning set exposure-s2: the left hand comes out of the crossing under the right forearm.
 // Carried by the flow of that forearm's edges, its estimate stayed at the crossing (median 4.08 %,
 // the hands swapped when they crossed back).
@@ -262,6 +258,10 @@ TEST(TrackerSynthetic, HandPassingUnderTheOtherForearmIsFollowed) {
     EXPECT_EQ(r.identitySwaps, 0);
 }
 
+// A skin-coloured room and bare arms (tuning set skin-none-s4, hands_on_arms, 320x240): a hand
+// touching the room's skin-coloured things is one blob with them, far larger than an arm, and the
+// hand was put at the end of that blob's axis, in the room (median 22.76 %). Such a blob's hand is
+// now the cell nearest the lap (measured 5.56 %).
 TEST(TrackerSynthetic, HandTouchingASkinColouredRoomIsFoundWhereItMeetsTheBody) {
     synth::SynthConfig cfg = clip("hands_on_arms", 320, 240, 4, synth::Background::Skin);
     cfg.sleeve = synth::Sleeve::None;
