@@ -9,7 +9,7 @@ namespace hd {
 
 void HandIdentity::reset() {
     mergedFrames_ = 0;
-    sinceSeparated_ = kSeparatedLongAgo;
+    sinceSeparated_ = HandTrack::kLongAgoFrames;
 }
 
 void HandIdentity::update(HandPair& hands, int step) {

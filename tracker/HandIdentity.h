@@ -23,12 +23,9 @@ public:
     void update(HandPair& hands, int step);
 
 private:
-    // Before any overlap: "separated long ago".
-    static constexpr int kSeparatedLongAgo = 1000;
-
     const TrackerTuning& tuning_;
     int mergedFrames_ = 0;
-    int sinceSeparated_ = kSeparatedLongAgo;
+    int sinceSeparated_ = HandTrack::kLongAgoFrames;  // before any overlap: separated long ago
 };
 
 }  // namespace hd

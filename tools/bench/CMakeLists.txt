@@ -51,8 +51,8 @@ add_library(handdrive_real_set RealSet.cpp)
 target_include_directories(handdrive_real_set PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(handdrive_real_set PUBLIC handdrive_tracker PRIVATE opencv_imgcodecs opencv_videoio handdrive_warnings)
 add_executable(tracker_real TrackerReal.cpp)
-target_link_libraries(tracker_real PRIVATE handdrive_real_set handdrive_tracker handdrive_synth_tools opencv_imgcodecs opencv_videoio
-  CLI11::CLI11 handdrive_warnings)
+target_link_libraries(tracker_real PRIVATE handdrive_real_set handdrive_tracker handdrive_synth_tools CLI11::CLI11
+  handdrive_warnings)
 target_compile_definitions(tracker_real PRIVATE HANDDRIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # Runs on the whole set and checks only that every item and label loads and every item runs: the
 # tracker does not meet the real set's goals yet, so no accuracy is asserted (run it by hand for
