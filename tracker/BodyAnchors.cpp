@@ -102,6 +102,7 @@ UpperArm findUpperArm(const cv::Mat& img, const FaceTrack& face, int hand, bool 
         chestSkin += skin.probability(c[0], c[1], c[2]) > skinThreshold;
     }
     const bool chestIsClothing = chestSeen > 0 && chestSkin * 2 < chestSeen;
+    arm.seen = bestShare >= 0.0f && chestSeen > 0;
     arm.bare = chestIsClothing && bestShare >= tuning.bareUpperArmShare;
     return arm;
 }

@@ -28,6 +28,7 @@ struct UpperArm {
     cv::Point2f elbow;     ///< pixels
     float radius = 0;      ///< half its width, pixels
     bool bare = false;     ///< its skin is seen (no sleeve over it): it is skin the hands do not own
+    bool seen = false;     ///< enough of its middle and of the chest beside it was in view to judge `bare`
     /// The arm as a competitor for skin cells (a capsule).
     Competitor competitor() const { return {shoulder, radius, elbow}; }
 };

@@ -26,6 +26,7 @@ void HandTracker::reset() {
         h = HandTrack{};
         h.shape = HandShapeClassifier(settings_.shapeHysteresisFrames, settings_.shapeMargin);
     }
+    upperArms_ = {};
 }
 
 void HandTracker::deactivateAll() {
@@ -119,12 +120,28 @@ void HandTracker::acquire(const cv::Mat& img, const FaceTracker& face, const Ski
 // Tracking
 // ---------------------------------------------------------------------------------------------
 
+// Sleeves do not come off while a person drives: an upper arm that was bare and is now hidden
+// (the hands and forearms in front of it, the samples beside them left out) stays bare, hanging
+// as it last did. Judged afresh it read "not bare" (no samples), and on the tuning set
+// sleeve-none-s3 (drive, 640x480) a hand resting in front of the other upper arm was then moved
+// up that arm by the arm-end rule and stayed on its shoulder for the rest of the drive. (An arm
+// that reads clothed is believed at once: a memory of 2 s for those too, against a raised arm
+// read beside itself, cost 13 Fig. 7 swaps on the tuning sets.)
 void HandTracker::findUpperArms(const cv::Mat& img, const FaceTrack& face, const SkinModel& skin) {
-    for (int h = 0; h < 2; ++h)
-        upperArms_[static_cast<std::size_t>(h)] =
-            face.active ? findUpperArm(img, face, h, settings_.mirrored, hands_, skin,
-                                       hd::skinLevel(settings_.skinThreshold), tuning_)
-                        : UpperArm{};
+    for (std::size_t h = 0; h < 2; ++h) {
+        UpperArm& arm = upperArms_[h];
+        if (!face.active) {
+            arm = UpperArm{};
+            continue;
+        }
+        UpperArm now = findUpperArm(img, face, static_cast<int>(h), settings_.mirrored, hands_, skin,
+                                    hd::skinLevel(settings_.skinThreshold), tuning_);
+        if (!now.seen && arm.bare) {
+            now.elbow = now.shoulder + (arm.elbow - arm.shoulder);
+            now.bare = true;
+        }
+        arm = now;
+    }
 }
 
 void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTracker& faceTracker,
@@ -296,7 +313,8 @@ void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTra
 // inside.
 std::optional<float> HandTracker::armRunEnd(const cv::Mat& img, const HandTrack& t, const HandTrack& o,
                                             const FaceTrack& face, const SkinModel& skin, cv::Point2f u,
-                                            bool edgeEnds) const {
+                                            bool edgeEnds, bool* endedAtUpperArm) const {
+    if (endedAtUpperArm) *endedAtUpperArm = false;
     const TrackerTuning& tune = tuning_;
     const cv::Point2f n(-u.y, u.x);
     const float step = tune.armEndStepR1 * t.r;
@@ -348,7 +366,11 @@ std::optional<float> HandTracker::armRunEnd(const cv::Mat& img, const HandTrack&
             const cv::Vec3b c = ycc.at<cv::Vec3b>(0, 3 * s + a);
             skinCount += skin.probability(c[0], c[1], c[2]) > level;
         }
-        if (skinCount < tune.armEndMinSkinSamples || onUpperArm[i]) break;
+        if (onUpperArm[i]) {
+            if (endedAtUpperArm) *endedAtUpperArm = true;
+            break;
+        }
+        if (skinCount < tune.armEndMinSkinSamples) break;
         run = s + 1;
     }
     // Ended where it had to (at the edge, or before it when an edge was not asked for), and not
@@ -365,20 +387,23 @@ void HandTracker::followArmToItsEnd(const cv::Mat& img, int h, HandTrack& t, con
     if (t.rings.empty()) return;
     const cv::Point2f u = unit(t.pos - cv::Point2f{t.rings[0].x, t.rings[0].y});
     if (!(std::abs(u.x) + std::abs(u.y) > 0.0f)) return;
-    const auto ahead = armRunEnd(img, t, o, face, skin, u, false);
-    if (!ahead) return;
+    bool aheadAtUpperArm = false;
+    const auto ahead = armRunEnd(img, t, o, face, skin, u, false, &aheadAtUpperArm);
+    if (!ahead && !aheadAtUpperArm) return;
     const cv::Point2f shoulder = face.active ? shoulderOf(face, h, settings_.mirrored, tuning_) : cv::Point2f{};
     const auto nearerShoulder = [&](cv::Point2f p) {
         return face.active && dist(p, shoulder) < dist(t.pos, shoulder) - tuning_.armEndShoulderSlackR1 * t.r;
     };
-    if (!nearerShoulder(t.pos + u * *ahead)) {
+    if (ahead && !nearerShoulder(t.pos + u * *ahead)) {
         t.pos += u * *ahead;
         t.vel = {0, 0};
         return;
     }
-    // The run ahead was long and led to the shoulder: the estimate is in the middle of a bare
-    // arm, and the run back through the chain may end at the hand. (Without that, skin down to
-    // the bottom edge is as likely a forearm whose elbow is out of the picture.)
+    // The run ahead was long and led to the shoulder, or ran into a bare upper arm: the estimate
+    // is in the middle of a bare arm, and the run back through the chain may end at the hand.
+    // (Without that, skin down to the bottom edge is as likely a forearm whose elbow is out of the
+    // picture.) The upper arm: one hidden behind the hands stays bare (findUpperArms), and the run
+    // ahead then stops at it instead of climbing it to the shoulder.
     const auto back = armRunEnd(img, t, o, face, skin, -u, true);
     if (back && !nearerShoulder(t.pos - u * *back)) {
         t.pos -= u * *back;

@@ -54,20 +54,23 @@ public:
 
 private:
     void start(int h, cv::Point2f palm, cv::Point2f forearmTowards, float r);
-    /// Finds both upper arms (BodyAnchors) for this frame; none are bare without a face.
+    /// Finds both upper arms (BodyAnchors) for this frame; none are bare without a face, and a
+    /// bare arm hidden this frame (UpperArm::seen false) stays bare.
     void findUpperArms(const cv::Mat& img, const FaceTrack& face, const SkinModel& skin);
     /// Distance along `u` (unit) from the hand to the palm at the end of the skin run that way,
     /// or none when the run gives no clear end; `edgeEnds`: only a run whose skin goes on to the
-    /// frame's bottom edge ends (there).
+    /// frame's bottom edge ends (there). `endedAtUpperArm` (optional): set when the run stopped at a
+    /// bare upper arm, whatever its length.
     std::optional<float> armRunEnd(const cv::Mat& img, const HandTrack& t, const HandTrack& o, const FaceTrack& face,
-                                   const SkinModel& skin, cv::Point2f u, bool edgeEnds) const;
+                                   const SkinModel& skin, cv::Point2f u, bool edgeEnds,
+                                   bool* endedAtUpperArm = nullptr) const;
     void followArmToItsEnd(const cv::Mat& img, int h, HandTrack& t, const HandTrack& o, const FaceTrack& face,
                            const SkinModel& skin) const;
 
     const TrackerSettings& settings_;
     const TrackerTuning& tuning_;
     HandPair hands_;
-    std::array<UpperArm, 2> upperArms_{};  ///< this frame's upper arms, [0] = the right
+    std::array<UpperArm, 2> upperArms_{};  ///< this frame's upper arms, [0] = the right (see findUpperArms)
     SearchWindow handWindow_;     ///< reused buffers
     SearchWindow forearmWindow_;  ///< reused buffers
 };

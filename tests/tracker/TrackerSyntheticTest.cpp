@@ -258,6 +258,19 @@ TEST(TrackerSynthetic, HandPassingUnderTheOtherForearmIsFollowed) {
     EXPECT_EQ(r.identitySwaps, 0);
 }
 
+// The tuning set sleeve-none-s3, drive at 640x480: the right hand rests in front of the bare left
+// upper arm while the left hand goes down. Hidden behind the hands, that arm read "not bare", the
+// arm-end rule ran on up it, and the right hand's estimate stayed on the left shoulder from frame
+// 48 on (p95 24.78 %, 1 swap in these 200 frames). A hidden bare arm now stays bare (5.84 %, 0).
+TEST(TrackerSynthetic, HandRestingOnAHiddenBareUpperArmStaysThere) {
+    synth::SynthConfig cfg = clip("drive", 640, 480, 3);
+    cfg.sleeve = synth::Sleeve::None;
+    cfg.frames = 200;
+    const auto r = trackAndScore(cfg, TrackerSettings{}, "sleeve-none-s3 drive 640x480");
+    EXPECT_LT(r.p95ErrorPct, 8.0);
+    EXPECT_EQ(r.identitySwaps, 0);
+}
+
 // A skin-coloured room and bare arms (tuning set skin-none-s4, hands_on_arms, 320x240): a hand
 // touching the room's skin-coloured things is one blob with them, far larger than an arm, and the
 // hand was put at the end of that blob's axis, in the room (median 22.76 %). Such a blob's hand is
