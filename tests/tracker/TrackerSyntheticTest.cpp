@@ -232,16 +232,21 @@ TEST(TrackerSynthetic, ShapeTemplatesCanBeRecalibratedFromATrackedHand) {
     EXPECT_FALSE(tracker.calibrateShape(PartId::LeftHand, HandShape::Unknown));
 }
 
+// The first 200 frames of the tuning set sleeve-none-s3's drive (bare arms).
+synth::SynthConfig bareArmsDrive(int width, int height) {
+    synth::SynthConfig cfg = clip("drive", width, height, 3);
+    cfg.sleeve = synth::Sleeve::None;
+    cfg.frames = 200;
+    return cfg;
+}
+
 // Bare arms (tuning set sleeve-none-s3, drive, first 200 frames): the left hand rests with its
 // forearm pointing at the camera, so its chain starts downwards; when the hand drops to the
 // bottom edge (reverse), the chain slips past it and the estimate used to climb the bare arm to
 // the shoulder and stay there (median 28 % over the whole drive). The arm-end rule now refuses
 // a move towards the shoulder and follows the arm back down to the hand at the edge.
 TEST(TrackerSynthetic, BareArmLoweredToTheEdgeKeepsItsHand) {
-    synth::SynthConfig cfg = clip("drive", 320, 240, 3);
-    cfg.sleeve = synth::Sleeve::None;
-    cfg.frames = 200;
-    const auto r = trackAndScore(cfg, TrackerSettings{}, "sleeve-none-s3 drive");
+    const auto r = trackAndScore(bareArmsDrive(320, 240), TrackerSettings{}, "sleeve-none-s3 drive");
     EXPECT_LT(r.medianErrorPct, 2.0);
     EXPECT_LT(r.p95ErrorPct, 5.0);
     EXPECT_EQ(r.handFramesLost, 0);
@@ -263,10 +268,7 @@ TEST(TrackerSynthetic, HandPassingUnderTheOtherForearmIsFollowed) {
 // arm-end rule ran on up it, and the right hand's estimate stayed on the left shoulder from frame
 // 48 on (p95 24.78 %, 1 swap in these 200 frames). A hidden bare arm now stays bare (5.84 %, 0).
 TEST(TrackerSynthetic, HandRestingOnAHiddenBareUpperArmStaysThere) {
-    synth::SynthConfig cfg = clip("drive", 640, 480, 3);
-    cfg.sleeve = synth::Sleeve::None;
-    cfg.frames = 200;
-    const auto r = trackAndScore(cfg, TrackerSettings{}, "sleeve-none-s3 drive 640x480");
+    const auto r = trackAndScore(bareArmsDrive(640, 480), TrackerSettings{}, "sleeve-none-s3 drive 640x480");
     EXPECT_LT(r.p95ErrorPct, 8.0);
     EXPECT_EQ(r.identitySwaps, 0);
 }
