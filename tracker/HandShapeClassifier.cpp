@@ -193,6 +193,26 @@ float fingerReach(const cv::Mat& mask, cv::Point2f palmCentre, float palmRadius,
     return d[static_cast<std::size_t>(k)] / palmRadius;
 }
 
+float fingerCellShare(const cv::Mat& ownMask, const cv::Mat& palmCore) {
+    if (ownMask.empty() || ownMask.type() != CV_8UC1 || palmCore.size() != ownMask.size() || palmCore.type() != CV_8UC1)
+        return 0.0f;
+    int own = 0, fingers = 0;
+    for (int j = 0; j < ownMask.rows; ++j) {
+        const std::uint8_t* o = ownMask.ptr<std::uint8_t>(j);
+        const std::uint8_t* c = palmCore.ptr<std::uint8_t>(j);
+        for (int i = 0; i < ownMask.cols; ++i) {
+            if (!o[i]) continue;
+            ++own;
+            fingers += c[i] == 0;
+        }
+    }
+    return own > 0 ? static_cast<float>(fingers) / static_cast<float>(own) : 0.0f;
+}
+
+float reachWithFingerCells(float reach, float fingerShare) {
+    return reach + kFingerShareWeight * (fingerShare - kFistFingerShare);
+}
+
 void HandShapeClassifier::setTemplate(HandShape shape, const ShapeHistogram& h) {
     if (shape == HandShape::Open) open_ = h;
     if (shape == HandShape::Fist) fist_ = h;

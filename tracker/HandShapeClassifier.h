@@ -50,6 +50,25 @@ float fingerReach(const cv::Mat& mask, cv::Point2f palmCentre, float palmRadius,
 /// the radial histograms decide.
 inline constexpr float kOpenReach = 1.27f;
 inline constexpr float kFistReach = 1.24f;
+
+/// Finger cells (beyond the paper): the share of the hand's own cells `ownMask` (8UC1) that are not
+/// in `palmCore` (8UC1, same size: the skin opened by the 5x5 ellipse of the search window, which
+/// removes fingers and keeps the palm and the forearm). 0 when undefined.
+float fingerCellShare(const cv::Mat& ownMask, const cv::Mat& palmCore);
+/// The reach a vote compares with kOpenReach and kFistReach, once the finger cells are counted:
+/// reach + kFingerShareWeight * (share - kFistFingerShare). A square fist's corners reach about
+/// 1.4 palm radii, as far as short fingers (fists read open on the tuning sets' `drive`), but its
+/// cells are nearly all palm core. On the clean tuning sets a fist's own cells are a median 1.2 %
+/// finger cells and an open hand's 7 %; the weight is the best single line through the two
+/// measures there (per-frame votes 90.8 -> 92.6 % right).
+inline constexpr float kFingerShareWeight = 4.0f;
+inline constexpr float kFistFingerShare = 0.036f;
+/// Below this R1 (pixels) a finger is under 3 px wide and the opening removes the resampled
+/// edge's steps as much as fingers: the reach votes alone (the tuning set far-s2 at 320x240:
+/// shape 81.7 % with the reach alone, 79.3 % with the finger cells at every size, 80.6 % with them
+/// from 8 px).
+inline constexpr float kFingerCellsMinRadiusPx = 8.0f;
+float reachWithFingerCells(float reach, float fingerShare);
 /// Cells further than this (palm radii) on the far side are a limb, not fingers; cells within the
 /// cone of cosine kLimbCos around that limb's direction are left out of the reach.
 inline constexpr float kLimbReach = 2.2f;
@@ -99,6 +118,10 @@ public:
     /// from kFistReach down, the histogram vote between.
     HandShape vote(const ShapeHistogram& h, float reach) const;
     HandShape update(const ShapeHistogram& h, float reach) { return hysteresis_.update(vote(h, reach)); }
+    /// With the finger-cell share too (fingerCellShare()): votes on reachWithFingerCells().
+    HandShape update(const ShapeHistogram& h, float reach, float fingerShare) {
+        return update(h, reach > 0.0f ? reachWithFingerCells(reach, fingerShare) : reach);
+    }
     /// Votes and runs the hysteresis; returns the reported shape.
     HandShape update(const ShapeHistogram& h) { return hysteresis_.update(vote(h)); }
     /// Feeds an Unknown vote (hand not measured this frame).

@@ -8,6 +8,7 @@
 
 #include "tracker/Centroid.h"
 #include "tracker/ChainModel.h"
+#include "tracker/GridMorphology.h"
 #include "tracker/HandShapeClassifier.h"
 #include "tracker/PointMath.h"
 #include "tracker/SkinModel.h"
@@ -289,6 +290,41 @@ TEST(FingerReach, FistShortOpenLongForearmIgnored) {
     EXPECT_EQ(cls.vote(openH, kFistReach - 0.05f), HandShape::Fist);
     EXPECT_EQ(cls.vote(defaultFistTemplate(), kOpenReach + 0.05f), HandShape::Open);
     EXPECT_EQ(cls.vote(openH, 0.0f), cls.vote(openH));
+}
+
+// Finger cells: what the palm's opening removes. A squarish fist (its corners reach past
+// kOpenReach) has almost none and votes fist once they are counted; an open hand's fingers are
+// most of what the opening removes, and it still votes open.
+TEST(FingerCellShare, SquarishFistHasNoFingersOpenHandHas) {
+    cv::Mat fist = cv::Mat::zeros(40, 40, CV_8UC1);
+    cv::rectangle(fist, cv::Point(12, 14), cv::Point(28, 26), 255, cv::FILLED);
+    cv::rectangle(fist, cv::Point(14, 12), cv::Point(26, 28), 255, cv::FILLED);
+    for (const cv::Point corner : {cv::Point(14, 14), cv::Point(26, 14), cv::Point(14, 26), cv::Point(26, 26)})
+        cv::circle(fist, corner, 2, 255, cv::FILLED);
+    cv::Mat open = cv::Mat::zeros(40, 40, CV_8UC1);
+    cv::circle(open, cv::Point(20, 20), 6, 255, cv::FILLED);
+    for (int dx : {-6, -2, 2, 6}) cv::line(open, cv::Point(20 + dx / 2, 20), cv::Point(20 + dx, 7), 255, 2);
+    cv::Mat fistCore, openCore;
+    openEllipse5(fist, fistCore);
+    openEllipse5(open, openCore);
+    const float fistShare = fingerCellShare(fist, fistCore), openShare = fingerCellShare(open, openCore);
+    EXPECT_LT(fistShare, 0.03f);
+    EXPECT_GT(openShare, 0.2f);
+    const cv::Point2f c(20, 20), away(0, -1);
+    const float fistReach = fingerReach(fist, c, 7.5f, away);  // the grid's inscribed disk is a little short
+    EXPECT_GT(fistReach, kOpenReach);  // the corners: alone, the reach calls this square open
+    // Counted, the finger cells take it out of the open votes (into the dead zone, where the
+    // histograms decide); the open hand stays open.
+    EXPECT_LT(reachWithFingerCells(fistReach, fistShare), kOpenReach);
+    EXPECT_GE(reachWithFingerCells(fingerReach(open, c, 6.0f, away), openShare), kOpenReach);
+    HandShapeClassifier cls;
+    EXPECT_EQ(cls.update(defaultFistTemplate(), fistReach, fistShare), HandShape::Fist);
+    EXPECT_EQ(HandShapeClassifier().update(defaultFistTemplate(), fistReach), HandShape::Open);  // reach alone
+    // Undefined: empty, another type, sizes that differ.
+    EXPECT_EQ(fingerCellShare(cv::Mat(), cv::Mat()), 0.0f);
+    EXPECT_EQ(fingerCellShare(cv::Mat::ones(8, 8, CV_32FC1), cv::Mat::ones(8, 8, CV_32FC1)), 0.0f);
+    EXPECT_EQ(fingerCellShare(fist, cv::Mat::zeros(10, 10, CV_8UC1)), 0.0f);
+    EXPECT_EQ(fingerCellShare(fist, cv::Mat::zeros(40, 40, CV_8UC1)), 1.0f);
 }
 
 }  // namespace

@@ -116,6 +116,17 @@ TEST(TrackerSynthetic, ShapesAreRecognisedMostOfTheTime) {
     EXPECT_GT(r.shapeAccuracy, 0.92);
 }
 
+// Fists on the wheel (the tuning set plain-s2, `drive` 640x480, first 600 frames): a fist's
+// corners reach as far as short fingers, so by its reach alone it read open; counted, its finger
+// cells (almost none) keep it a fist. Below the 95 % goal; a regression guard on measured
+// behaviour: 0.739 without the finger cells, 0.900 with them.
+TEST(TrackerSynthetic, SquareFistsOnTheWheelReadFist) {
+    synth::SynthConfig cfg = clip("drive", 640, 480, 2);
+    cfg.frames = 600;
+    const auto r = trackAndScore(cfg, TrackerSettings{}, "plain-s2 drive");
+    EXPECT_GT(r.shapeAccuracy, 0.85);
+}
+
 // A cluttered room (shapes in skin-like colours behind the person): before the background
 // ratio the right hand was acquired on a beige rectangle (worst median 18 % of the diagonal).
 // Measured now at 320x240: 0.69 % (steering), 1.55 % (cross_hands, worst of all scenarios).
