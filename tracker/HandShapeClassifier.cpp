@@ -151,14 +151,36 @@ float fingerReach(const cv::Mat& mask, cv::Point2f palmCentre, float palmRadius,
         !std::isfinite(palmCentre.y))
         return 0.0f;
     const float n = length(awayFromForearm.x, awayFromForearm.y);
-    const cv::Point2f u = n > 0.0f ? awayFromForearm / n : cv::Point2f(0, 0);
-    // A limb as wide as a forearm (it survives an erosion that removes fingers) that leaves the palm
-    // further than a finger tip reaches (the forearm when the chain's direction is wrong, e.g. a
-    // hand lowered to the frame's edge): its cells' mean direction.
-    const float limb = kLimbReach * palmRadius;
+    cv::Point2f u = n > 0.0f ? awayFromForearm / n : cv::Point2f(0, 0);
+    // Cells that survive an erosion that removes fingers: the palm and, where one is seen, the
+    // forearm.
     const int ks = 2 * static_cast<int>(std::lround(0.2f * palmRadius)) + 1;
     cv::Mat solid;
     erodeRect(mask, solid, ks, ks);
+    // The forearm as the mask shows it, in any direction: the solid cells further than a finger tip
+    // reaches, when they agree on one direction, give the side away from the forearm instead of the
+    // chain (whose first ring lies on the wrong side of a forearm pointing at the camera).
+    const float limb = kLimbReach * palmRadius;
+    {
+        cv::Point2f sum(0, 0);
+        int count = 0;
+        for (int j = 0; j < solid.rows; ++j) {
+            const std::uint8_t* row = solid.ptr<std::uint8_t>(j);
+            for (int i = 0; i < solid.cols; ++i) {
+                if (!row[i]) continue;
+                const cv::Point2f q(static_cast<float>(i) - palmCentre.x, static_cast<float>(j) - palmCentre.y);
+                const float r = length(q.x, q.y);
+                if (r <= limb) continue;
+                sum += q / r;
+                ++count;
+            }
+        }
+        const float sumN = length(sum.x, sum.y);
+        if (count >= 3 && sumN > kForearmSeenAgreement * static_cast<float>(count)) u = -sum / sumN;
+    }
+    // A limb as wide as a forearm that leaves the palm on the away side further than a finger tip
+    // reaches (the forearm when the chain's direction is wrong, e.g. a hand lowered to the frame's
+    // edge): its cells' mean direction.
     cv::Point2f far(0, 0);
     int farCount = 0;
     for (int j = 0; j < solid.rows; ++j) {

@@ -40,7 +40,8 @@ float histogramDistance(const ShapeHistogram& a, const ShapeHistogram& b);
 
 /// Finger reach (beyond the paper): how far the hand's own cells reach from the palm centre, away
 /// from the forearm, in palm radii (the radius of the largest disk inside the palm cells). All
-/// in grid cells: cell (i, j) of `mask` (8UC1) sits at (i, j); `awayFromForearm` need not be unit.
+/// in grid cells: cell (i, j) of `mask` (8UC1) sits at (i, j); `awayFromForearm` need not be unit,
+/// and a forearm the mask itself shows (kForearmSeenAgreement) overrides it.
 /// The 99th percentile of the distances of the mask cells on the far side of the palm centre (the
 /// forearm side is left out, so a bare forearm does not look like fingers). A fist reaches about
 /// 1.1-1.25 palm radii, an open hand (fingers spread or held together) 1.25-1.6 on the synthetic
@@ -73,6 +74,11 @@ float reachWithFingerCells(float reach, float fingerShare);
 /// cone of cosine kLimbCos around that limb's direction are left out of the reach.
 inline constexpr float kLimbReach = 2.2f;
 inline constexpr float kLimbCos = 0.5f;
+/// The forearm seen in the mask (addition 27 of TRACKER.md): cells that survive the erosion beyond
+/// kLimbReach palm radii, in any direction, point at the forearm when their mean unit direction is
+/// longer than this (they lie on one side); the reach is then measured on the other side, whatever
+/// `awayFromForearm` says.
+inline constexpr float kForearmSeenAgreement = 0.5f;
 
 /// Built-in templates drawn procedurally (a palm with five spread fingers; a closed fist), through
 /// the same descriptor code, at the given mask size.

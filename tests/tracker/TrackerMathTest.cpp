@@ -292,6 +292,23 @@ TEST(FingerReach, FistShortOpenLongForearmIgnored) {
     EXPECT_EQ(cls.vote(openH, 0.0f), cls.vote(openH));
 }
 
+// The forearm the mask shows overrides the chain's direction: a fist with its wrist leaving to the
+// upper left, while the chain (its first ring on the wrong side of a forearm pointing at the
+// camera) says the fingers point to the upper right, still reads as a fist.
+TEST(FingerReach, TheForearmInTheMaskOverridesTheChain) {
+    cv::Mat fist = cv::Mat::zeros(40, 40, CV_8UC1);
+    cv::circle(fist, cv::Point(20, 20), 6, 255, cv::FILLED);
+    cv::line(fist, cv::Point(20, 20), cv::Point(6, 6), 255, 7);
+    const cv::Point2f c(20, 20);
+    EXPECT_LE(fingerReach(fist, c, 6.0f, cv::Point2f(1, -1)), kFistReach);  // the chain: wrong
+    EXPECT_LE(fingerReach(fist, c, 6.0f, cv::Point2f(1, 1)), kFistReach);   // the chain: right
+    // Without a forearm beyond the palm the chain's direction stands: thin fingers up still read open.
+    cv::Mat open = cv::Mat::zeros(40, 40, CV_8UC1);
+    cv::circle(open, cv::Point(20, 20), 6, 255, cv::FILLED);
+    for (int dx : {-6, -2, 2, 6}) cv::line(open, cv::Point(20 + dx / 2, 20), cv::Point(20 + dx, 7), 255, 2);
+    EXPECT_GE(fingerReach(open, c, 6.0f, cv::Point2f(0, -1)), kOpenReach);
+}
+
 // Finger cells: what the palm's opening removes. A squarish fist (its corners reach past
 // kOpenReach) has almost none and votes fist once they are counted; an open hand's fingers are
 // most of what the opening removes, and it still votes open.

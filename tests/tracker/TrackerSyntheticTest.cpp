@@ -127,6 +127,16 @@ TEST(TrackerSynthetic, SquareFistsOnTheWheelReadFist) {
     EXPECT_GT(r.shapeAccuracy, 0.85);
 }
 
+// Fists whose chain's first ring lies on the wrong side of the forearm (seen in plain-s2 `drive`:
+// the wrist leaves the fist to the upper left, the ring sits below left), so the wrist was measured
+// as fingers. The forearm the mask shows now says which side is away from it. The tuning set
+// plain-s4, `drive` 320x240; below the 95 % goal, a regression guard on measured behaviour: 0.882
+// with the chain's side, 0.926 with the mask's.
+TEST(TrackerSynthetic, TheWristSeenBesideAFistIsNoFinger) {
+    const auto r = runScenario("drive", 320, 240, 4);
+    EXPECT_GT(r.shapeAccuracy, 0.90);
+}
+
 // A cluttered room (shapes in skin-like colours behind the person): before the background
 // ratio the right hand was acquired on a beige rectangle (worst median 18 % of the diagonal).
 // Measured now at 320x240: 0.69 % (steering), 1.55 % (cross_hands, worst of all scenarios).
