@@ -146,6 +146,33 @@ HandShape HandShapeClassifier::vote(const ShapeHistogram& h, float reach) const 
     return vote(h);
 }
 
+namespace {
+
+// The solid cells (8UC1 `solid`) further than `minR` from `centre`: the sum of their unit directions
+// from it, and their count. With `side` non-zero, only those on its side.
+struct SolidCells {
+    cv::Point2f directions{0, 0};
+    int count = 0;
+};
+
+SolidCells solidCellsBeyond(const cv::Mat& solid, cv::Point2f centre, float minR, cv::Point2f side) {
+    SolidCells out;
+    for (int j = 0; j < solid.rows; ++j) {
+        const std::uint8_t* row = solid.ptr<std::uint8_t>(j);
+        for (int i = 0; i < solid.cols; ++i) {
+            if (!row[i]) continue;
+            const cv::Point2f q(static_cast<float>(i) - centre.x, static_cast<float>(j) - centre.y);
+            const float r = length(q.x, q.y);
+            if (q.dot(side) < 0.0f || r <= minR) continue;
+            out.directions += q / r;
+            ++out.count;
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
 float fingerReach(const cv::Mat& mask, cv::Point2f palmCentre, float palmRadius, cv::Point2f awayFromForearm) {
     if (mask.empty() || mask.type() != CV_8UC1 || !(palmRadius >= 1.0f) || !std::isfinite(palmCentre.x) ||
         !std::isfinite(palmCentre.y))
@@ -161,42 +188,16 @@ float fingerReach(const cv::Mat& mask, cv::Point2f palmCentre, float palmRadius,
     // reaches, when they agree on one direction, give the side away from the forearm instead of the
     // chain (whose first ring lies on the wrong side of a forearm pointing at the camera).
     const float limb = kLimbReach * palmRadius;
-    {
-        cv::Point2f sum(0, 0);
-        int count = 0;
-        for (int j = 0; j < solid.rows; ++j) {
-            const std::uint8_t* row = solid.ptr<std::uint8_t>(j);
-            for (int i = 0; i < solid.cols; ++i) {
-                if (!row[i]) continue;
-                const cv::Point2f q(static_cast<float>(i) - palmCentre.x, static_cast<float>(j) - palmCentre.y);
-                const float r = length(q.x, q.y);
-                if (r <= limb) continue;
-                sum += q / r;
-                ++count;
-            }
-        }
-        const float sumN = length(sum.x, sum.y);
-        if (count >= 3 && sumN > kForearmSeenAgreement * static_cast<float>(count)) u = -sum / sumN;
-    }
+    const SolidCells seen = solidCellsBeyond(solid, palmCentre, limb, cv::Point2f(0, 0));
+    const float seenN = length(seen.directions.x, seen.directions.y);
+    if (seen.count >= 3 && seenN > kForearmSeenAgreement * static_cast<float>(seen.count)) u = -seen.directions / seenN;
     // A limb as wide as a forearm that leaves the palm on the away side further than a finger tip
     // reaches (the forearm when the chain's direction is wrong, e.g. a hand lowered to the frame's
     // edge): its cells' mean direction.
-    cv::Point2f far(0, 0);
-    int farCount = 0;
-    for (int j = 0; j < solid.rows; ++j) {
-        const std::uint8_t* row = solid.ptr<std::uint8_t>(j);
-        for (int i = 0; i < mask.cols; ++i) {
-            if (!row[i]) continue;
-            const cv::Point2f q(static_cast<float>(i) - palmCentre.x, static_cast<float>(j) - palmCentre.y);
-            const float r = length(q.x, q.y);
-            if (q.dot(u) < 0.0f || r <= limb) continue;
-            far += q / r;
-            ++farCount;
-        }
-    }
-    const float farN = length(far.x, far.y);
-    const bool hasLimb = farCount >= 3 && farN > 0.0f;
-    const cv::Point2f v = hasLimb ? far / farN : cv::Point2f(0, 0);
+    const SolidCells far = solidCellsBeyond(solid, palmCentre, limb, u);
+    const float farN = length(far.directions.x, far.directions.y);
+    const bool hasLimb = far.count >= 3 && farN > 0.0f;
+    const cv::Point2f v = hasLimb ? far.directions / farN : cv::Point2f(0, 0);
     std::vector<float> d;
     for (int j = 0; j < mask.rows; ++j) {
         const std::uint8_t* row = mask.ptr<std::uint8_t>(j);
