@@ -70,8 +70,10 @@ inline constexpr float kFistFingerShare = 0.036f;
 /// from 8 px).
 inline constexpr float kFingerCellsMinRadiusPx = 8.0f;
 float reachWithFingerCells(float reach, float fingerShare);
-/// Cells further than this (palm radii) on the far side are a limb, not fingers; cells within the
-/// cone of cosine kLimbCos around that limb's direction are left out of the reach.
+/// Cells that survive the erosion further than this (palm radii) are a limb, not fingers. Where they
+/// lie on one side they are the forearm (kForearmSeenAgreement); those left on the far side are
+/// another limb, and the cells within the cone of cosine kLimbCos around its direction are left out
+/// of the reach.
 inline constexpr float kLimbReach = 2.2f;
 inline constexpr float kLimbCos = 0.5f;
 /// The forearm seen in the mask (addition 27 of TRACKER.md): cells that survive the erosion beyond
