@@ -126,10 +126,6 @@ public:
     /// from kFistReach down, the histogram vote between.
     HandShape vote(const ShapeHistogram& h, float reach) const;
     HandShape update(const ShapeHistogram& h, float reach) { return hysteresis_.update(vote(h, reach)); }
-    /// With the finger-cell share too (fingerCellShare()): votes on reachWithFingerCells().
-    HandShape update(const ShapeHistogram& h, float reach, float fingerShare) {
-        return update(h, reach > 0.0f ? reachWithFingerCells(reach, fingerShare) : reach);
-    }
     /// Votes and runs the hysteresis; returns the reported shape.
     HandShape update(const ShapeHistogram& h) { return hysteresis_.update(vote(h)); }
     /// Feeds an Unknown vote (hand not measured this frame).

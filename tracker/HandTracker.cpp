@@ -276,18 +276,17 @@ void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTra
         t.histValid = true;  // Tracker::calibrateShape may take it as a template
         // Finger reach, measured from the palm's inscribed disk away from the forearm.
         float reach = 0.0f;
-        std::optional<float> fingerShare;
         if (m.palmRadiusCells > 0.0f) {
             const cv::Point2f toArm =
                 t.rings.empty() ? cv::Point2f(0, 1) : cv::Point2f{t.rings[0].x, t.rings[0].y} - t.pos;
             const cv::Point2f pc((m.palmCentre.x + 0.5f - static_cast<float>(w.roi.x)) / w.cellX - 0.5f,
                                  (m.palmCentre.y + 0.5f - static_cast<float>(w.roi.y)) / w.cellY - 0.5f);
             reach = fingerReach(m.ownMask, pc, m.palmRadiusCells, cv::Point2f(-toArm.x / w.cellX, -toArm.y / w.cellY));
-            if (t.r >= kFingerCellsMinRadiusPx) fingerShare = fingerCellShare(m.ownMask, w.core);
+            if (reach > 0.0f && t.r >= kFingerCellsMinRadiusPx)
+                reach = reachWithFingerCells(reach, fingerCellShare(m.ownMask, w.core));
         }
         const HandShape before = t.shape.hysteresis().shape();
-        const HandShape now =
-            fingerShare ? t.shape.update(t.lastHist, reach, *fingerShare) : t.shape.update(t.lastHist, reach);
+        const HandShape now = t.shape.update(t.lastHist, reach);
         if (t.shape.hysteresis().changed() && before != HandShape::Unknown)
             events.push_back({h == 0 ? PartId::RightHand : PartId::LeftHand,
                               now == HandShape::Fist ? ShapeEvent::Kind::Press : ShapeEvent::Kind::Release,

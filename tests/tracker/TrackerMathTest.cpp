@@ -335,7 +335,7 @@ TEST(FingerCellShare, SquarishFistHasNoFingersOpenHandHas) {
     EXPECT_LT(reachWithFingerCells(fistReach, fistShare), kOpenReach);
     EXPECT_GE(reachWithFingerCells(fingerReach(open, c, 6.0f, away), openShare), kOpenReach);
     HandShapeClassifier cls;
-    EXPECT_EQ(cls.update(defaultFistTemplate(), fistReach, fistShare), HandShape::Fist);
+    EXPECT_EQ(cls.update(defaultFistTemplate(), reachWithFingerCells(fistReach, fistShare)), HandShape::Fist);
     EXPECT_EQ(HandShapeClassifier().update(defaultFistTemplate(), fistReach), HandShape::Open);  // reach alone
     // Undefined: empty, another type, sizes that differ.
     EXPECT_EQ(fingerCellShare(cv::Mat(), cv::Mat()), 0.0f);
