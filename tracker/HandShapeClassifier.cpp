@@ -173,7 +173,9 @@ SolidCells solidCellsBeyond(const cv::Mat& solid, cv::Point2f centre, float minR
 
 }  // namespace
 
-float fingerReach(const cv::Mat& mask, cv::Point2f palmCentre, float palmRadius, cv::Point2f awayFromForearm) {
+float fingerReach(const cv::Mat& mask, cv::Point2f palmCentre, float palmRadius, cv::Point2f awayFromForearm,
+                  cv::Point2f* side) {
+    if (side) *side = cv::Point2f(0, 0);
     if (mask.empty() || mask.type() != CV_8UC1 || !(palmRadius >= 1.0f) || !std::isfinite(palmCentre.x) ||
         !std::isfinite(palmCentre.y))
         return 0.0f;
@@ -191,6 +193,7 @@ float fingerReach(const cv::Mat& mask, cv::Point2f palmCentre, float palmRadius,
     const SolidCells seen = solidCellsBeyond(solid, palmCentre, limb, cv::Point2f(0, 0));
     const float seenN = length(seen.directions.x, seen.directions.y);
     if (seen.count >= 3 && seenN > kForearmSeenAgreement * static_cast<float>(seen.count)) u = -seen.directions / seenN;
+    if (side) *side = u;
     // A limb as wide as a forearm that leaves the palm on the away side further than a finger tip
     // reaches (the forearm when the chain's direction is wrong, e.g. a hand lowered to the frame's
     // edge): its cells' mean direction.
@@ -216,7 +219,7 @@ float fingerReach(const cv::Mat& mask, cv::Point2f palmCentre, float palmRadius,
     return d[static_cast<std::size_t>(k)] / palmRadius;
 }
 
-float fingerCellShare(const cv::Mat& ownMask, const cv::Mat& palmCore) {
+float fingerCellShare(const cv::Mat& ownMask, const cv::Mat& palmCore, cv::Point2f palmCentre, cv::Point2f side) {
     if (ownMask.empty() || ownMask.type() != CV_8UC1 || palmCore.size() != ownMask.size() || palmCore.type() != CV_8UC1)
         return 0.0f;
     int own = 0, fingers = 0;
@@ -226,7 +229,8 @@ float fingerCellShare(const cv::Mat& ownMask, const cv::Mat& palmCore) {
         for (int i = 0; i < ownMask.cols; ++i) {
             if (!o[i]) continue;
             ++own;
-            fingers += c[i] == 0;
+            const cv::Point2f q(static_cast<float>(i) - palmCentre.x, static_cast<float>(j) - palmCentre.y);
+            fingers += c[i] == 0 && q.dot(side) >= 0.0f;
         }
     }
     return own > 0 ? static_cast<float>(fingers) / static_cast<float>(own) : 0.0f;

@@ -45,8 +45,10 @@ float histogramDistance(const ShapeHistogram& a, const ShapeHistogram& b);
 /// The 99th percentile of the distances of the mask cells on the far side of the palm centre (the
 /// forearm side is left out, so a bare forearm does not look like fingers). A fist reaches about
 /// 1.1-1.25 palm radii, an open hand (fingers spread or held together) 1.25-1.6 on the synthetic
-/// set at the tracker's 40-cell grid (measured). 0 when undefined.
-float fingerReach(const cv::Mat& mask, cv::Point2f palmCentre, float palmRadius, cv::Point2f awayFromForearm);
+/// set at the tracker's 40-cell grid (measured). 0 when undefined. `side`, when given, receives
+/// the unit direction the reach was measured towards (zero when undefined).
+float fingerReach(const cv::Mat& mask, cv::Point2f palmCentre, float palmRadius, cv::Point2f awayFromForearm,
+                  cv::Point2f* side = nullptr);
 /// Reach at or above which a hand votes open, at or below which it votes fist; between the two
 /// the radial histograms decide.
 inline constexpr float kOpenReach = 1.27f;
@@ -54,16 +56,19 @@ inline constexpr float kFistReach = 1.24f;
 
 /// Finger cells (beyond the paper): the share of the hand's own cells `ownMask` (8UC1) that are not
 /// in `palmCore` (8UC1, same size: the skin opened by the 5x5 ellipse of the search window, which
-/// removes fingers and keeps the palm and the forearm). 0 when undefined.
-float fingerCellShare(const cv::Mat& ownMask, const cv::Mat& palmCore);
+/// removes fingers and keeps the palm and the forearm) and lie on the fingers' side of the palm
+/// centre (cells (i, j) at (i, j); `side` as fingerReach() gives it; zero: every side). The wrist
+/// beside a fist is as thin as a finger: on the forearm's side it is no finger. 0 when undefined.
+float fingerCellShare(const cv::Mat& ownMask, const cv::Mat& palmCore, cv::Point2f palmCentre, cv::Point2f side);
 /// The reach a vote compares with kOpenReach and kFistReach, once the finger cells are counted:
 /// reach + kFingerShareWeight * (share - kFistFingerShare). A square fist's corners reach about
 /// 1.4 palm radii, as far as short fingers (fists read open on the tuning sets' `drive`), but its
-/// cells are nearly all palm core. On the clean tuning sets a fist's own cells are a median 1.2 %
-/// finger cells and an open hand's 7 %; the weight is the best single line through the two
-/// measures there (per-frame votes 90.8 -> 92.6 % right).
-inline constexpr float kFingerShareWeight = 4.0f;
-inline constexpr float kFistFingerShare = 0.036f;
+/// cells are nearly all palm core. On the twelve clean tuning sets a fist's own cells are a median
+/// 0.6 % finger cells on the fingers' side and an open hand's 6.0 %; the weight and the offset are
+/// the best on a grid over those sets' hand-frames (per-frame votes, with the side of addition 28:
+/// 93.8 -> 94.1 % right; counted on every side, TRACKER.md addition 26, 4 and 0.036 were best).
+inline constexpr float kFingerShareWeight = 6.0f;
+inline constexpr float kFistFingerShare = 0.025f;
 /// Below this R1 (pixels) a finger is under 3 px wide and the opening removes the resampled
 /// edge's steps as much as fingers: the reach votes alone (the tuning set far-s2 at 320x240:
 /// shape 81.7 % with the reach alone, 79.3 % with the finger cells at every size, 80.6 % with them

@@ -277,13 +277,14 @@ void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTra
         // Finger reach, measured from the palm's inscribed disk away from the forearm.
         float reach = 0.0f;
         if (m.palmRadiusCells > 0.0f) {
-            const cv::Point2f toArm =
-                t.rings.empty() ? cv::Point2f(0, 1) : cv::Point2f{t.rings[0].x, t.rings[0].y} - t.pos;
+            const cv::Point2f toArm = towardsForearm(h, face);
             const cv::Point2f pc((m.palmCentre.x + 0.5f - static_cast<float>(w.roi.x)) / w.cellX - 0.5f,
                                  (m.palmCentre.y + 0.5f - static_cast<float>(w.roi.y)) / w.cellY - 0.5f);
-            reach = fingerReach(m.ownMask, pc, m.palmRadiusCells, cv::Point2f(-toArm.x / w.cellX, -toArm.y / w.cellY));
+            cv::Point2f fingerSide;
+            reach = fingerReach(m.ownMask, pc, m.palmRadiusCells, cv::Point2f(-toArm.x / w.cellX, -toArm.y / w.cellY),
+                                &fingerSide);
             if (reach > 0.0f && t.r >= kFingerCellsMinRadiusPx)
-                reach = reachWithFingerCells(reach, fingerCellShare(m.ownMask, w.core));
+                reach = reachWithFingerCells(reach, fingerCellShare(m.ownMask, w.core, pc, fingerSide));
         }
         const HandShape before = t.shape.hysteresis().shape();
         const HandShape now = t.shape.update(t.lastHist, reach);
@@ -297,6 +298,19 @@ void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTra
     }
     if (!acquiring && !nearOther && !nearFace && t.state == TrackState::Tracking)
         followArmToItsEnd(img, h, t, o, face, skin);
+}
+
+// The chain's first ring says where the forearm leaves the hand only when the chain saw the
+// forearm at its last fit. Under a sleeve, or pointing at the camera, it keeps the direction it
+// was started with (down and out), which for a fist held on the wheel was often the wrong side:
+// the wrist then counted as fingers (TRACKER.md addition 28). The forearm leads to the elbow, so
+// the upper arm's elbow (BodyAnchors, from the face) gives the side instead.
+cv::Point2f HandTracker::towardsForearm(int h, const FaceTrack& face) const {
+    const HandTrack& t = hands_[static_cast<std::size_t>(h)];
+    const cv::Point2f toRing = t.rings.empty() ? cv::Point2f(0, 1) : cv::Point2f{t.rings[0].x, t.rings[0].y} - t.pos;
+    if (t.chainMass > tuning_.minForearmMassR2 || !face.active) return toRing;
+    const cv::Point2f toElbow = upperArms_[static_cast<std::size_t>(h)].elbow - t.pos;
+    return length(toElbow.x, toElbow.y) > t.r ? toElbow : toRing;
 }
 
 // Beyond the paper: a hand is where its arm ends. An estimate that slid back onto its own

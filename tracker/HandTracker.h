@@ -57,6 +57,10 @@ private:
     /// Finds both upper arms (BodyAnchors) for this frame; none are bare without a face, and a
     /// bare arm hidden this frame (UpperArm::seen false) stays bare.
     void findUpperArms(const cv::Mat& img, const FaceTrack& face, const SkinModel& skin);
+    /// From hand `h` towards its forearm (pixels, not unit): the chain's first ring where the chain
+    /// saw the forearm at its last fit (chainMass above minForearmMassR2), else the upper arm's
+    /// elbow (with a face, and farther than R1 from the hand).
+    cv::Point2f towardsForearm(int h, const FaceTrack& face) const;
     /// Distance along `u` (unit) from the hand to the palm at the end of the skin run that way,
     /// or none when the run gives no clear end; `edgeEnds`: only a run whose skin goes on to the
     /// frame's bottom edge ends (there). `endedAtUpperArm` (optional): set when the run stopped at a

@@ -464,7 +464,8 @@ struct TrackerTuning {
     float forearmHandExclusionR1 = 1.3f;
     /// Forearm cells lie within this many R2 of the chain's line.
     float forearmHalfWidthR2 = 2.5f;
-    /// Forearm skin (in R2^2 areas) needed for the cells to turn the chain.
+    /// Forearm skin (in R2^2 areas) needed for the cells to turn the chain; below it the chain's
+    /// direction is a guess, and the hand shape takes the forearm's side from the elbow instead.
     double minForearmMassR2 = 0.5;
     /// Forearm skin (R2^2 areas) the rings must see for the elbow anchor to move.
     float elbowMinChainMassR2 = 1.5f;

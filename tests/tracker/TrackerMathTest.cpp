@@ -324,24 +324,47 @@ TEST(FingerCellShare, SquarishFistHasNoFingersOpenHandHas) {
     cv::Mat fistCore, openCore;
     openEllipse5(fist, fistCore);
     openEllipse5(open, openCore);
-    const float fistShare = fingerCellShare(fist, fistCore), openShare = fingerCellShare(open, openCore);
-    EXPECT_LT(fistShare, 0.03f);
-    EXPECT_GT(openShare, 0.2f);
     const cv::Point2f c(20, 20), away(0, -1);
-    const float fistReach = fingerReach(fist, c, 7.5f, away);  // the grid's inscribed disk is a little short
+    cv::Point2f fistSide, openSide;
+    const float fistReach = fingerReach(fist, c, 7.5f, away, &fistSide);  // the grid's inscribed disk is a little short
+    EXPECT_NEAR(fistSide.y, -1.0f, 1e-6f);  // no forearm in the mask: the chain's side, made unit
+    const float openReach = fingerReach(open, c, 6.0f, away, &openSide);
+    const float fistShare = fingerCellShare(fist, fistCore, c, fistSide);
+    const float openShare = fingerCellShare(open, openCore, c, openSide);
+    EXPECT_LT(fistShare, 0.02f);
+    EXPECT_GT(openShare, 0.15f);
     EXPECT_GT(fistReach, kOpenReach);  // the corners: alone, the reach calls this square open
     // Counted, the finger cells take it out of the open votes (into the dead zone, where the
     // histograms decide); the open hand stays open.
     EXPECT_LT(reachWithFingerCells(fistReach, fistShare), kOpenReach);
-    EXPECT_GE(reachWithFingerCells(fingerReach(open, c, 6.0f, away), openShare), kOpenReach);
+    EXPECT_GE(reachWithFingerCells(openReach, openShare), kOpenReach);
     HandShapeClassifier cls;
     EXPECT_EQ(cls.update(defaultFistTemplate(), reachWithFingerCells(fistReach, fistShare)), HandShape::Fist);
     EXPECT_EQ(HandShapeClassifier().update(defaultFistTemplate(), fistReach), HandShape::Open);  // reach alone
     // Undefined: empty, another type, sizes that differ.
-    EXPECT_EQ(fingerCellShare(cv::Mat(), cv::Mat()), 0.0f);
-    EXPECT_EQ(fingerCellShare(cv::Mat::ones(8, 8, CV_32FC1), cv::Mat::ones(8, 8, CV_32FC1)), 0.0f);
-    EXPECT_EQ(fingerCellShare(fist, cv::Mat::zeros(10, 10, CV_8UC1)), 0.0f);
-    EXPECT_EQ(fingerCellShare(fist, cv::Mat::zeros(40, 40, CV_8UC1)), 1.0f);
+    EXPECT_EQ(fingerCellShare(cv::Mat(), cv::Mat(), c, away), 0.0f);
+    EXPECT_EQ(fingerCellShare(cv::Mat::ones(8, 8, CV_32FC1), cv::Mat::ones(8, 8, CV_32FC1), c, away), 0.0f);
+    EXPECT_EQ(fingerCellShare(fist, cv::Mat::zeros(10, 10, CV_8UC1), c, away), 0.0f);
+    // No core at all: every own cell counts, on every side with a zero side.
+    EXPECT_EQ(fingerCellShare(fist, cv::Mat::zeros(40, 40, CV_8UC1), c, cv::Point2f(0, 0)), 1.0f);
+}
+
+// The wrist that leaves a fist is as thin as a finger, so the palm's opening removes it too: counted
+// on every side, it made a fist on the wheel vote open (the tuning set plain-s2, `drive`). On the
+// forearm's side it is no finger.
+TEST(FingerCellShare, TheWristOnTheForearmSideIsNoFinger) {
+    cv::Mat fist = cv::Mat::zeros(40, 40, CV_8UC1);
+    cv::rectangle(fist, cv::Point(13, 13), cv::Point(27, 27), 255, cv::FILLED);
+    cv::rectangle(fist, cv::Point(18, 28), cv::Point(21, 33), 255, cv::FILLED);  // the wrist, below
+    cv::Mat core;
+    openEllipse5(fist, core);
+    const cv::Point2f c(20, 20);
+    const float everySide = fingerCellShare(fist, core, c, cv::Point2f(0, 0));
+    const float fingersUp = fingerCellShare(fist, core, c, cv::Point2f(0, -1));
+    EXPECT_GT(everySide, 0.06f);
+    EXPECT_LT(fingersUp, 0.02f);
+    // The side is a half-plane: the wrist counts again where the fingers are said to point down.
+    EXPECT_GT(fingerCellShare(fist, core, c, cv::Point2f(0, 1)), 0.06f);
 }
 
 }  // namespace

@@ -137,6 +137,16 @@ TEST(TrackerSynthetic, TheWristSeenBesideAFistIsNoFinger) {
     EXPECT_GT(r.shapeAccuracy, 0.90);
 }
 
+// Fists on the wheel whose forearm points at the camera: the chain sees no forearm and keeps the
+// direction it was started with, below the fist, while the wrist leaves it to the upper left, so the
+// wrist counted as fingers. The upper arm's elbow now gives the forearm's side, and finger cells
+// count only on the other side. The tuning set plain-s2, `drive` 320x240; below the 95 % goal, a
+// regression guard on measured behaviour: 0.836 with the chain's side, 0.871 with the elbow's.
+TEST(TrackerSynthetic, TheElbowSaysWhichSideTheWristIsOn) {
+    const auto r = runScenario("drive", 320, 240, 2);
+    EXPECT_GT(r.shapeAccuracy, 0.85);
+}
+
 // A cluttered room (shapes in skin-like colours behind the person): before the background
 // ratio the right hand was acquired on a beige rectangle (worst median 18 % of the diagonal).
 // Measured now at 320x240: 0.69 % (steering), 1.55 % (cross_hands, worst of all scenarios).
