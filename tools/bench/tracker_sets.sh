@@ -44,6 +44,7 @@ sets=(
   "skin-clothing-s4|tuning|--clothing skin --seed 4"
   "exposure-s2|tuning|--exposure --seed 2"
   "reach-short-s3|tuning|--reach 1 --sleeve short --seed 3"
+  "reach-s2|tuning|--reach 1 --seed 2"
   "plain-s5|heldout|--seed 5"
   "plain-s6|heldout|--seed 6"
   "photo|heldout|--background photo --noise 3"
