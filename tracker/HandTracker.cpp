@@ -304,13 +304,16 @@ void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTra
 // forearm at its last fit. Under a sleeve, or pointing at the camera, it keeps the direction it
 // was started with (down and out), which for a fist held on the wheel was often the wrong side:
 // the wrist then counted as fingers (TRACKER.md addition 28). The forearm leads to the elbow, so
-// the upper arm's elbow (BodyAnchors, from the face) gives the side instead.
+// the upper arm's elbow (BodyAnchors, from the face) gives the side instead, where it can be this
+// hand's elbow: BodyAnchors' upper arm hangs, and a hand raised to the face or reaching forward
+// is out of a forearm's reach of a hanging elbow.
 cv::Point2f HandTracker::towardsForearm(int h, const FaceTrack& face) const {
     const HandTrack& t = hands_[static_cast<std::size_t>(h)];
     const cv::Point2f toRing = t.rings.empty() ? cv::Point2f(0, 1) : cv::Point2f{t.rings[0].x, t.rings[0].y} - t.pos;
     if (t.chainMass > tuning_.minForearmMassR2 || !face.active) return toRing;
     const cv::Point2f toElbow = upperArms_[static_cast<std::size_t>(h)].elbow - t.pos;
-    return length(toElbow.x, toElbow.y) > t.r ? toElbow : toRing;
+    const float d = length(toElbow.x, toElbow.y);
+    return d > t.r && d <= tuning_.forearmSideElbowMaxFaceR * face.r ? toElbow : toRing;
 }
 
 // Beyond the paper: a hand is where its arm ends. An estimate that slid back onto its own

@@ -59,7 +59,8 @@ private:
     void findUpperArms(const cv::Mat& img, const FaceTrack& face, const SkinModel& skin);
     /// From hand `h` towards its forearm (pixels, not unit): the chain's first ring where the chain
     /// saw the forearm at its last fit (chainMass above minForearmMassR2), else the upper arm's
-    /// elbow (with a face, and farther than R1 from the hand).
+    /// elbow (with a face, farther than R1 from the hand and within forearmSideElbowMaxFaceR face
+    /// radii of it).
     cv::Point2f towardsForearm(int h, const FaceTrack& face) const;
     /// Distance along `u` (unit) from the hand to the palm at the end of the skin run that way,
     /// or none when the run gives no clear end; `edgeEnds`: only a run whose skin goes on to the

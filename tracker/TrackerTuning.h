@@ -345,6 +345,12 @@ struct TrackerTuning {
     /// ... nor within this many R2 of a forearm ring (a forearm held across the upper arm).
     float upperArmRingClearR2 = 1.5f;
     float bareUpperArmShare = 0.85f;
+    /// The upper arm's elbow gives a hand's forearm side (HandTracker::towardsForearm) only within
+    /// this many face radii of the hand. A forearm in the image is about 2 face radii long (on the
+    /// tuning set plain-s2 `drive` 320x240 the hand-to-elbow distance was at most 2.3 face radii
+    /// wherever the elbow was used); a hand farther from the hanging elbow is on an arm that is
+    /// raised or reaching forward (reach-s2 `hands_over_face`: 4.5), whose elbow is elsewhere.
+    float forearmSideElbowMaxFaceR = 2.5f;
     /// The chest beside an upper arm, chestSidewaysFaceR to its side and chestBelowFaceR below the
     /// face's centre (four samples around it): an arm is bare only where the chest is not skin
     /// (clothing that reads as skin makes every arm look bare).

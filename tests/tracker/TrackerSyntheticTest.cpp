@@ -147,6 +147,17 @@ TEST(TrackerSynthetic, TheElbowSaysWhichSideTheWristIsOn) {
     EXPECT_GT(r.shapeAccuracy, 0.85);
 }
 
+// A hand raised to the face on an arm reaching towards the camera (the tuning set reach-s2,
+// `hands_over_face` 640x480): the upper arm's hanging elbow lies 4.5 face radii below the hand, out
+// of a forearm's reach, so it is not taken as the forearm's side. A regression guard on measured
+// behaviour: shape 0.746 with the elbow taken at any distance, 0.894 within 2.5 face radii.
+TEST(TrackerSynthetic, AHandRaisedToTheFaceIsOutOfReachOfAHangingElbow) {
+    synth::SynthConfig cfg = clip("hands_over_face", 640, 480, 2);
+    cfg.armReach = 1.0;
+    const auto r = trackAndScore(cfg, TrackerSettings{}, "reach-s2 hands_over_face");
+    EXPECT_GT(r.shapeAccuracy, 0.85);
+}
+
 // A cluttered room (shapes in skin-like colours behind the person): before the background
 // ratio the right hand was acquired on a beige rectangle (worst median 18 % of the diagonal).
 // Measured now at 320x240: 0.69 % (steering), 1.55 % (cross_hands, worst of all scenarios).
