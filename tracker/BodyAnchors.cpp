@@ -95,11 +95,8 @@ UpperArm findUpperArm(const cv::Mat& img, const FaceTrack& face, int hand, bool 
         for (const HandTrack& h : hands)
             if (h.active && dist(p, h.pos) < tuning.upperArmHandClearR1 * h.r) byHand = true;
         if (byHand) continue;
-        cv::Mat one(1, 1, CV_8UC3, cv::Scalar(img.at<cv::Vec3b>(y, x))), oneYcc;
-        cv::cvtColor(one, oneYcc, cv::COLOR_BGR2YCrCb);
-        const cv::Vec3b c = oneYcc.at<cv::Vec3b>(0, 0);
         ++chestSeen;
-        chestSkin += skin.probability(c[0], c[1], c[2]) > skinThreshold;
+        chestSkin += skin.isSkin(img, {x, y}, skinThreshold);
     }
     const bool chestIsClothing = chestSeen > 0 && chestSkin * 2 < chestSeen;
     arm.seen = bestShare >= 0.0f && chestSeen > 0;

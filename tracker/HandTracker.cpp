@@ -408,6 +408,7 @@ void HandTracker::followArmToItsEnd(const cv::Mat& img, int h, HandTrack& t, con
     if (!(std::abs(u.x) + std::abs(u.y) > 0.0f)) return;
     bool aheadAtUpperArm = false;
     const auto ahead = armRunEnd(img, t, o, face, skin, u, false, &aheadAtUpperArm);
+    if (!ahead && moveFromElbowToHand(img, h, t, o, face, skin, u)) return;
     if (!ahead && !aheadAtUpperArm) return;
     const cv::Point2f shoulder = face.active ? shoulderOf(face, h, settings_.mirrored, tuning_) : cv::Point2f{};
     const auto nearerShoulder = [&](cv::Point2f p) {
@@ -428,6 +429,50 @@ void HandTracker::followArmToItsEnd(const cv::Mat& img, int h, HandTrack& t, con
         t.pos -= u * *back;
         t.vel = {0, 0};
     }
+}
+
+// Found on the tuning set sleeve-short-s2 (`drive`, the left hand lowered from the raised pedal
+// zone): a hand that drops past its elbow moves towards its own chain, which hung below it; Eq. 4
+// pushes the rings on ahead of the hand, they take its skin, and the estimate stays behind on the
+// elbow, 30-50 px above the hand, for seconds. The run ahead (away from the chain) then climbs the
+// upper arm, or stops at the sleeve, and gives no end. An elbow stays within an upper arm's length
+// of its shoulder, so an estimate there whose skin runs on down through the chain to where no
+// elbow reaches is the elbow, and the run's end is the hand. The chain then starts again from the
+// hand towards the old estimate: left as it was, it lies on the hand and takes it again.
+// (`TrackerDrawn.FollowsSteeringCircle`'s drawn forearms, longer than a person's, end at a cuff
+// farther from the shoulder than an elbow reaches: the hand's width tells them apart.)
+bool HandTracker::moveFromElbowToHand(const cv::Mat& img, int h, HandTrack& t, const HandTrack& o,
+                                      const FaceTrack& face, const SkinModel& skin, cv::Point2f u) const {
+    if (!face.active || t.rings.empty() || -u.y < tuning_.elbowRunMinDown) return false;
+    const cv::Point2f shoulder = shoulderOf(face, h, settings_.mirrored, tuning_);
+    const float elbowReach = tuning_.elbowReachUpperArms * tuning_.upperArmFaceR * face.r;
+    if (dist(t.pos, shoulder) > elbowReach) return false;
+    const auto back = armRunEnd(img, t, o, face, skin, -u, false);
+    if (!back) return false;
+    const cv::Point2f hand = t.pos - u * *back;
+    if (dist(hand, shoulder) <= elbowReach) return false;
+    // A hand is wider than its forearm: a run that ends at a sleeve's cuff ends on the forearm.
+    const cv::Point2f across(-u.y, u.x);
+    const int level = hd::skinLevel(settings_.skinThreshold);
+    for (float side : {-1.0f, 1.0f}) {
+        const cv::Point2f p = hand + across * (side * tuning_.elbowRunHandHalfWidthR1 * t.r);
+        if (!skin.isSkin(img, {cvRound(p.x), cvRound(p.y)}, level)) return false;
+    }
+    // Not along the other forearm (a hand piled on it, Fig. 7, 2-a: its own forearm runs on past
+    // the other's).
+    if (o.active) {
+        constexpr int kChecks = 4;
+        for (int k = 0; k <= kChecks; ++k) {
+            const cv::Point2f q = t.pos + (hand - t.pos) * (static_cast<float>(k) / static_cast<float>(kChecks));
+            if (nearRings(q, o.rings, tuning_.elbowRunOtherArmClearR1 * t.r)) return false;
+        }
+    }
+    const cv::Point2f elbow = t.pos;
+    t.pos = hand;
+    t.vel = {0, 0};
+    t.rings = straightChain(hand, t.r, elbow, static_cast<int>(t.rings.size()), t.rings[0].radius);
+    t.elbow = cv::Point2f{t.rings.back().x, t.rings.back().y};
+    return true;
 }
 
 // ---------------------------------------------------------------------------------------------

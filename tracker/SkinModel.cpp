@@ -190,6 +190,15 @@ void SkinModel::rebuildLut() {
             if (nearNeutral(cr, cb)) lut_[static_cast<std::size_t>(cr)][static_cast<std::size_t>(cb)] = 0;
 }
 
+bool SkinModel::isSkin(const cv::Mat& bgr, cv::Point p, int skinThreshold) const {
+    if (p.x < 0 || p.y < 0 || p.x >= bgr.cols || p.y >= bgr.rows) return false;
+    const cv::Mat one(1, 1, CV_8UC3, cv::Scalar(bgr.at<cv::Vec3b>(p.y, p.x)));
+    cv::Mat ycc;
+    cv::cvtColor(one, ycc, cv::COLOR_BGR2YCrCb);
+    const cv::Vec3b c = ycc.at<cv::Vec3b>(0, 0);
+    return probability(c[0], c[1], c[2]) > skinThreshold;
+}
+
 void SkinModel::backProject(const cv::Mat& ycrcb, cv::Mat& prob) const {
     prob.create(ycrcb.size(), CV_8UC1);
     for (int y = 0; y < ycrcb.rows; ++y) {

@@ -39,6 +39,9 @@ public:
 
     /// Skin probability of one YCrCb pixel, 0..255 (0 for dark pixels and neutral chroma).
     std::uint8_t probability(std::uint8_t y, std::uint8_t cr, std::uint8_t cb) const { return y < 30 ? 0 : lut_[cr][cb]; }
+    /// True when the pixel `p` of `bgr` (8UC3, BGR) is skin: probability above `skinThreshold`
+    /// (0..255). False for a point outside the image.
+    bool isSkin(const cv::Mat& bgr, cv::Point p, int skinThreshold) const;
     /// Probability map (8UC1) of a YCrCb 8UC3 patch.
     void backProject(const cv::Mat& ycrcb, cv::Mat& prob) const;
 

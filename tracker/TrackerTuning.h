@@ -457,6 +457,17 @@ struct TrackerTuning {
     /// (BodyAnchors): the hand is the end of the arm away from it. Some slack, as a hand crossing
     /// the other forearm (Fig. 7, 1-b) can end a little nearer its shoulder than its estimate.
     float armEndShoulderSlackR1 = 2.0f;
+    /// An estimate on the elbow of a hand lowered below it (HandTracker::moveFromElbowToHand): the
+    /// estimate within elbowReachUpperArms upper arms (upperArmFaceR) of its shoulder, where an
+    /// elbow can be; the chain pointing down, within acos(elbowRunMinDown) of straight down; the
+    /// run through it ending farther than that reach from the shoulder, where no elbow can be,
+    /// at a hand: skin elbowRunHandHalfWidthR1 to both sides of the palm there (a fist is about
+    /// R1 half wide, a forearm about 0.6 R1); clear of the other forearm's rings by
+    /// elbowRunOtherArmClearR1.
+    float elbowReachUpperArms = 1.2f;
+    float elbowRunMinDown = 0.5f;
+    float elbowRunHandHalfWidthR1 = 0.8f;
+    float elbowRunOtherArmClearR1 = 2.0f;
 
     // ---- Forearm chains, Eq. 4 (ChainModel) -------------------------------------------------
     /// Largest turn of the forearm's direction per frame, degrees.

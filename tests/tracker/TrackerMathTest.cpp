@@ -253,6 +253,18 @@ TEST(SkinModelBackground, RatioSuppressesBackgroundChroma) {
     EXPECT_EQ(probOf(cv::Scalar(150, 200, 170)), wallBefore);
 }
 
+// One pixel of a BGR image: skin where its colour is; a point off the image is no skin.
+TEST(SkinModelPixel, SkinWhereTheSkinIsNothingOffTheImage) {
+    cv::Mat img(20, 20, CV_8UC3, cv::Scalar(200, 60, 40));      // a blue room
+    img(cv::Rect(5, 5, 10, 10)).setTo(cv::Scalar(120, 150, 205));  // a hand (BGR)
+    SkinModel skin;
+    ASSERT_TRUE(skin.learn(img, cv::Rect(5, 5, 10, 10)));
+    EXPECT_TRUE(skin.isSkin(img, {9, 9}, 100));
+    EXPECT_FALSE(skin.isSkin(img, {1, 1}, 100));
+    EXPECT_FALSE(skin.isSkin(img, {-1, 9}, 100));
+    EXPECT_FALSE(skin.isSkin(img, {9, 20}, 100));
+}
+
 }  // namespace
 }  // namespace hd
 

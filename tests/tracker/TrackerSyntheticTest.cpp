@@ -294,6 +294,18 @@ TEST(TrackerSynthetic, BareArmLoweredToTheEdgeKeepsItsHand) {
     EXPECT_EQ(r.handFramesLost, 0);
 }
 
+// The tuning set sleeve-short-s2, `drive` 320x240: the left hand drops from the raised pedal zone
+// past its elbow (frames 505-525) towards its own chain, which hung below it; the rings took the
+// hand's skin and the estimate stayed on the elbow, 30-50 px above the hand, until frame 760. The
+// estimate is now moved down the arm to the hand and the chain started again towards the elbow.
+// Frames 530-759 with the left hand within 1.5 radii of the truth: 0 of 230 before, 230 after.
+TEST(TrackerSynthetic, AHandLoweredPastItsElbowLeavesTheElbow) {
+    synth::SynthConfig cfg = clip("drive", 320, 240, 2);
+    cfg.sleeve = synth::Sleeve::Short;
+    cfg.frames = 760;
+    EXPECT_GT(framesWithPartsNearTruth(cfg, 530, {PartId::LeftHand}, 1.5f), 200);
+}
+
 // The tuning set exposure-s2: the left hand comes out of the crossing under the right forearm.
 // Carried by the flow of that forearm's edges, its estimate stayed at the crossing (median 4.08 %,
 // the hands swapped when they crossed back).
