@@ -408,9 +408,9 @@ void HandTracker::followArmToItsEnd(const cv::Mat& img, int h, HandTrack& t, con
     if (!(std::abs(u.x) + std::abs(u.y) > 0.0f)) return;
     bool aheadAtUpperArm = false;
     const auto ahead = armRunEnd(img, t, o, face, skin, u, false, &aheadAtUpperArm);
-    if (!ahead && moveFromElbowToHand(img, h, t, o, face, skin, u)) return;
-    if (!ahead && !aheadAtUpperArm) return;
     const cv::Point2f shoulder = face.active ? shoulderOf(face, h, settings_.mirrored, tuning_) : cv::Point2f{};
+    if (!ahead && moveFromElbowToHand(img, t, o, face, skin, u, shoulder)) return;
+    if (!ahead && !aheadAtUpperArm) return;
     const auto nearerShoulder = [&](cv::Point2f p) {
         return face.active && dist(p, shoulder) < dist(t.pos, shoulder) - tuning_.armEndShoulderSlackR1 * t.r;
     };
@@ -441,10 +441,9 @@ void HandTracker::followArmToItsEnd(const cv::Mat& img, int h, HandTrack& t, con
 // hand towards the old estimate: left as it was, it lies on the hand and takes it again.
 // (`TrackerDrawn.FollowsSteeringCircle`'s drawn forearms, longer than a person's, end at a cuff
 // farther from the shoulder than an elbow reaches: the hand's width tells them apart.)
-bool HandTracker::moveFromElbowToHand(const cv::Mat& img, int h, HandTrack& t, const HandTrack& o,
-                                      const FaceTrack& face, const SkinModel& skin, cv::Point2f u) const {
+bool HandTracker::moveFromElbowToHand(const cv::Mat& img, HandTrack& t, const HandTrack& o, const FaceTrack& face,
+                                      const SkinModel& skin, cv::Point2f u, cv::Point2f shoulder) const {
     if (!face.active || t.rings.empty() || -u.y < tuning_.elbowRunMinDown) return false;
-    const cv::Point2f shoulder = shoulderOf(face, h, settings_.mirrored, tuning_);
     const float elbowReach = tuning_.elbowReachUpperArms * tuning_.upperArmFaceR * face.r;
     if (dist(t.pos, shoulder) > elbowReach) return false;
     const auto back = armRunEnd(img, t, o, face, skin, -u, false);

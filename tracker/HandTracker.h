@@ -74,9 +74,10 @@ private:
     /// The estimate sits where an elbow can be and the skin runs on down through its chain to
     /// where no elbow can be (tuning.elbowReachUpperArms): the hand is at the run's end. Moves it
     /// there and starts its chain again towards the old estimate, the elbow; false (nothing
-    /// changed) otherwise. `u`: the unit direction from the chain's first ring to the hand.
-    bool moveFromElbowToHand(const cv::Mat& img, int h, HandTrack& t, const HandTrack& o, const FaceTrack& face,
-                             const SkinModel& skin, cv::Point2f u) const;
+    /// changed) otherwise. `u`: the unit direction from the chain's first ring to the hand;
+    /// `shoulder`: the hand's shoulderOf() (used only with a face).
+    bool moveFromElbowToHand(const cv::Mat& img, HandTrack& t, const HandTrack& o, const FaceTrack& face,
+                             const SkinModel& skin, cv::Point2f u, cv::Point2f shoulder) const;
 
     const TrackerSettings& settings_;
     const TrackerTuning& tuning_;
