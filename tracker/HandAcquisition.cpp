@@ -68,6 +68,13 @@ bool isRaisedForearm(cv::Point2f upper, cv::Point2f lower, const FaceTrack& face
            upper.x < static_cast<float>(frame.width) - margin && lower.y < static_cast<float>(frame.height) - margin;
 }
 
+bool betterArmCandidate(const HandCandidate& a, const HandCandidate& b, float maxArmPx) {
+    if (a.roomSized != b.roomSized) return !a.roomSized;
+    const bool aFits = a.armLengthPx <= maxArmPx, bFits = b.armLengthPx <= maxArmPx;
+    if (aFits != bFits) return aFits;
+    return aFits && a.armLengthPx > b.armLengthPx;  // of two too long, the first in the order
+}
+
 std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrack& face, const HandPair& hands,
                                               const SkinModel& skin, int skinThreshold, bool mirrored, float handRadius,
                                               const std::array<UpperArm, 2>& upperArms, const StaticBackground& statics,
@@ -160,7 +167,7 @@ std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrac
                 const cv::Point2f palm = end + inward * std::min(rGuess, lenPx);
                 const cv::Point2f towards = toPx(pointBackAlongPath(e.path, tuning.armTowardsR1 * rGuess / sx));
                 cands.push_back({palm, dist(towards, palm) > rGuess ? towards : palm + inward * rGuess, area,
-                                 palm.x - face.pos.x, owners[s], lenPx, palm});
+                                 palm.x - face.pos.x, owners[s], lenPx, palm, area > maxArmArea});
             }
             if (anchored) continue;
         }
@@ -215,7 +222,7 @@ std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrac
                 ? cen + inward * rGuess
                 : palm + unit(cv::Point2f(tuning.defaultForearmSideways * imageSideSign(side, mirrored), 1.0f)) *
                              (tuning.defaultForearmReachR1 * rGuess);
-        cands.push_back({palm, towards, area, cen.x - face.pos.x, -1, 0.0f, raised ? lower : palm});
+        cands.push_back({palm, towards, area, cen.x - face.pos.x, -1, 0.0f, raised ? lower : palm, area > maxArmArea});
     }
     // Out of the person's reach: the room's.
     std::erase_if(cands, [&](const HandCandidate& c) { return dist(c.palm, face.pos) > tuning.maxHandReachFaceR * face.r; });

@@ -29,7 +29,15 @@ struct HandCandidate {
     int hand = -1;        ///< the hand whose bare upper arm the blob hangs from (0 right, 1 left; -1: none)
     float armLengthPx = 0;  ///< with `hand`: the forearm's length from that arm's elbow along the blob, pixels
     cv::Point2f bodyEnd;    ///< the point that places it in the order (the palm; a raised forearm's elbow end)
+    bool roomSized = false;  ///< larger than any arm (tuning.maxArmBlobDisks): the room's, a hand perhaps touching it
 };
+
+/// Of two blobs that hang from the same bare upper arm's elbow, whether `a` makes a better hand for
+/// that arm than `b`: an arm-sized blob before one larger than any arm (a skin-coloured room the
+/// arm runs into: its far end lies wherever the room ends); then one whose forearm runs at most
+/// `maxArmPx` from the elbow before one that runs on farther; then, of two that fit, the longer
+/// (the masks may cut a stub of the elbow's own skin off the forearm). False for two equally good.
+bool betterArmCandidate(const HandCandidate& a, const HandCandidate& b, float maxArmPx);
 
 /// A forearm held up (a wave, a gesture beside the face), as the two ends of a skin blob along its
 /// principal axis: the upper end more than tuning.raisedHandAboveShouldersFaceR face radii above

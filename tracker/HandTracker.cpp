@@ -71,20 +71,15 @@ void HandTracker::acquire(const cv::Mat& img, const FaceTracker& face, const Ski
     std::vector<bool> taken(cands.size(), false);
     // A bare arm that hangs from a shoulder is that shoulder's hand (BodyAnchors); other blobs go
     // by side (right hand on the image's left when unmirrored), then anything left. Of the blobs
-    // that start at one elbow, the hand ends the one that runs farthest from it (the masks may cut
-    // a stub of the elbow's own skin off the forearm: seen on the real tuning set), unless it runs
-    // on farther than an arm can reach (into a skin-coloured room).
+    // that start at one elbow, betterArmCandidate picks the hand's (seen on the real tuning set:
+    // a stub of the elbow's own skin cut off the forearm; on skin-coloured rooms: the arm run into
+    // the room).
     const float maxArmPx = tuning_.maxForearmFromElbowFaceR * face.face().r;
-    const auto longerArm = [&](const HandCandidate& a, const HandCandidate& b) {
-        const bool aFits = a.armLengthPx <= maxArmPx, bFits = b.armLengthPx <= maxArmPx;
-        if (aFits != bFits) return aFits;
-        return aFits && a.armLengthPx > b.armLengthPx;  // of two too long, the first in the order
-    };
     for (int h = 0; h < 2; ++h) {
         if (hands_[static_cast<std::size_t>(h)].active) continue;
         std::size_t best = cands.size();
         for (std::size_t c = 0; c < cands.size(); ++c)
-            if (!taken[c] && cands[c].hand == h && (best == cands.size() || longerArm(cands[c], cands[best]))) best = c;
+            if (!taken[c] && cands[c].hand == h && (best == cands.size() || betterArmCandidate(cands[c], cands[best], maxArmPx))) best = c;
         if (best == cands.size()) continue;
         start(h, cands[best].palm, cands[best].towards, rGuess);
         taken[best] = true;

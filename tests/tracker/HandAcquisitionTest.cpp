@@ -1,4 +1,5 @@
-// HandAcquisition: which end of a forearm blob is the hand when the forearm is raised.
+// HandAcquisition: which end of a forearm blob is the hand when the forearm is raised, and which
+// blob makes a bare arm's hand.
 
 #include <cmath>
 #include <vector>
@@ -78,6 +79,28 @@ TEST(HandAcquisition, AHandTouchingARoomSizedBlobIsWhereTheBlobMeetsTheBody) {
     bool atTheHand = false;
     for (const HandCandidate& c : cands) atTheHand = atTheHand || std::hypot(c.palm.x - hand.x, c.palm.y - hand.y) < kHandR;
     EXPECT_TRUE(atTheHand) << "first candidate at " << cands.front().palm.x << ", " << cands.front().palm.y;
+}
+
+// Tuning set skin-none-s4, hands_on_arms at 320x240, with the face centred on the face: the bare
+// right arm ran into a skin-coloured patch of the room, and that blob's far end (a corner of the
+// frame, 103 px from the elbow) fitted an arm's reach and beat the forearm with its hand (18 px).
+TEST(HandAcquisition, AnArmSizedBlobMakesABetterHandThanTheRoom) {
+    const float maxArmPx = 135.0f;
+    HandCandidate forearm;
+    forearm.armLengthPx = 18.0f;
+    HandCandidate room = forearm;
+    room.armLengthPx = 103.0f;
+    room.roomSized = true;
+    EXPECT_TRUE(betterArmCandidate(forearm, room, maxArmPx));
+    EXPECT_FALSE(betterArmCandidate(room, forearm, maxArmPx));
+    // Of two arm-sized blobs, one within reach, and of two within reach, the longer.
+    HandCandidate longer = forearm;
+    longer.armLengthPx = 60.0f;
+    HandCandidate tooLong = forearm;
+    tooLong.armLengthPx = 200.0f;
+    EXPECT_TRUE(betterArmCandidate(longer, forearm, maxArmPx));
+    EXPECT_TRUE(betterArmCandidate(forearm, tooLong, maxArmPx));
+    EXPECT_FALSE(betterArmCandidate(forearm, forearm, maxArmPx));
 }
 
 }  // namespace
