@@ -79,7 +79,9 @@ void HandTracker::acquire(const cv::Mat& img, const FaceTracker& face, const Ski
         if (hands_[static_cast<std::size_t>(h)].active) continue;
         std::size_t best = cands.size();
         for (std::size_t c = 0; c < cands.size(); ++c)
-            if (!taken[c] && cands[c].hand == h && (best == cands.size() || betterArmCandidate(cands[c], cands[best], maxArmPx))) best = c;
+            if (!taken[c] && cands[c].hand == h &&
+                (best == cands.size() || betterArmCandidate(cands[c], cands[best], maxArmPx)))
+                best = c;
         if (best == cands.size()) continue;
         start(h, cands[best].palm, cands[best].towards, rGuess);
         taken[best] = true;
