@@ -205,7 +205,8 @@ std::optional<cv::Rect> FaceDetector::detect(const cv::Mat& bgr) {
     }
 }
 
-std::optional<cv::Rect> FaceDetector::verify(const cv::Mat& bgr, cv::Rect candidate, const FaceVerifyParams& p) {
+std::optional<cv::Rect> FaceDetector::verify(const cv::Mat& bgr, cv::Rect candidate, const FaceVerifyParams& p,
+                                             double rollDeg) {
     if (!available() || bgr.empty() || bgr.type() != CV_8UC3 || candidate.width < 2 || candidate.height < 2 ||
         p.faceWidthPx < 8)
         return std::nullopt;
@@ -218,6 +219,15 @@ std::optional<cv::Rect> FaceDetector::verify(const cv::Mat& bgr, cv::Rect candid
         if (region.width < 8 || region.height < 8) return std::nullopt;
         cv::Mat grey0;
         cv::cvtColor(bgr(region), grey0, cv::COLOR_BGR2GRAY);
+        cv::Mat back;  // turned region -> upright region (empty: not turned)
+        if (rollDeg != 0.0) {
+            const cv::Point2f middle(0.5f * static_cast<float>(grey0.cols), 0.5f * static_cast<float>(grey0.rows));
+            const cv::Mat turn = cv::getRotationMatrix2D(middle, -rollDeg, 1.0);
+            cv::Mat upright;
+            cv::warpAffine(grey0, upright, turn, grey0.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+            cv::invertAffineTransform(turn, back);
+            grey0 = upright;
+        }
         // The cascades answer differently a few per cent of scale apart on a face near their
         // window's size: a few scales, the first that finds a face of the candidate's size wins.
         double width = p.faceWidthPx;
@@ -231,8 +241,15 @@ std::optional<cv::Rect> FaceDetector::verify(const cv::Mat& bgr, cv::Rect candid
             impl_->cascade.detectMultiScale(grey, faces, 1.1, p.minNeighbours, 0, cv::Size(), cv::Size(largest, largest));
             std::optional<cv::Rect> best;
             for (const cv::Rect& f : faces) {
-                const cv::Rect full(region.x + static_cast<int>(f.x / s), region.y + static_cast<int>(f.y / s),
-                                    static_cast<int>(f.width / s), static_cast<int>(f.height / s));
+                cv::Rect full(region.x + static_cast<int>(f.x / s), region.y + static_cast<int>(f.y / s),
+                              static_cast<int>(f.width / s), static_cast<int>(f.height / s));
+                if (!back.empty()) {
+                    const double cx = (f.x + 0.5 * f.width) / s, cy = (f.y + 0.5 * f.height) / s;
+                    const double ux = back.at<double>(0, 0) * cx + back.at<double>(0, 1) * cy + back.at<double>(0, 2);
+                    const double uy = back.at<double>(1, 0) * cx + back.at<double>(1, 1) * cy + back.at<double>(1, 2);
+                    full.x = region.x + static_cast<int>(std::lround(ux - 0.5 * full.width));
+                    full.y = region.y + static_cast<int>(std::lround(uy - 0.5 * full.height));
+                }
                 const cv::Point c(full.x + full.width / 2, full.y + full.height / 2);
                 // Inside the candidate, and of its size: a nose or a mouth is no face.
                 if (!candidate.contains(c) ||

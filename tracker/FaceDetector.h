@@ -55,7 +55,11 @@ public:
     /// `p.minNeighbours` overlapping hits. The largest frontal face centred inside the candidate
     /// and at least `p.minWidthShare` of its width, in full-frame pixels; nullopt when there is
     /// none or no cascade. About a millisecond a scale: the region is small whatever the frame.
-    std::optional<cv::Rect> verify(const cv::Mat& bgr, cv::Rect candidate, const FaceVerifyParams& p);
+    /// `rollDeg` != 0: a head rolled that far (+ = counter-clockwise in the image): the region is
+    /// first turned upright about its middle, and the face's centre turned back (its square stays
+    /// upright).
+    std::optional<cv::Rect> verify(const cv::Mat& bgr, cv::Rect candidate, const FaceVerifyParams& p,
+                                   double rollDeg = 0.0);
 
 private:
     struct Impl;

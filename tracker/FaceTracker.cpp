@@ -218,14 +218,25 @@ void FaceTracker::track(const cv::Mat& img, bool acquiring, const FrameClock& cl
     face.r = std::clamp(face.r, tune.faceRadiusMinStart * face.rStart,
                         std::min((face.fromCascade ? tune.faceRadiusMaxCascade : tune.faceRadiusMaxStart) * face.rStart,
                                  tune.faceRadiusMaxFrameSide * static_cast<float>(std::min(img.cols, img.rows))));
-    // Roll: the eye line when both eyes are seen, else the blob's major axis.
-    std::optional<float> roll = eyeLineRoll(w, face.pos, face.r, face.roll, tune);
-    if (roll && std::abs(angleDiffDeg(*roll, face.roll)) > tune.maxRollJumpDeg && !acquiring) roll.reset();
+    // Roll: the eye line when both eyes are seen, else the blob's major axis; either refused when
+    // it jumps. The eyes are looked for about the face's centre; for a face the cascade keeps on a
+    // leash, about where the cascade saw it: the colour centre sits towards the skin-coloured
+    // patch that pulls it (tuning set skin-none-s4, 640x480: 20 px off the face; the eye line about
+    // it gave rolls 7-10 degrees off in every scenario, about the cascade's centre 0.2-3.3).
+    const cv::Point2f eyesAbout = face.fromCascade ? face.anchor : face.pos;
+    const auto jumps = [&](float r) {
+        return !acquiring && std::abs(angleDiffDeg(r, face.roll)) > tune.maxRollJumpDeg;
+    };
+    std::optional<float> roll = eyeLineRoll(w, eyesAbout, face.r, face.roll, tune);
+    if (roll && jumps(*roll)) roll.reset();
     if (!roll && elongation(m.mu20, m.mu02, m.mu11) > tune.minRollElongation) {
         // A face is taller than it is wide: a blob whose long axis lies near the horizontal is the
-        // face merged with skin-coloured background beside it, not a head rolled that far.
+        // face merged with skin-coloured background beside it, not a head rolled that far. (Nor is
+        // an axis that jumps: a hand over the face that its estimate had not followed made
+        // skin-none-s4 `hands_over_face`, 320x240, an axis 41 degrees off at once; the estimate
+        // then beside the face kept that roll for the 300 frames left.)
         const float axis = uprightRollDeg(m.mu20, m.mu02, m.mu11);
-        if (std::abs(axis) <= tune.maxAxisRollDeg) roll = axis;
+        if (std::abs(axis) <= tune.maxAxisRollDeg && !jumps(axis)) roll = axis;
     }
     if (roll) face.roll = acquiring ? *roll : face.roll + tune.rollGain * angleDiffDeg(*roll, face.roll);
     if (face.calFrames < tune.calibrationFrames && !acquiring) {
@@ -236,15 +247,20 @@ void FaceTracker::track(const cv::Mat& img, bool acquiring, const FrameClock& cl
     face.conf = std::clamp(m.ownFill * tune.faceFillConfidence, 0.0f, 1.0f);
     // A face started from the cascade because its skin blob ran into a skin-coloured patch beside
     // it: colour alone lets the patch pull it sideways, so every faceReverifyFrames the cascade
-    // looks again at the face's own scale (a millisecond or two; only for such faces) and the
-    // centre goes back to the face it finds.
+    // looks again at the face's own scale (a millisecond or two a look; only for such faces) and
+    // the centre goes back to the face it finds. Upright first, then turned either way: a rolled
+    // head is no frontal face upright, and without the turned looks its centre was left on the
+    // leash while the head moved (skin-s2 `head_roll`, 640x480: 30-90 px off the face).
     if (face.fromCascade && !acquiring && clock.reached(tune.faceReverifyFrames)) {
         const float side = tune.faceReverifySideFaceR * face.r;
         const cv::Rect around(static_cast<int>(face.pos.x - 0.5f * side), static_cast<int>(face.pos.y - 0.5f * side),
                               static_cast<int>(side), static_cast<int>(side));
         const FaceVerifyParams p{tune.verifyFaceWidthPx,  tune.verifyScaleStep,    tune.verifyScales,
                                  tune.verifyPaddingSides, tune.verifyMinNeighbours, tune.verifyMinWidthShare};
-        if (const auto v = detector_.verify(img, around, p)) {
+        std::optional<cv::Rect> v = detector_.verify(img, around, p);
+        for (const double turn : {tune.faceReverifyTurnDeg, -tune.faceReverifyTurnDeg})
+            if (!v) v = detector_.verify(img, around, p, turn);
+        if (v) {
             face.anchor = {static_cast<float>(v->x) + 0.5f * static_cast<float>(v->width),
                            static_cast<float>(v->y) + 0.5f * static_cast<float>(v->height)};
             face.pos = face.anchor;

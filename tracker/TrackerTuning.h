@@ -236,11 +236,15 @@ struct TrackerTuning {
     /// 2 / sqrt(haarRadiusAspect)); the centre goes to the face found.
     int faceReverifyFrames = 15;
     float faceReverifySideFaceR = 1.79f;
+    /// When the upright look finds none, the square is looked at turned by +faceReverifyTurnDeg,
+    /// then by -faceReverifyTurnDeg, degrees: a head rolled past the frontal cascade's reach (about
+    /// 15 degrees) is found again, and its centre with it.
+    double faceReverifyTurnDeg = 20.0;
     /// Between two looks, such a face's centre stays within faceLeashFaceR face radii of where the
     /// cascade last saw it (the patch beside it pulls the colour centroid sideways every frame).
     float faceLeashFaceR = 0.3f;
     float faceRadiusMaxFrameSide = 0.25f;
-    /// An eye-line roll farther than this from the last roll is refused, degrees.
+    /// An eye-line or blob-axis roll farther than this from the last roll is refused, degrees.
     float maxRollJumpDeg = 40.0f;
     /// Blob elongation (major / minor axis) above which its axis gives the roll.
     float minRollElongation = 1.08f;

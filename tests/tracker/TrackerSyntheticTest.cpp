@@ -12,7 +12,9 @@
 #include "synth/SyntheticDriver.h"
 #include "tests/tracker/TrackAndScore.h"
 #include "tools/synth/AccuracyScore.h"
+#include "tracker/FaceDetector.h"
 #include "tracker/Tracker.h"
+#include "tracker/TrackerTuning.h"
 
 namespace hd {
 namespace {
@@ -336,6 +338,46 @@ TEST(TrackerSynthetic, HandTouchingASkinColouredRoomIsFoundWhereItMeetsTheBody) 
     cfg.sleeve = synth::Sleeve::None;
     const auto r = trackAndScore(cfg, TrackerSettings{}, "skin-none-s4 hands_on_arms");
     EXPECT_LT(r.medianErrorPct, 8.0);
+}
+
+// A head rolled 25 degrees (plain-s1 `head_roll`, 640x480, frame 60) is no frontal face upright;
+// the look turned by +20 degrees (the way it rolled) finds it, centred on it, and the look turned
+// the other way does not.
+TEST(FaceDetectorTurned, ARolledHeadIsFoundTurnedTheWayItRolled) {
+    if (findFaceCascade().empty()) GTEST_SKIP() << "no Haar cascade (install opencv-data)";
+    synth::SynthConfig cfg = clip("head_roll", 640, 480);
+    synth::SyntheticDriver driver(cfg);
+    ASSERT_TRUE(driver.ok()) << driver.error();
+    cv::Mat frame;
+    MotionFrame truth;
+    ASSERT_TRUE(driver.render(60, frame, truth));
+    const PartEstimate& face = truth[PartId::Face];
+    ASSERT_GT(face.rollDeg, 20.0f);
+    FaceDetector detector("", 160);
+    const float side = TrackerTuning{}.faceReverifySideFaceR * face.radius;
+    const cv::Rect around(static_cast<int>(face.x - 0.5f * side), static_cast<int>(face.y - 0.5f * side),
+                          static_cast<int>(side), static_cast<int>(side));
+    const FaceVerifyParams p;
+    EXPECT_FALSE(detector.verify(frame, around, p).has_value());
+    EXPECT_FALSE(detector.verify(frame, around, p, -20.0).has_value());
+    const auto turned = detector.verify(frame, around, p, 20.0);
+    ASSERT_TRUE(turned.has_value());
+    const float cx = static_cast<float>(turned->x) + 0.5f * static_cast<float>(turned->width);
+    const float cy = static_cast<float>(turned->y) + 0.5f * static_cast<float>(turned->height);
+    EXPECT_LT(std::hypot(cx - face.x, cy - face.y), 0.2f * face.radius);  // measured 3.6 px of 45
+}
+
+// A skin-coloured room and bare arms (tuning set skin-none-s4, 320x240): the face is kept from the
+// patch beside it on the cascade's leash. The roll followed the rolling head only once the eye line
+// was looked for about the cascade's centre and the cascade looked turned too (14.2 degrees off
+// before, 2.8 after); a hand over the face no longer sets an axis roll 41 degrees off (24.5 -> 1.5).
+TEST(TrackerSynthetic, RollInASkinColouredRoomFollowsTheHeadAndIgnoresAHand) {
+    for (const char* scenario : {"head_roll", "hands_over_face"}) {
+        synth::SynthConfig cfg = clip(scenario, 320, 240, 4, synth::Background::Skin);
+        cfg.sleeve = synth::Sleeve::None;
+        const auto r = trackAndScore(cfg, TrackerSettings{}, std::string("skin-none-s4 ") + scenario);
+        EXPECT_LT(r.rollMedianErrorDeg, 5.0) << scenario;
+    }
 }
 
 }  // namespace
