@@ -23,6 +23,27 @@ std::string findFaceCascade() {
     return {};
 }
 
+namespace {
+
+/// `grey` turned by `deg` (OpenCV's sense: counter-clockwise in the image) about its middle, the
+/// same size, edges replicated; `back` maps its pixels to `grey`'s.
+cv::Mat turnedAboutMiddle(const cv::Mat& grey, double deg, cv::Mat& back) {
+    const cv::Point2f middle(0.5f * static_cast<float>(grey.cols), 0.5f * static_cast<float>(grey.rows));
+    const cv::Mat turn = cv::getRotationMatrix2D(middle, deg, 1.0);
+    cv::Mat turned;
+    cv::warpAffine(grey, turned, turn, grey.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    cv::invertAffineTransform(turn, back);
+    return turned;
+}
+
+/// `p` mapped by the 2x3 affine `m` (CV_64F).
+cv::Point2d mapped(const cv::Mat& m, cv::Point2d p) {
+    return {m.at<double>(0, 0) * p.x + m.at<double>(0, 1) * p.y + m.at<double>(0, 2),
+            m.at<double>(1, 0) * p.x + m.at<double>(1, 1) * p.y + m.at<double>(1, 2)};
+}
+
+}  // namespace
+
 struct FaceDetector::Impl {
     cv::CascadeClassifier cascade;
     cv::CascadeClassifier verifier;  ///< a second, differently trained cascade (alt2) beside the first
@@ -33,11 +54,8 @@ struct FaceDetector::Impl {
     /// have seen, confirmed by the verifier, the driver picked.
     std::optional<cv::Rect> detectSmall(const cv::Mat& grey, int largest, double rollDeg) {
         if (rollDeg == 0.0) return detectAtRoll(grey, cv::Mat(), largest);
-        const cv::Point2f middle(0.5f * static_cast<float>(grey.cols), 0.5f * static_cast<float>(grey.rows));
-        const cv::Mat turn = cv::getRotationMatrix2D(middle, rollDeg, 1.0);
-        cv::Mat turned, back;
-        cv::warpAffine(grey, turned, turn, grey.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-        cv::invertAffineTransform(turn, back);
+        cv::Mat back;
+        const cv::Mat turned = turnedAboutMiddle(grey, rollDeg, back);
         return detectAtRoll(turned, back, largest);
     }
 
@@ -55,10 +73,8 @@ struct FaceDetector::Impl {
         cascade.detectMultiScale(grey, faces, hits, 1.2, 4, 0, cv::Size(kSmallestFacePx, kSmallestFacePx),
                                  cv::Size(largest, largest));
         auto uprightCentre = [&](const cv::Rect& f) {
-            const double cx = f.x + 0.5 * f.width, cy = f.y + 0.5 * f.height;
-            if (back.empty()) return cv::Point2d(cx, cy);
-            return cv::Point2d(back.at<double>(0, 0) * cx + back.at<double>(0, 1) * cy + back.at<double>(0, 2),
-                               back.at<double>(1, 0) * cx + back.at<double>(1, 1) * cy + back.at<double>(1, 2));
+            const cv::Point2d c(f.x + 0.5 * f.width, f.y + 0.5 * f.height);
+            return back.empty() ? c : mapped(back, c);
         };
         std::vector<std::size_t> confirmed;
         for (std::size_t k = 0; k < faces.size(); ++k)
@@ -220,14 +236,7 @@ std::optional<cv::Rect> FaceDetector::verify(const cv::Mat& bgr, cv::Rect candid
         cv::Mat grey0;
         cv::cvtColor(bgr(region), grey0, cv::COLOR_BGR2GRAY);
         cv::Mat back;  // turned region -> upright region (empty: not turned)
-        if (rollDeg != 0.0) {
-            const cv::Point2f middle(0.5f * static_cast<float>(grey0.cols), 0.5f * static_cast<float>(grey0.rows));
-            const cv::Mat turn = cv::getRotationMatrix2D(middle, -rollDeg, 1.0);
-            cv::Mat upright;
-            cv::warpAffine(grey0, upright, turn, grey0.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-            cv::invertAffineTransform(turn, back);
-            grey0 = upright;
-        }
+        if (rollDeg != 0.0) grey0 = turnedAboutMiddle(grey0, -rollDeg, back);
         // The cascades answer differently a few per cent of scale apart on a face near their
         // window's size: a few scales, the first that finds a face of the candidate's size wins.
         double width = p.faceWidthPx;
@@ -244,11 +253,9 @@ std::optional<cv::Rect> FaceDetector::verify(const cv::Mat& bgr, cv::Rect candid
                 cv::Rect full(region.x + static_cast<int>(f.x / s), region.y + static_cast<int>(f.y / s),
                               static_cast<int>(f.width / s), static_cast<int>(f.height / s));
                 if (!back.empty()) {
-                    const double cx = (f.x + 0.5 * f.width) / s, cy = (f.y + 0.5 * f.height) / s;
-                    const double ux = back.at<double>(0, 0) * cx + back.at<double>(0, 1) * cy + back.at<double>(0, 2);
-                    const double uy = back.at<double>(1, 0) * cx + back.at<double>(1, 1) * cy + back.at<double>(1, 2);
-                    full.x = region.x + static_cast<int>(std::lround(ux - 0.5 * full.width));
-                    full.y = region.y + static_cast<int>(std::lround(uy - 0.5 * full.height));
+                    const cv::Point2d u = mapped(back, {(f.x + 0.5 * f.width) / s, (f.y + 0.5 * f.height) / s});
+                    full.x = region.x + static_cast<int>(std::lround(u.x - 0.5 * full.width));
+                    full.y = region.y + static_cast<int>(std::lround(u.y - 0.5 * full.height));
                 }
                 const cv::Point c(full.x + full.width / 2, full.y + full.height / 2);
                 // Inside the candidate, and of its size: a nose or a mouth is no face.

@@ -14,6 +14,12 @@ namespace hd {
 
 namespace {
 
+// How a face candidate is verified, from the tuning's verify... fields.
+FaceVerifyParams faceVerifyParams(const TrackerTuning& t) {
+    return {t.verifyFaceWidthPx,  t.verifyScaleStep,     t.verifyScales,
+            t.verifyPaddingSides, t.verifyMinNeighbours, t.verifyMinWidthShare};
+}
+
 // Before any detection: far enough back that the first frame runs the detector.
 constexpr std::int64_t kDetectorNeverRan = -1000000;
 
@@ -101,8 +107,7 @@ bool FaceTracker::acquire(const cv::Mat& img, const FrameClock& clock, std::int6
         // confirms, when rows of it cross two eyes. Otherwise: no face this time.
         const int level = skinLevel(settings_.skinThreshold);
         const std::vector<cv::Rect> candidates = faceCandidatesFromSkin(img, skin, level, hands, tune);
-        const FaceVerifyParams verifyParams{tune.verifyFaceWidthPx,  tune.verifyScaleStep,    tune.verifyScales,
-                                            tune.verifyPaddingSides, tune.verifyMinNeighbours, tune.verifyMinWidthShare};
+        const FaceVerifyParams verifyParams = faceVerifyParams(tune);
         for (const cv::Rect& c : candidates)
             if (auto v = detector_.verify(img, c, verifyParams)) {
                 const bool agrees = blobAgreesWithFace(c, *v, tune);
@@ -255,8 +260,7 @@ void FaceTracker::track(const cv::Mat& img, bool acquiring, const FrameClock& cl
         const float side = tune.faceReverifySideFaceR * face.r;
         const cv::Rect around(static_cast<int>(face.pos.x - 0.5f * side), static_cast<int>(face.pos.y - 0.5f * side),
                               static_cast<int>(side), static_cast<int>(side));
-        const FaceVerifyParams p{tune.verifyFaceWidthPx,  tune.verifyScaleStep,    tune.verifyScales,
-                                 tune.verifyPaddingSides, tune.verifyMinNeighbours, tune.verifyMinWidthShare};
+        const FaceVerifyParams p = faceVerifyParams(tune);
         std::optional<cv::Rect> v = detector_.verify(img, around, p);
         for (const double turn : {tune.faceReverifyTurnDeg, -tune.faceReverifyTurnDeg})
             if (!v) v = detector_.verify(img, around, p, turn);
