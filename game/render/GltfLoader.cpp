@@ -154,11 +154,13 @@ void computeNormals(MeshPrimitive& p) {
     }
 }
 
+// tinygltf joins its messages with "\n"; the first one is the cause. It may quote a URI or name
+// from the file, which may hold any byte ("\r" included), so it is made printable too.
 std::string firstLine(std::string s) {
     while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
     const auto nl = s.find('\n');
     if (nl != std::string::npos) s = s.substr(0, nl);
-    return s;
+    return printable(s);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -300,6 +300,16 @@ TEST(GltfFromMemory, ANodeTransformThatDoesNotFitAFloatIsRefusedInOneLine) {
     EXPECT_EQ(r.error(), "m.gltf: node 1 ('wheel\\x0afl') has a transform that is not finite as a float");
 }
 
+// tinygltf quotes a missing buffer's URI in its error, and a URI with "\r" in it broke the one-line
+// message (corpus: regression_cr_in_uri.gltf; found by CI's brief fuzz run).
+TEST(GltfFromMemory, AParserErrorQuotingAUriWithACarriageReturnStaysOneLine) {
+    auto r = loadGltfFromMemory(readBytes(kFuzzCorpus / "regression_cr_in_uri.gltf"), "m.gltf");
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().rfind("m.gltf: ", 0), 0u) << r.error();
+    EXPECT_EQ(r.error().find_first_of("\r\n"), std::string::npos) << r.error();
+    EXPECT_NE(r.error().find("missing\\x0d.bin"), std::string::npos) << r.error();
+}
+
 TEST(GltfFromMemory, ExternalFilesAreNotRead) {
     // A buffer in an external file (here one that exists beside the test) is not looked up from memory.
     std::string text = readBytes(kFuzzCorpus / "quad_no_image.gltf");
