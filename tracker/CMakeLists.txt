@@ -27,6 +27,7 @@ add_library(handdrive_tracker
   HandIdentity.cpp
   Tracker.cpp
   FrameSource.cpp
+  OpenCvError.cpp
   TrackerOverlay.cpp
 )
 target_include_directories(handdrive_tracker PUBLIC ${CMAKE_SOURCE_DIR})

@@ -8,6 +8,8 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "tracker/OpenCvError.h"
+
 namespace hd {
 
 namespace {
@@ -71,7 +73,7 @@ std::expected<std::unique_ptr<FrameSource>, std::string> FrameSource::open(const
         const double fps = src->impl_->cap.get(cv::CAP_PROP_FPS);
         if (std::isfinite(fps) && fps > 1.0 && fps < 1000.0) src->fps_ = fps;
     } catch (const cv::Exception& e) {
-        return std::unexpected("input '" + spec + "': OpenCV error while opening: " + e.what());
+        return std::unexpected("input '" + spec + "': OpenCV error while opening: " + openCvErrorText(e));
     }
     // A file that opens but yields no first frame is as unusable as one that does not open:
     // read it now (and keep it) so that a corrupt file fails here with its name.
@@ -112,7 +114,7 @@ std::optional<SourceFrame> FrameSource::next() {
             f.image = r;
         }
     } catch (const cv::Exception& e) {
-        error_ = "input '" + name_ + "': OpenCV error while reading frame " + std::to_string(index_) + ": " + e.what();
+        error_ = "input '" + name_ + "': OpenCV error while reading frame " + std::to_string(index_) + ": " + openCvErrorText(e);
         return std::nullopt;
     }
     f.index = index_;

@@ -11,6 +11,7 @@
 #include "tracker/FrameClock.h"
 #include "tracker/HandIdentity.h"
 #include "tracker/HandTracker.h"
+#include "tracker/OpenCvError.h"
 #include "tracker/SearchWindow.h"
 #include "tracker/SkinModel.h"
 #include "tracker/StaticBackground.h"
@@ -122,7 +123,7 @@ struct Tracker::Impl {
             }
             return &bgr;
         } catch (const cv::Exception& e) {
-            inputMsg = std::string("tracker: cannot convert frame: ") + e.what();
+            inputMsg = std::string("tracker: cannot convert frame: ") + openCvErrorText(e);
             return nullptr;
         }
     }
@@ -163,7 +164,7 @@ struct Tracker::Impl {
             statics.update(img, step);
             if (!face.active()) hands.deactivateAll();
         } catch (const cv::Exception& e) {
-            inputMsg = std::string("tracker: OpenCV error, parts reset: ") + e.what();
+            inputMsg = std::string("tracker: OpenCV error, parts reset: ") + openCvErrorText(e);
             resetAll();
         }
         fill(out);

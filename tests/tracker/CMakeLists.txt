@@ -5,6 +5,7 @@ add_executable(tracker_tests
   TrackerDrawnTest.cpp
   TrackerInputTest.cpp
   FrameSourceTest.cpp
+  OpenCvErrorTest.cpp
   GridMorphologyTest.cpp
   GridResampleTest.cpp
   BodyAnchorsTest.cpp
