@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <opencv2/imgproc.hpp>
+#include <optional>
 #include <tuple>
 #include <utility>
-
-#include <opencv2/imgproc.hpp>
 
 #include "tracker/BodyAnchors.h"
 #include "tracker/FaceAcquisition.h"
@@ -75,22 +76,56 @@ bool betterArmCandidate(const HandCandidate& a, const HandCandidate& b, float ma
     return aFits && a.armLengthPx > b.armLengthPx;  // of two too long, the first in the order
 }
 
-std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrack& face, const HandPair& hands,
-                                              const SkinModel& skin, int skinThreshold, bool mirrored, float handRadius,
-                                              const std::array<UpperArm, 2>& upperArms, const StaticBackground& statics,
-                                              const TrackerTuning& tuning) {
-    const float rGuess = handRadius;
-    const int gw = std::clamp(static_cast<int>(std::ceil(tuning.acquireMinCellsPerR1 * static_cast<float>(img.cols) /
-                                                         std::max(1.0f, rGuess))),
-                              tuning.reducedFrameWidthCells, std::max(tuning.reducedFrameWidthCells, tuning.acquireMaxWidthCells));
-    cv::Mat ycc = reducedYCrCb(img, gw, tuning), prob, mask;
-    const int gh = ycc.rows;
-    const float sx = static_cast<float>(img.cols) / static_cast<float>(gw),
-                sy = static_cast<float>(img.rows) / static_cast<float>(gh);
+cv::Size reducedFrameCells(cv::Size frame, float handRadius, const TrackerTuning& tuning) {
+    const int gw =
+        std::clamp(static_cast<int>(std::ceil(tuning.acquireMinCellsPerR1 * static_cast<float>(frame.width) /
+                                              std::max(1.0f, handRadius))),
+                   tuning.reducedFrameWidthCells, std::max(tuning.reducedFrameWidthCells, tuning.acquireMaxWidthCells));
+    return {gw, std::max(tuning.reducedFrameMinHeightCells,
+                         static_cast<int>(std::lround(gw * static_cast<double>(frame.height) / frame.width)))};
+}
+
+UnexplainedSkin unexplainedSkin(const cv::Mat& img, const FaceTrack& face, const HandPair& hands, const SkinModel& skin,
+                                int skinThreshold, float handRadius, const std::array<UpperArm, 2>& upperArms,
+                                const StaticBackground& statics, const TrackerTuning& tuning, int keepHand,
+                                std::optional<cv::Rect> pixels) {
+    const cv::Size grid = reducedFrameCells(img.size(), handRadius, tuning);
+    UnexplainedSkin out;
+    out.gridSize = grid;
+    const float sx = static_cast<float>(img.cols) / static_cast<float>(grid.width),
+                sy = static_cast<float>(img.rows) / static_cast<float>(grid.height);
+    out.sx = sx;
+    out.sy = sy;
+    cv::Mat ycc, prob;
+    if (!pixels) {
+        ycc = reducedYCrCb(img, grid.width, tuning);
+    } else {
+        const cv::Point lo(std::max(0, static_cast<int>(static_cast<float>(pixels->x) / sx)),
+                           std::max(0, static_cast<int>(static_cast<float>(pixels->y) / sy)));
+        const cv::Point hi(std::min(grid.width, static_cast<int>(std::ceil(static_cast<float>(pixels->br().x) / sx))),
+                           std::min(grid.height, static_cast<int>(std::ceil(static_cast<float>(pixels->br().y) / sy))));
+        out.cells = cv::Rect(lo, hi);
+        if (out.cells.empty()) return out;
+        // The same pixels as the whole reduced frame samples (reducedYCrCb: nearest, as cv::resize
+        // picks them), so a part is a crop of the whole.
+        const double fx = static_cast<double>(img.cols) / grid.width, fy = static_cast<double>(img.rows) / grid.height;
+        cv::Mat cells(out.cells.size(), CV_8UC3);
+        for (int y = 0; y < cells.rows; ++y) {
+            const cv::Vec3b* src = img.ptr<cv::Vec3b>(std::min(img.rows - 1, cvFloor((y + lo.y) * fy)));
+            cv::Vec3b* dst = cells.ptr<cv::Vec3b>(y);
+            for (int x = 0; x < cells.cols; ++x) dst[x] = src[std::min(img.cols - 1, cvFloor((x + lo.x) * fx))];
+        }
+        cv::cvtColor(cells, ycc, cv::COLOR_BGR2YCrCb);
+    }
+    if (!pixels) out.cells = cv::Rect(0, 0, ycc.cols, ycc.rows);
+    cv::Mat& mask = out.mask;
     skin.backProject(ycc, prob);
     cv::threshold(prob, mask, skinThreshold, 255, cv::THRESH_BINARY);
     // Remove what is already explained: the face with its neck, the tracked hand and its arm.
-    auto toCell = [&](cv::Point2f p) { return cv::Point(static_cast<int>(p.x / sx), static_cast<int>(p.y / sy)); };
+    const cv::Point origin = out.cells.tl();
+    auto toCell = [&](cv::Point2f p) {
+        return cv::Point(static_cast<int>(p.x / sx), static_cast<int>(p.y / sy)) - origin;
+    };
     cv::ellipse(mask, toCell(face.pos),
                 cv::Size(static_cast<int>(tuning.acquireFaceMaskWidthFaceR * face.r / sx),
                          static_cast<int>(tuning.acquireFaceMaskHeightFaceR * face.r / sy)),
@@ -99,8 +134,9 @@ std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrac
                   toCell(face.pos +
                          cv::Point2f(tuning.acquireNeckHalfWidthFaceR * face.r, tuning.acquireNeckDepthFaceR * face.r)),
                   0, cv::FILLED);
-    for (const HandTrack& h : hands) {
-        if (!h.active) continue;
+    for (std::size_t g = 0; g < hands.size(); ++g) {
+        const HandTrack& h = hands[g];
+        if (!h.active || static_cast<int>(g) == keepHand) continue;
         cv::circle(mask, toCell(h.pos), static_cast<int>(tuning.acquireHandMaskR1 * h.r / sx) + 1, 0, cv::FILLED);
         for (const SupportRing& ring : h.rings)
             cv::circle(mask, toCell({ring.x, ring.y}),
@@ -120,8 +156,87 @@ std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrac
             cv::line(mask, toCell(arm.shoulder), toCell(arm.elbow), 0,
                      std::max(1, static_cast<int>(2.0f * arm.radius / sx)));
     // Skin that never moves is the room's (a wall, a shelf), not a hand.
-    mask.setTo(0, statics.staticMask(mask.size()));
+    mask.setTo(0, statics.staticMask(grid, out.cells));
     cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::Mat());
+    return out;
+}
+
+std::optional<cv::Point2f> palmAtArmEnd(const UnexplainedSkin& skin, cv::Point2f handPos, float handRadius,
+                                        cv::Point2f elbow, float maxBlobDisks, const FaceTrack& face,
+                                        const TrackerTuning& tuning) {
+    const float sx = skin.sx, sy = skin.sy;
+    if (skin.mask.empty()) return std::nullopt;
+    // Cells of `skin.mask` and frame pixels.
+    auto toCell = [&](cv::Point2f p) {
+        return cv::Point2f(p.x / sx - 0.5f - static_cast<float>(skin.cells.x),
+                           p.y / sy - 0.5f - static_cast<float>(skin.cells.y));
+    };
+    auto toPx = [&](cv::Point2f c) {
+        return cv::Point2f((c.x + 0.5f + static_cast<float>(skin.cells.x)) * sx,
+                           (c.y + 0.5f + static_cast<float>(skin.cells.y)) * sy);
+    };
+    // The blob under the hand: of the blobs its disk touches, the one that holds most of the disk.
+    const cv::Point2f hc = toCell(handPos);
+    const float rc = std::max(1.0f, handRadius / sx);
+    const int x0 = std::max(0, static_cast<int>(hc.x - rc)),
+              x1 = std::min(skin.mask.cols - 1, static_cast<int>(hc.x + rc));
+    const int y0 = std::max(0, static_cast<int>(hc.y - rc)),
+              y1 = std::min(skin.mask.rows - 1, static_cast<int>(hc.y + rc));
+    auto inDisk = [&](int x, int y) {
+        const float dx = static_cast<float>(x) - hc.x, dy = static_cast<float>(y) - hc.y;
+        return dx * dx + dy * dy <= rc * rc;
+    };
+    cv::Mat filled = skin.mask.clone();
+    struct Fill {
+        int area = 0, inDisk = 0;
+        cv::Rect box;
+    };
+    std::vector<Fill> fills;  // fills[i] painted i + 1 (skin is 255)
+    constexpr int kMaxFills = 254;
+    for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
+            if (!inDisk(x, y)) continue;
+            std::uint8_t& v = filled.at<std::uint8_t>(y, x);
+            if (v == 255 && static_cast<int>(fills.size()) < kMaxFills) {
+                Fill f;
+                f.area = cv::floodFill(filled, {x, y}, static_cast<int>(fills.size()) + 1, &f.box, 0, 0, 8);
+                fills.push_back(f);
+            }
+            if (v > 0 && v < 255) ++fills[static_cast<std::size_t>(v - 1)].inDisk;
+        }
+    const auto most =
+        std::max_element(fills.begin(), fills.end(), [](const Fill& a, const Fill& b) { return a.inDisk < b.inDisk; });
+    if (most == fills.end()) return std::nullopt;
+    const int label = static_cast<int>(most - fills.begin()) + 1, area = most->area;
+    const cv::Rect bb = most->box;
+    const float diskCells = static_cast<float>(CV_PI) * handRadius * handRadius / (sx * sy);
+    if (static_cast<float>(area) > maxBlobDisks * diskCells) return std::nullopt;
+    // A blob cut by the part's edge (not the frame's) runs on beyond a forearm's reach: not one arm.
+    const cv::Rect& part = skin.cells;
+    const bool cutLeft = bb.x == 0 && part.x > 0, cutTop = bb.y == 0 && part.y > 0;
+    const bool cutRight = bb.br().x == part.width && part.br().x < skin.gridSize.width;
+    const bool cutBottom = bb.br().y == part.height && part.br().y < skin.gridSize.height;
+    if (cutLeft || cutTop || cutRight || cutBottom) return std::nullopt;
+    const cv::Mat blob = filled(bb) == label;
+    const cv::Point2f offset(static_cast<float>(bb.x), static_cast<float>(bb.y));
+    const std::vector<BlobFarEnd> ends = farEndsAlongBlob(blob, {toCell(elbow) - offset});
+    if (ends.empty() || !ends[0].valid) return std::nullopt;
+    const BlobFarEnd& e = ends[0];
+    if (dist(toPx(cv::Point2f(e.start) + offset), elbow) > tuning.armFromElbowFaceR * face.r) return std::nullopt;
+    const cv::Point2f end = toPx(cv::Point2f(e.end) + offset);
+    const cv::Point2f back = toPx(pointBackAlongPath(e.path, tuning.armHandBackR1 * handRadius / sx) + offset);
+    return end + unit(back - end) * std::min(handRadius, e.length * sx);
+}
+
+std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrack& face, const HandPair& hands,
+                                              const SkinModel& skin, int skinThreshold, bool mirrored, float handRadius,
+                                              const std::array<UpperArm, 2>& upperArms, const StaticBackground& statics,
+                                              const TrackerTuning& tuning) {
+    const float rGuess = handRadius;
+    const UnexplainedSkin unexplained =
+        unexplainedSkin(img, face, hands, skin, skinThreshold, rGuess, upperArms, statics, tuning);
+    const cv::Mat& mask = unexplained.mask;
+    const float sx = unexplained.sx, sy = unexplained.sy;
     cv::Mat labels, stats, cents;
     const int n = cv::connectedComponentsWithStats(mask, labels, stats, cents, 8, CV_32S);
     const float diskCells = static_cast<float>(CV_PI) * rGuess * rGuess / (sx * sy);  // a hand's disk

@@ -6,10 +6,10 @@
 // and its hand is the end farthest from the elbow along the blob.
 
 #include <array>
-#include <vector>
-
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
+#include <optional>
+#include <vector>
 
 #include "tracker/BodyAnchors.h"
 #include "tracker/FaceTracker.h"
@@ -52,6 +52,36 @@ bool isRaisedForearm(cv::Point2f upper, cv::Point2f lower, const FaceTrack& face
 /// R1 of a new hand: the calibrated R1 of the right hand, else of the left, else a fraction of
 /// the face's radius.
 float newHandRadius(const HandPair& hands, const FaceTrack& face, const TrackerTuning& tuning);
+
+/// The cells of the reduced frame the hand search scans (tuning.reducedFrameWidthCells wide, finer
+/// for small hands) for a frame of `frame` pixels and hands of R1 `handRadius`.
+cv::Size reducedFrameCells(cv::Size frame, float handRadius, const TrackerTuning& tuning);
+
+/// Skin on the reduced frame that nothing tracked explains.
+struct UnexplainedSkin {
+    cv::Mat mask;          ///< 8UC1, 255 = skin; the cells `cells` of the grid
+    cv::Rect cells;        ///< the part of the grid the mask covers
+    cv::Size gridSize;     ///< the whole reduced frame, cells
+    float sx = 1, sy = 1;  ///< frame pixels per cell
+};
+
+/// The skin of `img` (8UC3) on reducedFrameCells() that is not the face and its neck, not a tracked
+/// hand with its forearm (but hand `keepHand`'s, when one is named), not a bare upper arm of
+/// `upperArms`, and not skin that `statics` found static; opened once (lone cells go). `pixels`:
+/// only the cells over that part of the frame. `skinThreshold`: 0..255.
+UnexplainedSkin unexplainedSkin(const cv::Mat& img, const FaceTrack& face, const HandPair& hands, const SkinModel& skin,
+                                int skinThreshold, float handRadius, const std::array<UpperArm, 2>& upperArms,
+                                const StaticBackground& statics, const TrackerTuning& tuning, int keepHand = -1,
+                                std::optional<cv::Rect> pixels = std::nullopt);
+
+/// The palm of the arm whose blob of `skin` lies under `handPos`, found as acquisition finds the
+/// hand of a forearm that hangs from an elbow: the blob's far end from `elbow` along the blob, one
+/// `handRadius` in. None when no skin lies under the hand, the blob is larger than `maxBlobDisks`
+/// hand disks or cut by the edge of `skin`'s part (it runs on out of reach), or it does not start
+/// within tuning.armFromElbowFaceR face radii of the elbow. Pixels.
+std::optional<cv::Point2f> palmAtArmEnd(const UnexplainedSkin& skin, cv::Point2f handPos, float handRadius,
+                                        cv::Point2f elbow, float maxBlobDisks, const FaceTrack& face,
+                                        const TrackerTuning& tuning);
 
 /// The candidates of `img` (8UC3), nearest the body first (bodyEnd to a point lapBelowFaceR below
 /// the face). `handRadius`: newHandRadius(); `skinThreshold`: 0..255; `mirrored`:

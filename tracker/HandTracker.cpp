@@ -297,6 +297,63 @@ void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTra
         followArmToItsEnd(img, h, t, o, face, skin);
 }
 
+// Beyond the paper, and after acquisition's rule: along a bare forearm the hand is the blob's end
+// farthest from the elbow. Tracking alone loses that: on sleeve-short-s2 `hands_on_arms` (640x480)
+// the left hand, moving inward along its own bare forearm, left its estimate on the elbow end, and
+// on reach-s2 a hand stretched towards the camera was held on its forearm (cross_hands 640x480:
+// 16.1 % median). So each frame a hand tracked clear of everything else is checked against its
+// arm's far end on the skin nothing else explains, measured from its upper arm's elbow (not the
+// shoulder: the sets' long sleeve ends at the elbow, so from the shoulder a raised forearm's far
+// end is its elbow). The gates, each from a tuning clip that went wrong without it:
+// - a hand's width at the new palm (skin-s2 `hands_on_arms`: the other hand, lost on a post, left
+//   its forearm unmasked, and a blob's far end along it is a forearm's, narrow);
+// - neither hand on static skin (skin-none-s4 `hands_on_arms`: the other hand, lost in the room,
+//   no longer explained its own hand, and this one was moved onto it);
+// - the chain is left to follow (Eq. 4 pulls it after the hand): started again straight, it ran
+//   up the bare upper arm of sleeve-none-s3 `drive`, and the other hand resting there climbed it.
+void HandTracker::checkArmEnds(const cv::Mat& img, const FaceTracker& faceTracker, const SkinModel& skin,
+                               const StaticBackground& statics) {
+    const FaceTrack& face = faceTracker.face();
+    if (!face.active) return;
+    const TrackerTuning& tune = tuning_;
+    const int level = hd::skinLevel(settings_.skinThreshold);
+    for (int h = 0; h < 2; ++h) {
+        HandTrack& t = hands_[static_cast<std::size_t>(h)];
+        const HandTrack& o = hands_[static_cast<std::size_t>(1 - h)];
+        if (!t.active || t.state != TrackState::Tracking) continue;
+        if (o.active && (dist(t.pos, o.pos) < tune.handsOverlapScale * (t.r + o.r) ||
+                         nearRings(t.pos, o.rings, tune.onOtherArmR1 * t.r)))
+            continue;
+        if (dist(t.pos, face.pos) < face.r + tune.nearFaceR1 * t.r) continue;
+        if (statics.staticShare(t.pos, t.r) >= tune.staticHandShare ||
+            (o.active && statics.staticShare(o.pos, o.r) >= tune.staticHandShare))
+            continue;
+        const cv::Point2f elbow = upperArms_[static_cast<std::size_t>(h)].elbow;
+        const float elbowMax = tune.forearmSideElbowMaxFaceR * face.r;
+        if (dist(t.pos, elbow) > elbowMax) continue;
+        // A forearm's reach about the elbow, and the hand's own disk at its edge.
+        const float half = elbowMax + t.r;
+        const cv::Rect around(cvFloor(elbow.x - half), cvFloor(elbow.y - half), cvCeil(2 * half), cvCeil(2 * half));
+        const UnexplainedSkin unexplained = unexplainedSkin(img, face, hands_, skin, level, t.r, upperArms_, statics,
+                                                            tune, h, around & cv::Rect(0, 0, img.cols, img.rows));
+        const auto palm = palmAtArmEnd(unexplained, t.pos, t.r, elbow, tune.maxArmBlobDisks, face, tune);
+        if (!palm || dist(*palm, t.pos) <= tune.armEndCheckMinMoveR1 * t.r || dist(*palm, elbow) > elbowMax) continue;
+        if (o.active && nearRings(*palm, o.rings, t.r)) continue;
+        const cv::Point2f shoulder = shoulderOf(face, h, settings_.mirrored, tune);
+        if (dist(*palm, shoulder) <= dist(t.pos, shoulder)) continue;
+        const cv::Point2f along = unit(*palm - elbow), across(-along.y, along.x);
+        bool handWide = true;
+        for (float side : {-1.0f, 1.0f}) {
+            const cv::Point2f p = *palm + across * (side * tune.elbowRunHandHalfWidthR1 * t.r);
+            const int x = cvRound(p.x), y = cvRound(p.y);
+            handWide = handWide && x >= 0 && y >= 0 && x < img.cols && y < img.rows && skin.isSkin(img, {x, y}, level);
+        }
+        if (!handWide) continue;
+        t.pos = *palm;
+        t.vel = {0, 0};
+    }
+}
+
 // The chain's first ring says where the forearm leaves the hand only when the chain saw the
 // forearm at its last fit. Under a sleeve, or pointing at the camera, it keeps the direction it
 // was started with (down and out), which for a fist held on the wheel was often the wrong side:

@@ -1,8 +1,8 @@
 #pragma once
 // HandTracker: the hands' room. Acquisition (blobs on a reduced frame, HandAcquisition), then per
 // frame each hand's Eq. 1-3 measurement against the other parts, its states through overlaps and
-// occlusions, its own motion over the other forearm (HandMotion), the arm-end rule, its shape from
-// the shape masks, and its forearm chain (ChainModel).
+// occlusions, its own motion over the other forearm (HandMotion), the arm-end rule and the check
+// against the arm's far end, its shape from the shape masks, and its forearm chain (ChainModel).
 
 #include <array>
 #include <cstdint>
@@ -48,6 +48,11 @@ public:
     /// `acquiring`: settling a new track. Shape flips go to `events`, stamped `framesSeen`.
     void track(const cv::Mat& img, int h, bool acquiring, const FaceTracker& face, const SkinModel& skin,
                std::int64_t framesSeen, int step, std::vector<ShapeEvent>& events);
+    /// After both hands were tracked: a hand tracked clear of the other hand and the face is
+    /// checked against the far end of its arm (palmAtArmEnd, from its upper arm's elbow) and moved
+    /// there when it lies well back along the arm.
+    void checkArmEnds(const cv::Mat& img, const FaceTracker& face, const SkinModel& skin,
+                      const StaticBackground& statics);
     /// One frame of hand `h`'s forearm chain, after both hands were tracked; keeps its motion
     /// patch for the next frame first.
     void trackChain(const cv::Mat& img, int h, const FaceTracker& face, const SkinModel& skin);

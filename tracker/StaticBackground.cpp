@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "tracker/GridResample.h"
 
@@ -115,16 +115,17 @@ float StaticBackground::staticSkinShare(cv::Point2f centre, float rInner, float 
     });
 }
 
-cv::Mat StaticBackground::staticMask(cv::Size size) const {
-    cv::Mat out = cv::Mat::zeros(size, CV_8UC1);
+cv::Mat StaticBackground::staticMask(cv::Size size, cv::Rect part) const {
+    cv::Mat out = cv::Mat::zeros(part.size(), CV_8UC1);
     if (still_.empty() || size.area() == 0) return out;
-    for (int y = 0; y < size.height; ++y) {
+    std::vector<int> gx(static_cast<std::size_t>(part.width));  // the grid column of each mask column
+    for (int x = 0; x < part.width; ++x)
+        gx[static_cast<std::size_t>(x)] = std::min(grid_.width - 1, (x + part.x) * grid_.width / size.width);
+    for (int y = 0; y < part.height; ++y) {
         std::uint8_t* row = out.ptr<std::uint8_t>(y);
-        const int gy = std::min(grid_.height - 1, y * grid_.height / size.height);
-        for (int x = 0; x < size.width; ++x) {
-            const int gx = std::min(grid_.width - 1, x * grid_.width / size.width);
-            row[x] = cellStatic(static_cast<std::size_t>(gy * grid_.width + gx)) ? 255 : 0;
-        }
+        const int gy = std::min(grid_.height - 1, (y + part.y) * grid_.height / size.height);
+        for (int x = 0; x < part.width; ++x)
+            row[x] = cellStatic(static_cast<std::size_t>(gy * grid_.width + gx[static_cast<std::size_t>(x)])) ? 255 : 0;
     }
     return out;
 }

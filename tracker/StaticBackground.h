@@ -44,7 +44,9 @@ public:
     float staticSkinShare(cv::Point2f centre, float rInner, float rOuter, const SkinModel& skin, int skinLevel) const;
     /// The static cells as an 8UC1 mask (255 = static) of `size` cells over the whole frame
     /// (nearest cell); all zero before anything is learnt.
-    cv::Mat staticMask(cv::Size size) const;
+    cv::Mat staticMask(cv::Size size) const { return staticMask(size, cv::Rect({0, 0}, size)); }
+    /// The same, only the cells `part` of that mask (part.size() cells).
+    cv::Mat staticMask(cv::Size size, cv::Rect part) const;
 
     /// Nominal frames each cell has stayed still, on the grid (for tests).
     const std::vector<int>& stillFrames() const { return still_; }

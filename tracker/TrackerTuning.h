@@ -472,6 +472,13 @@ struct TrackerTuning {
     float elbowRunMinDown = 0.5f;
     float elbowRunHandHalfWidthR1 = 0.8f;
     float elbowRunOtherArmClearR1 = 2.0f;
+    /// The arm-end check (HandTracker::checkArmEnds): a hand tracked clear of the other hand, its
+    /// forearm and the face, within forearmSideElbowMaxFaceR of its elbow, is moved to its arm's
+    /// far end (palmAtArmEnd) when the palm there is more than armEndCheckMinMoveR1 away, farther
+    /// from the shoulder, within forearmSideElbowMaxFaceR of the elbow, and a hand's width
+    /// (elbowRunHandHalfWidthR1 to both sides); not while either hand sits on static skin
+    /// (staticHandShare).
+    float armEndCheckMinMoveR1 = 2.0f;
 
     // ---- Forearm chains, Eq. 4 (ChainModel) -------------------------------------------------
     /// Largest turn of the forearm's direction per frame, degrees.

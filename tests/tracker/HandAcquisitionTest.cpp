@@ -1,5 +1,5 @@
-// HandAcquisition: which end of a forearm blob is the hand when the forearm is raised, and which
-// blob makes a bare arm's hand.
+// HandAcquisition: which end of a forearm blob is the hand when the forearm is raised, which blob
+// makes a bare arm's hand, and the palm at the far end of a tracked hand's arm.
 
 #include <cmath>
 #include <vector>
@@ -101,6 +101,96 @@ TEST(HandAcquisition, AnArmSizedBlobMakesABetterHandThanTheRoom) {
     EXPECT_TRUE(betterArmCandidate(longer, forearm, maxArmPx));
     EXPECT_TRUE(betterArmCandidate(forearm, tooLong, maxArmPx));
     EXPECT_FALSE(betterArmCandidate(forearm, forearm, maxArmPx));
+}
+
+// The skin nothing explains, over a part of the frame (the arm-end check asks for one arm's
+// surroundings each frame): the same cells as the whole reduced frame's, cropped.
+TEST(UnexplainedSkin, APartIsACropOfTheWhole) {
+    const TrackerTuning tuning;
+    cv::Mat img(kFrame, CV_8UC3, cv::Scalar(90, 110, 60));
+    const cv::Scalar skin(120, 150, 205);  // BGR, inside the skin prior
+    cv::line(img, {150, 420}, {230, 330}, skin, 30);
+    cv::circle(img, {240, 320}, static_cast<int>(kHandR), skin, cv::FILLED);
+    cv::circle(img, {455, 300}, 17, skin, cv::FILLED);
+    const SkinModel model;
+    const StaticBackground statics(tuning);
+    HandPair hands;
+    hands[1].active = true;
+    hands[1].pos = {455, 300};
+    hands[1].r = kHandR;
+    const int level = skinLevel(TrackerSettings{}.skinThreshold);
+    const UnexplainedSkin whole = unexplainedSkin(img, face(), hands, model, level, kHandR, {}, statics, tuning);
+    ASSERT_EQ(whole.cells, cv::Rect({0, 0}, whole.gridSize));
+    // The left hand is explained: masked.
+    EXPECT_EQ(whole.mask.at<std::uint8_t>(static_cast<int>(300 / whole.sy), static_cast<int>(455 / whole.sx)), 0);
+    EXPECT_EQ(whole.mask.at<std::uint8_t>(static_cast<int>(320 / whole.sy), static_cast<int>(240 / whole.sx)), 255);
+    const UnexplainedSkin part = unexplainedSkin(img, face(), hands, model, level, kHandR, {}, statics, tuning, -1,
+                                                 cv::Rect(100, 250, 200, 200));
+    ASSERT_FALSE(part.cells.empty());
+    EXPECT_EQ(part.gridSize, whole.gridSize);
+    // Inside by a cell: the opening (an erosion first) sees past the part's edge only in the whole.
+    const cv::Rect inner(part.cells.x + 1, part.cells.y + 1, part.cells.width - 2, part.cells.height - 2);
+    const cv::Rect innerInPart(1, 1, inner.width, inner.height);
+    EXPECT_EQ(cv::norm(part.mask(innerInPart), whole.mask(inner), cv::NORM_INF), 0.0);
+    // Keeping the left hand in leaves its skin.
+    const UnexplainedSkin kept = unexplainedSkin(img, face(), hands, model, level, kHandR, {}, statics, tuning, 1);
+    EXPECT_EQ(kept.mask.at<std::uint8_t>(static_cast<int>(300 / kept.sy), static_cast<int>(455 / kept.sx)), 255);
+}
+
+// The unexplained skin of a 640x480 frame (96 x 72 cells): a bare forearm, 3 cells wide, from
+// `elbow` to a hand's disk at `hand`; `cells`: the part of the grid it covers.
+UnexplainedSkin armMask(cv::Point elbow, cv::Point hand, cv::Rect cells = cv::Rect(0, 0, 96, 72)) {
+    UnexplainedSkin s;
+    s.gridSize = {96, 72};
+    s.sx = s.sy = 640.0f / 96.0f;
+    cv::Mat whole = cv::Mat::zeros(s.gridSize, CV_8UC1);
+    const auto cell = [&](cv::Point p) {
+        return cv::Point(cvRound(static_cast<float>(p.x) / s.sx), cvRound(static_cast<float>(p.y) / s.sy));
+    };
+    cv::line(whole, cell(elbow), cell(hand), 255, 3);
+    cv::circle(whole, cell(hand), cvRound(kHandR / s.sx), 255, cv::FILLED);
+    s.cells = cells;
+    s.mask = whole(cells).clone();
+    return s;
+}
+
+// A forearm hanging from the elbow at (200, 300) runs down and right to its hand; the tracked
+// estimate lags at the wrist. The palm is one R1 in from the arm's far end.
+TEST(PalmAtArmEnd, IsOneHandRadiusInFromTheFarEndOfTheArm) {
+    const TrackerTuning tuning;
+    const cv::Point elbow(200, 300), hand(330, 380);
+    const UnexplainedSkin s = armMask(elbow, hand);
+    const cv::Point2f wrist(260, 337);
+    const auto palm = palmAtArmEnd(s, wrist, kHandR, cv::Point2f(elbow), tuning.maxArmBlobDisks, face(), tuning);
+    ASSERT_TRUE(palm.has_value());
+    // On the hand's disk (one R1 in from the end farthest along the blob, which lies on the
+    // disk's edge, not always straight ahead), well beyond the wrist.
+    EXPECT_LT(std::hypot(palm->x - static_cast<float>(hand.x), palm->y - static_cast<float>(hand.y)), kHandR)
+        << palm->x << ", " << palm->y;
+    EXPECT_GT(std::hypot(palm->x - wrist.x, palm->y - wrist.y), 3.0f * kHandR);
+    // The same over a part of the frame that holds the arm.
+    const UnexplainedSkin part = armMask(elbow, hand, cv::Rect(20, 35, 40, 30));
+    const auto inPart = palmAtArmEnd(part, wrist, kHandR, cv::Point2f(elbow), tuning.maxArmBlobDisks, face(), tuning);
+    ASSERT_TRUE(inPart.has_value());
+    EXPECT_LT(std::hypot(inPart->x - palm->x, inPart->y - palm->y), 0.5f);
+}
+
+TEST(PalmAtArmEnd, NoneWhereTheBlobIsNoArmOfThatElbow) {
+    const TrackerTuning tuning;
+    const cv::Point elbow(200, 300), hand(330, 380);
+    const cv::Point2f wrist(260, 337);
+    const float disks = tuning.maxArmBlobDisks;
+    // No skin under the estimate.
+    EXPECT_FALSE(palmAtArmEnd(armMask(elbow, hand), {500, 100}, kHandR, cv::Point2f(elbow), disks, face(), tuning));
+    // The blob starts farther than armFromElbowFaceR face radii from the elbow asked about.
+    EXPECT_FALSE(palmAtArmEnd(armMask(elbow, hand), wrist, kHandR, {120, 200}, disks, face(), tuning));
+    // Larger than `maxBlobDisks` hand disks.
+    EXPECT_FALSE(palmAtArmEnd(armMask(elbow, hand), wrist, kHandR, cv::Point2f(elbow), 1.0f, face(), tuning));
+    // Cut by the edge of the part (it runs on beyond): not one arm. Cut by the frame's edge: fine.
+    EXPECT_FALSE(palmAtArmEnd(armMask(elbow, hand, cv::Rect(20, 35, 25, 30)), wrist, kHandR, cv::Point2f(elbow), disks,
+                              face(), tuning));
+    EXPECT_TRUE(palmAtArmEnd(armMask(elbow, {330, 470}, cv::Rect(20, 35, 40, 37)), wrist, kHandR, cv::Point2f(elbow),
+                             disks, face(), tuning));
 }
 
 }  // namespace

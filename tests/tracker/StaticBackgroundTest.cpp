@@ -59,6 +59,9 @@ TEST(StaticBackground, AStillPatchIsStaticAMovingHandIsNot) {
     // The mask for the acquisition's reduced frame.
     const cv::Mat mask = bg.staticMask({96, 72});
     EXPECT_EQ(mask.at<std::uint8_t>(51, 15), 255);
+    // A part of it (the tracker's arm-end check asks for the cells about one arm) is its crop.
+    const cv::Rect part(5, 40, 30, 20);
+    EXPECT_EQ(cv::norm(bg.staticMask({96, 72}, part), mask(part), cv::NORM_INF), 0.0);
 }
 
 TEST(StaticBackground, SamplesOnlyEveryFewFramesAndRestartsOnANewSize) {

@@ -160,6 +160,22 @@ TEST(TrackerSynthetic, AHandRaisedToTheFaceIsOutOfReachOfAHangingElbow) {
     EXPECT_GT(r.shapeAccuracy, 0.85);
 }
 
+// Arms reaching towards the camera (the tuning set reach-s2, `cross_hands`): a hand held back on its
+// own forearm stays there while the hand goes on, unless it is checked against its arm's far end
+// (HandTracker::checkArmEnds). Measured: 4.26 % and 4 swaps at 320x240, 16.10 % and 2 at 640x480
+// before the check; 1.33 % and 0, 6.89 % and 1 with it.
+TEST(TrackerSynthetic, AHandReachingForwardIsAtItsArmsEnd) {
+    synth::SynthConfig cfg = clip("cross_hands", 320, 240, 2);
+    cfg.armReach = 1.0;
+    const auto small = trackAndScore(cfg, TrackerSettings{}, "reach-s2 cross_hands 320x240");
+    EXPECT_LT(small.medianErrorPct, 2.0);
+    EXPECT_EQ(small.identitySwaps, 0);
+    cfg.width = 640;
+    cfg.height = 480;
+    const auto large = trackAndScore(cfg, TrackerSettings{}, "reach-s2 cross_hands 640x480");
+    EXPECT_LT(large.medianErrorPct, 9.0);
+}
+
 // A cluttered room (shapes in skin-like colours behind the person): before the background
 // ratio the right hand was acquired on a beige rectangle (worst median 18 % of the diagonal).
 // Measured now at 320x240: 0.69 % (steering), 1.55 % (cross_hands, worst of all scenarios).
