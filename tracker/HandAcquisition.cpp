@@ -4,10 +4,11 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <opencv2/imgproc.hpp>
 #include <optional>
 #include <tuple>
 #include <utility>
+
+#include <opencv2/imgproc.hpp>
 
 #include "tracker/BodyAnchors.h"
 #include "tracker/FaceAcquisition.h"
@@ -107,7 +108,8 @@ UnexplainedSkin unexplainedSkin(const cv::Mat& img, const FaceTrack& face, const
         out.cells = cv::Rect(lo, hi);
         if (out.cells.empty()) return out;
         // The same pixels as the whole reduced frame samples (reducedYCrCb: nearest, as cv::resize
-        // picks them), so a part is a crop of the whole.
+        // picks them), so a part is a crop of the whole. (resizeNearest of the part's pixels would
+        // scale by the part's own size, and the cells would land on other pixels.)
         const double fx = static_cast<double>(img.cols) / grid.width, fy = static_cast<double>(img.rows) / grid.height;
         cv::Mat cells(out.cells.size(), CV_8UC3);
         for (int y = 0; y < cells.rows; ++y) {

@@ -6,10 +6,11 @@
 // and its hand is the end farthest from the elbow along the blob.
 
 #include <array>
-#include <opencv2/core/mat.hpp>
-#include <opencv2/core/types.hpp>
 #include <optional>
 #include <vector>
+
+#include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
 
 #include "tracker/BodyAnchors.h"
 #include "tracker/FaceTracker.h"

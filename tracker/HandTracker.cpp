@@ -16,6 +16,21 @@
 
 namespace hd {
 
+namespace {
+
+// A hand is wider than its forearm: skin `halfWidthPx` to both sides of `palm` across the arm
+// (`across`, unit) says a run or a blob ends at a hand, not at a forearm cut by a sleeve or a mask.
+bool handWideAt(const cv::Mat& img, const SkinModel& skin, int level, cv::Point2f palm, cv::Point2f across,
+                float halfWidthPx) {
+    for (float side : {-1.0f, 1.0f}) {
+        const cv::Point2f p = palm + across * (side * halfWidthPx);
+        if (!skin.isSkin(img, {cvRound(p.x), cvRound(p.y)}, level)) return false;
+    }
+    return true;
+}
+
+}  // namespace
+
 HandTracker::HandTracker(const TrackerSettings& settings, const TrackerTuning& tuning)
     : settings_(settings), tuning_(tuning) {
     reset();
@@ -317,6 +332,9 @@ void HandTracker::checkArmEnds(const cv::Mat& img, const FaceTracker& faceTracke
     if (!face.active) return;
     const TrackerTuning& tune = tuning_;
     const int level = hd::skinLevel(settings_.skinThreshold);
+    const auto onStaticSkin = [&](const HandTrack& u) {
+        return u.active && statics.staticShare(u.pos, u.r) >= tune.staticHandShare;
+    };
     for (int h = 0; h < 2; ++h) {
         HandTrack& t = hands_[static_cast<std::size_t>(h)];
         const HandTrack& o = hands_[static_cast<std::size_t>(1 - h)];
@@ -325,9 +343,8 @@ void HandTracker::checkArmEnds(const cv::Mat& img, const FaceTracker& faceTracke
                          nearRings(t.pos, o.rings, tune.onOtherArmR1 * t.r)))
             continue;
         if (dist(t.pos, face.pos) < face.r + tune.nearFaceR1 * t.r) continue;
-        if (statics.staticShare(t.pos, t.r) >= tune.staticHandShare ||
-            (o.active && statics.staticShare(o.pos, o.r) >= tune.staticHandShare))
-            continue;
+        // Judged after the first hand's move, if it moved: the second hand sees where it is now.
+        if (onStaticSkin(t) || onStaticSkin(o)) continue;
         const cv::Point2f elbow = upperArms_[static_cast<std::size_t>(h)].elbow;
         const float elbowMax = tune.forearmSideElbowMaxFaceR * face.r;
         if (dist(t.pos, elbow) > elbowMax) continue;
@@ -341,14 +358,9 @@ void HandTracker::checkArmEnds(const cv::Mat& img, const FaceTracker& faceTracke
         if (o.active && nearRings(*palm, o.rings, t.r)) continue;
         const cv::Point2f shoulder = shoulderOf(face, h, settings_.mirrored, tune);
         if (dist(*palm, shoulder) <= dist(t.pos, shoulder)) continue;
-        const cv::Point2f along = unit(*palm - elbow), across(-along.y, along.x);
-        bool handWide = true;
-        for (float side : {-1.0f, 1.0f}) {
-            const cv::Point2f p = *palm + across * (side * tune.elbowRunHandHalfWidthR1 * t.r);
-            const int x = cvRound(p.x), y = cvRound(p.y);
-            handWide = handWide && x >= 0 && y >= 0 && x < img.cols && y < img.rows && skin.isSkin(img, {x, y}, level);
-        }
-        if (!handWide) continue;
+        const cv::Point2f along = unit(*palm - elbow);
+        if (!handWideAt(img, skin, level, *palm, cv::Point2f(-along.y, along.x), tune.elbowRunHandHalfWidthR1 * t.r))
+            continue;
         t.pos = *palm;
         t.vel = {0, 0};
     }
@@ -504,13 +516,10 @@ bool HandTracker::moveFromElbowToHand(const cv::Mat& img, HandTrack& t, const Ha
     if (!back) return false;
     const cv::Point2f hand = t.pos - u * *back;
     if (dist(hand, shoulder) <= elbowReach) return false;
-    // A hand is wider than its forearm: a run that ends at a sleeve's cuff ends on the forearm.
-    const cv::Point2f across(-u.y, u.x);
-    const int level = hd::skinLevel(settings_.skinThreshold);
-    for (float side : {-1.0f, 1.0f}) {
-        const cv::Point2f p = hand + across * (side * tuning_.elbowRunHandHalfWidthR1 * t.r);
-        if (!skin.isSkin(img, {cvRound(p.x), cvRound(p.y)}, level)) return false;
-    }
+    // A run that ends at a sleeve's cuff ends on the forearm, narrower than a hand.
+    if (!handWideAt(img, skin, hd::skinLevel(settings_.skinThreshold), hand, cv::Point2f(-u.y, u.x),
+                    tuning_.elbowRunHandHalfWidthR1 * t.r))
+        return false;
     // Not along the other forearm (a hand piled on it, Fig. 7, 2-a: its own forearm runs on past
     // the other's).
     if (o.active) {
