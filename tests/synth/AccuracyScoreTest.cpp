@@ -95,6 +95,11 @@ TEST(AccuracyScore, DeliberateSwapsAreCountedAsEvents) {
     const AccuracyReport r = score(truth, tracked);
     EXPECT_EQ(r.identitySwaps, 2);
     EXPECT_EQ(r.swapFrames, 15);
+    // The table gives both: the events (column "swaps") and the frames spent swapped (the last).
+    const std::string table = formatAccuracyTable({r});
+    const std::string row = table.substr(table.find('\n') + 1);
+    EXPECT_EQ(row.substr(row.find_last_not_of(" \n") - 1, 2), "15") << table;
+    EXPECT_NE(table.find(" swapped\n"), std::string::npos) << table;
 }
 
 TEST(AccuracyScore, OneHandJumpingOntoTheOtherIsASwap) {

@@ -11,7 +11,9 @@
 # tracked at all); identity-swap events summed over
 # the four Fig. 7 scenarios and over all ten; hand-frames reported lost while the truth hand is in
 # view (and their share of all hand-frames); pooled shape accuracy; worst per-scenario median face
-# roll error (deg) and face-centre error (% of the diagonal). Each run's full table is kept in OUT_DIR.
+# roll error (deg) and face-centre error (% of the diagonal); frames spent swapped, summed over all ten
+# (a swap that is put right and happens again counts twice in `swaps`, its frames once each). Each
+# run's full table is kept in OUT_DIR.
 # The real sets' summaries follow (tools/bench/tracker_real): the real tuning set with "tuning" and "all",
 # the held-out real set with "heldout" and "all".
 set -euo pipefail
@@ -64,22 +66,23 @@ sets=(
   "reach-none-s5|heldout|--reach 1 --sleeve none --seed 5 --vary-person"
 )
 
-printf '%-16s %-8s %-9s %-8s %8s %6s %6s %14s %7s %6s %7s\n' set kind tracker size "median%" fig7 swaps "lost (share)" shape% roll face%
+printf '%-16s %-8s %-9s %-8s %8s %6s %6s %14s %7s %6s %7s %8s\n' set kind tracker size "median%" fig7 swaps "lost (share)" shape% roll face% swapped
 for entry in "${sets[@]}"; do
   IFS='|' read -r name kind options <<<"$entry"
   [[ "$which" == all || "$which" == "$kind" ]] || continue
   if [[ -n "${TRACKER_SETS_ONLY:-}" && " $TRACKER_SETS_ONLY " != *" $name "* ]]; then continue; fi
   # shellcheck disable=SC2086  # the options are words
   "$accuracy" $options >"$out/$name.txt" 2>"$out/$name.err" || { echo "tracker_sets: $name failed, see $out/$name.err" >&2; exit 1; }
-  # Per-scenario rows: scenario size tracker frames medpx med% p95px p95% swaps lost occl recover shape roll facepx.
+  # Per-scenario rows: scenario size tracker frames medpx med% p95px p95% swaps lost occl recover shape roll facepx
+  # swapped.
   awk -v name="$name" -v kind="$kind" -v camshift="${TRACKER_SETS_CAMSHIFT:-0}" '
-    ($3 == "HandDrive" || $3 == "CamShift") && NF == 15 {
+    ($3 == "HandDrive" || $3 == "CamShift") && NF == 16 {
       k = $3 " " $2; split($2, wh, "x"); diag = sqrt(wh[1] * wh[1] + wh[2] * wh[2])
       if ($6 == "-") unmeasured[k] = 1  # no hand-frame tracked at all in a scenario
       else if (!(k in med) || $6 > med[k]) med[k] = $6
       if ($14 > roll[k]) roll[k] = $14
       if (100 * $15 / diag > face[k]) face[k] = 100 * $15 / diag
-      swaps[k] += $9; lost[k] += $10; handFrames[k] += 2 * $4
+      swaps[k] += $9; lost[k] += $10; handFrames[k] += 2 * $4; swapped[k] += $16
       if ($1 == "cross_hands" || $1 == "cross_arms" || $1 == "hands_on_arms" || $1 == "hands_over_face") fig7[k] += $9
       if (!(k in order)) { order[k] = ++n; keys[n] = k }
     }
@@ -91,8 +94,8 @@ for entry in "${sets[@]}"; do
           if ((pass == 1) != (tk[1] == "HandDrive")) continue
           if (pass == 2 && !camshift) continue
           worst = k in unmeasured ? "n/a" : sprintf("%.2f", med[k])
-          printf "%-16s %-8s %-9s %-8s %8s %6d %6d %6d (%4.1f%%) %7s %6.1f %7.2f\n", name, kind, tk[1], tk[2], worst, fig7[k],
-                 swaps[k], lost[k], 100 * lost[k] / handFrames[k], shape[k], roll[k], face[k]
+          printf "%-16s %-8s %-9s %-8s %8s %6d %6d %6d (%4.1f%%) %7s %6.1f %7.2f %8d\n", name, kind, tk[1], tk[2], worst, fig7[k],
+                 swaps[k], lost[k], 100 * lost[k] / handFrames[k], shape[k], roll[k], face[k], swapped[k]
         }
     }' "$out/$name.txt"
 done

@@ -142,8 +142,9 @@ std::expected<AccuracyReport, std::string> scoreTracking(const std::vector<Motio
 std::string formatAccuracyTable(const std::vector<AccuracyReport>& reports) {
     std::string out;
     char line[512];
-    std::snprintf(line, sizeof line, "%-34s %6s %8s %6s %8s %6s %5s %6s %5s %13s %7s %6s %7s\n", "run", "frames", "med px",
-                  "med %", "p95 px", "p95 %", "swaps", "lost", "occl", "recover s", "shape %", "roll", "face px");
+    std::snprintf(line, sizeof line, "%-34s %6s %8s %6s %8s %6s %5s %6s %5s %13s %7s %6s %7s %7s\n", "run", "frames",
+                  "med px", "med %", "p95 px", "p95 %", "swaps", "lost", "occl", "recover s", "shape %", "roll", "face px",
+                  "swapped");
     out += line;
     auto num = [](double v, const char* fmt) {
         char b[32];
@@ -158,11 +159,11 @@ std::string formatAccuracyTable(const std::vector<AccuracyReport>& reports) {
         if (!r.recoveryS.empty())
             rec = num(percentile(r.recoveryS, 50), "%.2f") + "/" + num(*std::max_element(r.recoveryS.begin(), r.recoveryS.end()), "%.2f");
         const std::string shape = r.trackerGivesShapes ? num(100.0 * r.shapeAccuracy, "%.1f") : "n/a";
-        std::snprintf(line, sizeof line, "%-34s %6d %8s %6s %8s %6s %5d %6d %5d %13s %7s %6s %7s\n", r.name.c_str(), r.frames,
+        std::snprintf(line, sizeof line, "%-34s %6d %8s %6s %8s %6s %5d %6d %5d %13s %7s %6s %7s %7d\n", r.name.c_str(), r.frames,
                       num(r.medianErrorPx, "%.1f").c_str(), num(r.medianErrorPct, "%.2f").c_str(),
                       num(r.p95ErrorPx, "%.1f").c_str(), num(r.p95ErrorPct, "%.2f").c_str(), r.identitySwaps, r.handFramesLost,
                       r.occlusions, rec.c_str(), shape.c_str(), num(r.rollMedianErrorDeg, "%.1f").c_str(),
-                      num(r.faceMedianErrorPx, "%.1f").c_str());
+                      num(r.faceMedianErrorPx, "%.1f").c_str(), r.swapFrames);
         out += line;
     }
     return out;
