@@ -348,12 +348,7 @@ void HandTracker::checkArmEnds(const cv::Mat& img, const FaceTracker& faceTracke
         const cv::Point2f elbow = upperArms_[static_cast<std::size_t>(h)].elbow;
         const float elbowMax = tune.forearmSideElbowMaxFaceR * face.r;
         if (dist(t.pos, elbow) > elbowMax) continue;
-        // A forearm's reach about the elbow, and the hand's own disk at its edge.
-        const float half = elbowMax + t.r;
-        const cv::Rect around(cvFloor(elbow.x - half), cvFloor(elbow.y - half), cvCeil(2 * half), cvCeil(2 * half));
-        const UnexplainedSkin unexplained = unexplainedSkin(img, face, hands_, skin, level, t.r, upperArms_, statics,
-                                                            tune, h, around & cv::Rect(0, 0, img.cols, img.rows));
-        const auto palm = palmAtArmEnd(unexplained, t.pos, t.r, elbow, tune.maxArmBlobDisks, face, tune);
+        const auto palm = palmOfArm(img, face, skin, statics, h, h, t.pos);
         if (!palm || dist(*palm, t.pos) <= tune.armEndCheckMinMoveR1 * t.r || dist(*palm, elbow) > elbowMax) continue;
         if (o.active && nearRings(*palm, o.rings, t.r)) continue;
         const cv::Point2f shoulder = shoulderOf(face, h, settings_.mirrored, tune);
@@ -363,6 +358,53 @@ void HandTracker::checkArmEnds(const cv::Mat& img, const FaceTracker& faceTracke
             continue;
         t.pos = *palm;
         t.vel = {0, 0};
+    }
+}
+
+std::optional<cv::Point2f> HandTracker::palmOfArm(const cv::Mat& img, const FaceTrack& face, const SkinModel& skin,
+                                                  const StaticBackground& statics, int h, int keepHand,
+                                                  cv::Point2f under) const {
+    const TrackerTuning& tune = tuning_;
+    const float r = hands_[static_cast<std::size_t>(h)].r;
+    const cv::Point2f elbow = upperArms_[static_cast<std::size_t>(h)].elbow;
+    // A forearm's reach about the elbow, and the hand's own disk at its edge.
+    const float half = tune.forearmSideElbowMaxFaceR * face.r + r;
+    const cv::Rect around(cvFloor(elbow.x - half), cvFloor(elbow.y - half), cvCeil(2 * half), cvCeil(2 * half));
+    const UnexplainedSkin unexplained =
+        unexplainedSkin(img, face, hands_, skin, hd::skinLevel(settings_.skinThreshold), r, upperArms_, statics, tune,
+                        keepHand, around & cv::Rect(0, 0, img.cols, img.rows));
+    return palmAtArmEnd(unexplained, under, r, elbow, tune.maxArmBlobDisks, face, tune);
+}
+
+// Beyond the paper. Two estimates that merged stay merged: both read the same blob (track(),
+// nearOther), and neither hand is lost, so nothing searches for the other one. With bare
+// forearms this is how a crossing ends on the tuning sets (reach-s2 `cross_hands`, 640x480: one
+// estimate left on its own forearm, the other hand passed over it, and both then followed that
+// hand for the rest of the clip while the other hand went unseen). A hand is where its arm ends,
+// so after staleOverlapFrames each arm is followed from its elbow on the skin neither estimate
+// explains: an arm that ends away from the pair is that hand's, and it starts again there. An arm
+// whose hand is in the pair runs into the masked pair and ends beside it; a sleeved forearm
+// gives no blob at the elbow, and nothing moves.
+void HandTracker::separateStaleOverlap(const cv::Mat& img, const FaceTracker& faceTracker, const SkinModel& skin,
+                                       const StaticBackground& statics) {
+    const FaceTrack& face = faceTracker.face();
+    const TrackerTuning& tune = tuning_;
+    HandTrack &a = hands_[0], &b = hands_[1];
+    if (!face.active || !a.active || !b.active || dist(a.pos, b.pos) >= tune.handsOverlapScale * (a.r + b.r) ||
+        std::min(a.overlapFrames, b.overlapFrames) < tune.staleOverlapFrames ||
+        statics.staticShare(a.pos, a.r) >= tune.staticHandShare)
+        return;
+    for (int h = 0; h < 2; ++h) {
+        const HandTrack& t = hands_[static_cast<std::size_t>(h)];
+        const cv::Point2f elbow = upperArms_[static_cast<std::size_t>(h)].elbow;
+        const auto palm = palmOfArm(img, face, skin, statics, h, -1, elbow);
+        if (!palm || dist(*palm, t.pos) <= tune.armEndCheckMinMoveR1 * t.r ||
+            dist(*palm, elbow) > tune.forearmSideElbowMaxFaceR * face.r)
+            continue;
+        const cv::Point2f shoulder = shoulderOf(face, h, settings_.mirrored, tune);
+        if (dist(*palm, shoulder) <= dist(elbow, shoulder)) continue;
+        start(h, *palm, elbow, t.rCal > 0 ? t.rCal : t.r);
+        return;  // the other hand is the one in the pair
     }
 }
 

@@ -53,6 +53,11 @@ public:
     /// there when it lies well back along the arm.
     void checkArmEnds(const cv::Mat& img, const FaceTracker& face, const SkinModel& skin,
                       const StaticBackground& statics);
+    /// After both hands were tracked, before checkArmEnds: when both estimates have lain on one
+    /// another for tuning.staleOverlapFrames, a hand whose own arm ends elsewhere (palmAtArmEnd
+    /// followed from its elbow) starts again at that end.
+    void separateStaleOverlap(const cv::Mat& img, const FaceTracker& face, const SkinModel& skin,
+                              const StaticBackground& statics);
     /// One frame of hand `h`'s forearm chain, after both hands were tracked; keeps its motion
     /// patch for the next frame first.
     void trackChain(const cv::Mat& img, int h, const FaceTracker& face, const SkinModel& skin);
@@ -67,6 +72,11 @@ private:
     /// elbow (with a face, farther than R1 from the hand and within forearmSideElbowMaxFaceR face
     /// radii of it).
     cv::Point2f towardsForearm(int h, const FaceTrack& face) const;
+    /// The palm at the far end of hand `h`'s arm (palmAtArmEnd from its upper arm's elbow, on the
+    /// skin nothing else explains within a forearm's reach of that elbow): the arm's blob under
+    /// `under`, with hand `keepHand`'s disk and forearm not counted as explained (-1: none).
+    std::optional<cv::Point2f> palmOfArm(const cv::Mat& img, const FaceTrack& face, const SkinModel& skin,
+                                         const StaticBackground& statics, int h, int keepHand, cv::Point2f under) const;
     /// Distance along `u` (unit) from the hand to the palm at the end of the skin run that way,
     /// or none when the run gives no clear end; `edgeEnds`: only a run whose skin goes on to the
     /// frame's bottom edge ends (there). `endedAtUpperArm` (optional): set when the run stopped at a

@@ -157,6 +157,7 @@ struct Tracker::Impl {
             else
                 face.track(img, false, clock, skin, hands.hands());
             for (int h = 0; h < 2; ++h) hands.track(img, h, false, face, skin, framesSeen, step, events);
+            hands.separateStaleOverlap(img, face, skin, statics);
             hands.checkArmEnds(img, face, skin, statics);
             for (int h = 0; h < 2; ++h) hands.trackChain(img, h, face, skin);
             identity.update(hands.hands(), step);

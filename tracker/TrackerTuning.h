@@ -479,6 +479,11 @@ struct TrackerTuning {
     /// (elbowRunHandHalfWidthR1 to both sides); not while either hand sits on static skin
     /// (staticHandShare).
     float armEndCheckMinMoveR1 = 2.0f;
+    /// Hands that have overlapped for staleOverlapFrames (0.5 s) are checked against their arms'
+    /// far ends (HandTracker::separateStaleOverlap): a hand whose arm, followed from its elbow,
+    /// ends more than armEndCheckMinMoveR1 from the pair, within forearmSideElbowMaxFaceR of the
+    /// elbow and farther from the shoulder than the elbow is, starts again there.
+    int staleOverlapFrames = 15;
 
     // ---- Forearm chains, Eq. 4 (ChainModel) -------------------------------------------------
     /// Largest turn of the forearm's direction per frame, degrees.

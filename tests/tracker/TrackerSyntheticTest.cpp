@@ -163,7 +163,9 @@ TEST(TrackerSynthetic, AHandRaisedToTheFaceIsOutOfReachOfAHangingElbow) {
 // Arms reaching towards the camera (the tuning set reach-s2, `cross_hands`): a hand held back on its
 // own forearm stays there while the hand goes on, unless it is checked against its arm's far end
 // (HandTracker::checkArmEnds). Measured: 4.26 % and 4 swaps at 320x240, 16.10 % and 2 at 640x480
-// before the check; 1.33 % and 0, 6.89 % and 1 with it.
+// before the check; 1.33 % and 0, 6.89 % and 1 with it. At 640x480 the hand left behind was then
+// passed over by the other hand, and both estimates followed that one hand for the rest of the
+// clip; parted again (HandTracker::separateStaleOverlap), 1.12 % and 1.
 TEST(TrackerSynthetic, AHandReachingForwardIsAtItsArmsEnd) {
     synth::SynthConfig cfg = clip("cross_hands", 320, 240, 2);
     cfg.armReach = 1.0;
@@ -173,7 +175,20 @@ TEST(TrackerSynthetic, AHandReachingForwardIsAtItsArmsEnd) {
     cfg.width = 640;
     cfg.height = 480;
     const auto large = trackAndScore(cfg, TrackerSettings{}, "reach-s2 cross_hands 640x480");
-    EXPECT_LT(large.medianErrorPct, 9.0);
+    EXPECT_LT(large.medianErrorPct, 2.0);
+}
+
+// Two estimates that merged on one hand stay merged, and the other hand goes unseen, unless each
+// arm is followed from its elbow to where it ends (HandTracker::separateStaleOverlap). The tuning
+// set reach-short-s3 (bare forearms reaching forward), `hands_on_arms` 640x480: 5.29 % and 247
+// frames swapped before; 1.72 % and 100 with it (the swap events 1 -> 3: put right, it swaps again).
+TEST(TrackerSynthetic, MergedEstimatesPartWhereAnArmEndsElsewhere) {
+    synth::SynthConfig cfg = clip("hands_on_arms", 640, 480, 3);
+    cfg.armReach = 1.0;
+    cfg.sleeve = synth::Sleeve::Short;
+    const auto r = trackAndScore(cfg, TrackerSettings{}, "reach-short-s3 hands_on_arms 640x480");
+    EXPECT_LT(r.medianErrorPct, 2.5);
+    EXPECT_LT(r.swapFrames, 150);
 }
 
 // A cluttered room (shapes in skin-like colours behind the person): before the background
