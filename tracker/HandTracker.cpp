@@ -353,9 +353,12 @@ void HandTracker::checkArmEnds(const cv::Mat& img, const FaceTracker& faceTracke
         if (o.active && nearRings(*palm, o.rings, t.r)) continue;
         const cv::Point2f shoulder = shoulderOf(face, h, settings_.mirrored, tune);
         if (dist(*palm, shoulder) <= dist(t.pos, shoulder)) continue;
+        // A hand's width: R1 alone is no measure of it here, since a hand held back on its bare
+        // forearm has grown R1 with that forearm's skin (sleeve-short-s2 `hands_on_arms` 640x480:
+        // R1 32 px, the calibrated 26.6, the drawn hand 20, and the palm at the arm's end failed).
         const cv::Point2f along = unit(*palm - elbow);
-        if (!handWideAt(img, skin, level, *palm, cv::Point2f(-along.y, along.x), tune.elbowRunHandHalfWidthR1 * t.r))
-            continue;
+        const float halfWidth = std::min(tune.elbowRunHandHalfWidthR1 * t.r, tune.armEndHandHalfWidthFaceR * face.r);
+        if (!handWideAt(img, skin, level, *palm, cv::Point2f(-along.y, along.x), halfWidth)) continue;
         t.pos = *palm;
         t.vel = {0, 0};
     }

@@ -476,9 +476,11 @@ struct TrackerTuning {
     /// forearm and the face, within forearmSideElbowMaxFaceR of its elbow, is moved to its arm's
     /// far end (palmAtArmEnd) when the palm there is more than armEndCheckMinMoveR1 away, farther
     /// from the shoulder, within forearmSideElbowMaxFaceR of the elbow, and a hand's width
-    /// (elbowRunHandHalfWidthR1 to both sides); not while either hand sits on static skin
-    /// (staticHandShare).
+    /// (elbowRunHandHalfWidthR1 to both sides, at most armEndHandHalfWidthFaceR face radii: R1
+    /// grows with the bare wrist and forearm in the hand's skin, the face's radius does not); not
+    /// while either hand sits on static skin (staticHandShare).
     float armEndCheckMinMoveR1 = 2.0f;
+    float armEndHandHalfWidthFaceR = 0.35f;
     /// Hands that have overlapped for staleOverlapFrames (0.5 s) are checked against their arms'
     /// far ends (HandTracker::separateStaleOverlap): a hand whose arm, followed from its elbow,
     /// ends more than armEndCheckMinMoveR1 from the pair, within forearmSideElbowMaxFaceR of the

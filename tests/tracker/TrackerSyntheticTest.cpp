@@ -339,6 +339,19 @@ TEST(TrackerSynthetic, AHandLoweredPastItsElbowLeavesTheElbow) {
     EXPECT_GT(framesWithPartsNearTruth(cfg, 530, {PartId::LeftHand}, 1.5f), 200);
 }
 
+// The tuning set sleeve-short-s2, `hands_on_arms` 640x480: each hand moves inward along its own
+// bare forearm, and both estimates stayed at the elbow ends, 120 px behind (median 8.66 %). The
+// palms at the arms' ends were found, but the hand's-width test there took R1, grown with the
+// forearm's skin (32 px against the drawn hand's 20), and failed; it is now held to a share of the
+// face's radius (1.06 %).
+TEST(TrackerSynthetic, AHandMovedAlongItsBareForearmIsAtItsPalm) {
+    synth::SynthConfig cfg = clip("hands_on_arms", 640, 480, 2);
+    cfg.sleeve = synth::Sleeve::Short;
+    const auto r = trackAndScore(cfg, TrackerSettings{}, "sleeve-short-s2 hands_on_arms 640x480");
+    EXPECT_LT(r.medianErrorPct, 2.0);
+    EXPECT_EQ(r.handFramesLost, 0);
+}
+
 // The tuning set exposure-s2: the left hand comes out of the crossing under the right forearm.
 // Carried by the flow of that forearm's edges, its estimate stayed at the crossing (median 4.08 %,
 // the hands swapped when they crossed back).
