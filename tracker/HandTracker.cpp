@@ -29,6 +29,11 @@ bool handWideAt(const cv::Mat& img, const SkinModel& skin, int level, cv::Point2
     return true;
 }
 
+// A hand on skin that never moves (StaticBackground) may be on the room's skin, not its own.
+bool onStaticSkin(const HandTrack& t, const StaticBackground& statics, const TrackerTuning& tune) {
+    return t.active && statics.staticShare(t.pos, t.r) >= tune.staticHandShare;
+}
+
 }  // namespace
 
 HandTracker::HandTracker(const TrackerSettings& settings, const TrackerTuning& tuning)
@@ -332,9 +337,6 @@ void HandTracker::checkArmEnds(const cv::Mat& img, const FaceTracker& faceTracke
     if (!face.active) return;
     const TrackerTuning& tune = tuning_;
     const int level = hd::skinLevel(settings_.skinThreshold);
-    const auto onStaticSkin = [&](const HandTrack& u) {
-        return u.active && statics.staticShare(u.pos, u.r) >= tune.staticHandShare;
-    };
     for (int h = 0; h < 2; ++h) {
         HandTrack& t = hands_[static_cast<std::size_t>(h)];
         const HandTrack& o = hands_[static_cast<std::size_t>(1 - h)];
@@ -344,7 +346,7 @@ void HandTracker::checkArmEnds(const cv::Mat& img, const FaceTracker& faceTracke
             continue;
         if (dist(t.pos, face.pos) < face.r + tune.nearFaceR1 * t.r) continue;
         // Judged after the first hand's move, if it moved: the second hand sees where it is now.
-        if (onStaticSkin(t) || onStaticSkin(o)) continue;
+        if (onStaticSkin(t, statics, tune) || onStaticSkin(o, statics, tune)) continue;
         const cv::Point2f elbow = upperArms_[static_cast<std::size_t>(h)].elbow;
         const float elbowMax = tune.forearmSideElbowMaxFaceR * face.r;
         if (dist(t.pos, elbow) > elbowMax) continue;
@@ -394,8 +396,7 @@ void HandTracker::separateStaleOverlap(const cv::Mat& img, const FaceTracker& fa
     const TrackerTuning& tune = tuning_;
     HandTrack &a = hands_[0], &b = hands_[1];
     if (!face.active || !a.active || !b.active || dist(a.pos, b.pos) >= tune.handsOverlapScale * (a.r + b.r) ||
-        std::min(a.overlapFrames, b.overlapFrames) < tune.staleOverlapFrames ||
-        statics.staticShare(a.pos, a.r) >= tune.staticHandShare)
+        std::min(a.overlapFrames, b.overlapFrames) < tune.staleOverlapFrames || onStaticSkin(a, statics, tune))
         return;
     for (int h = 0; h < 2; ++h) {
         const HandTrack& t = hands_[static_cast<std::size_t>(h)];
