@@ -24,6 +24,28 @@ void sampleLuma(const cv::Mat& img, cv::Rect area, int grid, cv::Mat& luma) {
 
 }  // namespace
 
+// The corners are looked for only about the hand's disk, under half of the patch: in
+// `hands_on_arms` the motion was a quarter of a frame's tracking, and the corner search over the
+// whole patch 40 % of the motion. They are the same corners: the derivatives read the patch beyond
+// the crop, and the crop keeps kCornerMarginCells clear of the disk for the 3x3 box of the corner
+// measure and the 3x3 maximum about each corner.
+std::vector<cv::Point2f> handCorners(const cv::Mat& luma, int radiusCells, const TrackerTuning& tuning) {
+    constexpr int kCornerMarginCells = 4;
+    const cv::Point centre(luma.cols / 2, luma.rows / 2);
+    const int reach = radiusCells + kCornerMarginCells;
+    const cv::Rect around = cv::Rect(centre.x - reach, centre.y - reach, 2 * reach + 1, 2 * reach + 1) &
+                            cv::Rect(0, 0, luma.cols, luma.rows);
+    std::vector<cv::Point2f> corners;
+    if (around.empty()) return corners;
+    cv::Mat mask = cv::Mat::zeros(around.size(), CV_8UC1);
+    cv::circle(mask, centre - around.tl(), radiusCells, 255, cv::FILLED);
+    cv::goodFeaturesToTrack(luma(around), corners, tuning.motionMaxCorners, tuning.motionCornerQuality,
+                            tuning.motionCornerMinDistanceCells, mask);
+    const cv::Point2f offset(static_cast<float>(around.x), static_cast<float>(around.y));
+    for (cv::Point2f& p : corners) p += offset;
+    return corners;
+}
+
 void keepMotionPatch(const cv::Mat& img, HandTrack& hand, const HandTrack& other, const TrackerTuning& tuning) {
     HandTrack& t = hand;
     const int grid = tuning.motionGridCells;
@@ -43,11 +65,7 @@ std::optional<cv::Point2f> handMotion(const cv::Mat& img, const HandTrack& hand,
     cv::Mat now;
     sampleLuma(img, t.motionArea, grid, now);
     const float cell = static_cast<float>(t.motionArea.width) / static_cast<float>(grid);
-    cv::Mat mask = cv::Mat::zeros(grid, grid, CV_8UC1);
-    cv::circle(mask, cv::Point(grid / 2, grid / 2), cvRound(t.r / cell), 255, cv::FILLED);
-    std::vector<cv::Point2f> before, after;
-    cv::goodFeaturesToTrack(t.motionLuma, before, tuning.motionMaxCorners, tuning.motionCornerQuality,
-                            tuning.motionCornerMinDistanceCells, mask);
+    std::vector<cv::Point2f> before = handCorners(t.motionLuma, cvRound(t.r / cell), tuning), after;
     if (before.size() < tuning.motionMinCorners) return std::nullopt;
     std::vector<std::uint8_t> ok;
     std::vector<float> err;

@@ -6,6 +6,7 @@
 // the hand: a hand moving over the other, still forearm moves, the forearm does not.
 
 #include <optional>
+#include <vector>
 
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
@@ -19,6 +20,11 @@ namespace hd {
 /// motion, only while the hand lies near `other`'s forearm rings (it is used from the first frame
 /// it lies there); elsewhere it would cost a few us for nothing. No patch at the frame's edge.
 void keepMotionPatch(const cv::Mat& img, HandTrack& hand, const HandTrack& other, const TrackerTuning& tuning);
+
+/// The corners (cv::goodFeaturesToTrack with tuning's motionMaxCorners, motionCornerQuality and
+/// motionCornerMinDistanceCells) within `radiusCells` of the centre of `luma` (8UC1), in `luma`'s
+/// cells: the same corners as a search of the whole of `luma` under a disk mask, found on a crop.
+std::vector<cv::Point2f> handCorners(const cv::Mat& luma, int radiusCells, const TrackerTuning& tuning);
 
 /// The hand's displacement (pixels) from its kept patch to `img`; nothing without a patch or when
 /// fewer than tuning.motionMinCorners corners are found or followed.

@@ -11,6 +11,7 @@ add_executable(tracker_tests
   BodyAnchorsTest.cpp
   HandAcquisitionTest.cpp
   StaticBackgroundTest.cpp
+  HandMotionTest.cpp
   DrawnScene.cpp
 )
 target_link_libraries(tracker_tests PRIVATE handdrive_tracker opencv_videoio GTest::gtest_main handdrive_warnings)
