@@ -30,8 +30,8 @@ bool handWideAt(const cv::Mat& img, const SkinModel& skin, int level, cv::Point2
 }
 
 // A hand on skin that never moves (StaticBackground) may be on the room's skin, not its own.
-bool onStaticSkin(const HandTrack& t, const StaticBackground& statics, const TrackerTuning& tune) {
-    return t.active && statics.staticShare(t.pos, t.r) >= tune.staticHandShare;
+bool onStaticSkin(const HandTrack& t, const StaticBackground& statics) {
+    return t.active && statics.diskOnStatic(t.pos, t.r);
 }
 
 }  // namespace
@@ -346,7 +346,7 @@ void HandTracker::checkArmEnds(const cv::Mat& img, const FaceTracker& faceTracke
             continue;
         if (dist(t.pos, face.pos) < face.r + tune.nearFaceR1 * t.r) continue;
         // Judged after the first hand's move, if it moved: the second hand sees where it is now.
-        if (onStaticSkin(t, statics, tune) || onStaticSkin(o, statics, tune)) continue;
+        if (onStaticSkin(t, statics) || onStaticSkin(o, statics)) continue;
         const cv::Point2f elbow = upperArms_[static_cast<std::size_t>(h)].elbow;
         const float elbowMax = tune.forearmSideElbowMaxFaceR * face.r;
         if (dist(t.pos, elbow) > elbowMax) continue;
@@ -396,7 +396,7 @@ void HandTracker::separateStaleOverlap(const cv::Mat& img, const FaceTracker& fa
     const TrackerTuning& tune = tuning_;
     HandTrack &a = hands_[0], &b = hands_[1];
     if (!face.active || !a.active || !b.active || dist(a.pos, b.pos) >= tune.handsOverlapScale * (a.r + b.r) ||
-        std::min(a.overlapFrames, b.overlapFrames) < tune.staleOverlapFrames || onStaticSkin(a, statics, tune))
+        std::min(a.overlapFrames, b.overlapFrames) < tune.staleOverlapFrames || onStaticSkin(a, statics))
         return;
     for (int h = 0; h < 2; ++h) {
         const HandTrack& t = hands_[static_cast<std::size_t>(h)];

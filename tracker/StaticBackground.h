@@ -37,6 +37,11 @@ public:
     /// Share (0..1) of the grid cells whose centres lie within the disk (`centre`, `radius`,
     /// frame pixels) that are static; 0 before anything is learnt or for a disk off the frame.
     float staticShare(cv::Point2f centre, float radius) const;
+    /// The disk lies on what never moves: staticShare() at least tuning.staticHandShare (a hand
+    /// there may be on the room's skin, not its own).
+    bool diskOnStatic(cv::Point2f centre, float radius) const {
+        return staticShare(centre, radius) >= tuning_.staticHandShare;
+    }
     /// Share (0..1) of the grid cells in the ring between `rInner` and `rOuter` around `centre`
     /// (frame pixels) that are static and whose mean colour is skin to `skin` (probability above
     /// `skinLevel`, 0..255): a wall's patch surrounds whatever lies on it, a person's hand at rest

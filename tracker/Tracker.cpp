@@ -182,7 +182,7 @@ struct Tracker::Impl {
         for (std::size_t h = 0; h < 2; ++h) {
             HandTrack& t = hands.hands()[h];
             const bool onStatic =
-                t.active && statics.staticShare(t.pos, t.r) >= tuning.staticHandShare &&
+                t.active && statics.diskOnStatic(t.pos, t.r) &&
                 statics.staticSkinShare(t.pos, tuning.staticRingInnerR1 * t.r, tuning.staticRingOuterR1 * t.r, skin,
                                         skinLevel(settings.skinThreshold)) >= tuning.staticRingSkinShare;
             onStaticFrames[h] = onStatic ? onStaticFrames[h] + step : 0;

@@ -50,6 +50,8 @@ TEST(StaticBackground, AStillPatchIsStaticAMovingHandIsNot) {
     EXPECT_TRUE(bg.isStatic({50, 170}));
     EXPECT_GT(bg.staticShare({50, 170}, 20), 0.95f);
     EXPECT_LT(bg.staticShare(cv::Point2f(hand), 10), 0.5f);
+    EXPECT_TRUE(bg.diskOnStatic({50, 170}, 20));
+    EXPECT_FALSE(bg.diskOnStatic(cv::Point2f(hand), 10));
     // The wall is static too, but not skin: the ring test sees skin only on the patch.
     SkinModel skin;
     const int level = skinLevel(0.3f);
