@@ -351,7 +351,7 @@ void HandTracker::checkArmEnds(const cv::Mat& img, const FaceTracker& faceTracke
         const float elbowMax = tune.forearmSideElbowMaxFaceR * face.r;
         if (dist(t.pos, elbow) > elbowMax) continue;
         const auto palm = palmOfArm(img, face, skin, statics, h, h, t.pos);
-        if (!palm || dist(*palm, t.pos) <= tune.armEndCheckMinMoveR1 * t.r || dist(*palm, elbow) > elbowMax) continue;
+        if (!palm || dist(*palm, t.pos) <= tune.armEndCheckMinMoveR1 * t.r) continue;
         if (o.active && nearRings(*palm, o.rings, t.r)) continue;
         const cv::Point2f shoulder = shoulderOf(face, h, settings_.mirrored, tune);
         if (dist(*palm, shoulder) <= dist(t.pos, shoulder)) continue;
@@ -373,12 +373,15 @@ std::optional<cv::Point2f> HandTracker::palmOfArm(const cv::Mat& img, const Face
     const float r = hands_[static_cast<std::size_t>(h)].r;
     const cv::Point2f elbow = upperArms_[static_cast<std::size_t>(h)].elbow;
     // A forearm's reach about the elbow, and the hand's own disk at its edge.
-    const float half = tune.forearmSideElbowMaxFaceR * face.r + r;
+    const float reach = tune.forearmSideElbowMaxFaceR * face.r;
+    const float half = reach + r;
     const cv::Rect around(cvFloor(elbow.x - half), cvFloor(elbow.y - half), cvCeil(2 * half), cvCeil(2 * half));
     const UnexplainedSkin unexplained =
         unexplainedSkin(img, face, hands_, skin, hd::skinLevel(settings_.skinThreshold), r, upperArms_, statics, tune,
                         keepHand, around & cv::Rect(0, 0, img.cols, img.rows));
-    return palmAtArmEnd(unexplained, under, r, elbow, tune.maxArmBlobDisks, face, tune);
+    const auto palm = palmAtArmEnd(unexplained, under, r, elbow, tune.maxArmBlobDisks, face, tune);
+    if (!palm || dist(*palm, elbow) > reach) return std::nullopt;
+    return palm;
 }
 
 // Beyond the paper. Two estimates that merged stay merged: both read the same blob (track(),
@@ -402,9 +405,7 @@ void HandTracker::separateStaleOverlap(const cv::Mat& img, const FaceTracker& fa
         const HandTrack& t = hands_[static_cast<std::size_t>(h)];
         const cv::Point2f elbow = upperArms_[static_cast<std::size_t>(h)].elbow;
         const auto palm = palmOfArm(img, face, skin, statics, h, -1, elbow);
-        if (!palm || dist(*palm, t.pos) <= tune.armEndCheckMinMoveR1 * t.r ||
-            dist(*palm, elbow) > tune.forearmSideElbowMaxFaceR * face.r)
-            continue;
+        if (!palm || dist(*palm, t.pos) <= tune.armEndCheckMinMoveR1 * t.r) continue;
         const cv::Point2f shoulder = shoulderOf(face, h, settings_.mirrored, tune);
         if (dist(*palm, shoulder) <= dist(elbow, shoulder)) continue;
         start(h, *palm, elbow, t.rCal > 0 ? t.rCal : t.r);

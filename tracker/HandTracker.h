@@ -74,7 +74,8 @@ private:
     cv::Point2f towardsForearm(int h, const FaceTrack& face) const;
     /// The palm at the far end of hand `h`'s arm (palmAtArmEnd from its upper arm's elbow, on the
     /// skin nothing else explains within a forearm's reach of that elbow): the arm's blob under
-    /// `under`, with hand `keepHand`'s disk and forearm not counted as explained (-1: none).
+    /// `under`, with hand `keepHand`'s disk and forearm not counted as explained (-1: none); none
+    /// when that end lies farther than forearmSideElbowMaxFaceR face radii from the elbow.
     std::optional<cv::Point2f> palmOfArm(const cv::Mat& img, const FaceTrack& face, const SkinModel& skin,
                                          const StaticBackground& statics, int h, int keepHand, cv::Point2f under) const;
     /// Distance along `u` (unit) from the hand to the palm at the end of the skin run that way,

@@ -2,6 +2,9 @@
 // the motion of a textured hand patch is its shift.
 #include "tracker/HandMotion.h"
 
+#include <cstdint>
+#include <vector>
+
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
