@@ -11,9 +11,40 @@
 
 namespace hd {
 
+namespace {
+
+// A competitor as the cells meet it: its segment and radius squared computed once, and the box
+// outside which its normalised distance exceeds `reach2` (there it wins no cell that counts).
+struct CompetitorZone {
+    cv::Point2f p, ab;
+    float l2, r2;
+    float x0, x1, y0, y1;  ///< pixels
+    float normDist2(cv::Point2f q) const { return segmentDist2(q, p, ab, l2) / r2; }
+};
+
+CompetitorZone zoneOf(const Competitor& c, float reach2) {
+    CompetitorZone z;
+    z.p = c.p;
+    z.ab = c.axis();
+    z.l2 = z.ab.dot(z.ab);
+    z.r2 = c.r * c.r;
+    // One pixel to spare: the box only skips the distance where it cannot be within reach.
+    const float pad = std::sqrt(reach2) * c.r + 1.0f;
+    const cv::Point2f q = c.p + z.ab;
+    z.x0 = std::min(c.p.x, q.x) - pad;
+    z.x1 = std::max(c.p.x, q.x) + pad;
+    z.y0 = std::min(c.p.y, q.y) - pad;
+    z.y1 = std::max(c.p.y, q.y) + pad;
+    return z;
+}
+
+}  // namespace
+
 // The competitors do not move during the iterations, so each cell's best competitor distance is
 // computed once (for skin and edge cells near the start only), and competitors that cannot win
-// any cell of the window are dropped first.
+// any cell of the window are dropped first. A cell counts out to a normalised distance of
+// maxD (the shape mask: shapeMaskReachR1), so a competitor farther than that from a cell is the
+// same to it as none, and is not measured there.
 Measurement measurePart(const SearchWindow& w, cv::Point2f start, float r, float maxD,
                         const std::vector<Competitor>& others, float wc, float we, int iterations, bool wantMask,
                         const TrackerTuning& tuning, float palmWeight) {
@@ -25,7 +56,10 @@ Measurement measurePart(const SearchWindow& w, cv::Point2f start, float r, float
     const float reach =
         std::max(maxD + tuning.measureReachMarginR, wantMask ? shapeReach + tuning.measureReachMarginR : 0.0f) * r;
     const cv::Rect2f box(start.x - reach, start.y - reach, 2 * reach, 2 * reach);
-    std::vector<Competitor> near;
+    const float max2 = maxD * maxD;
+    const float cellReach2 = std::max(max2, wantMask ? shapeReach * shapeReach : 0.0f);
+    thread_local std::vector<CompetitorZone> near;
+    near.clear();
     for (const Competitor& c : others) {
         // Nearest point of the competitor to the box, against the box's farthest reach of self.
         const cv::Point2f q(std::clamp(c.p.x, box.x, box.x + box.width), std::clamp(c.p.y, box.y, box.y + box.height));
@@ -40,7 +74,7 @@ Measurement measurePart(const SearchWindow& w, cv::Point2f start, float r, float
             d2 = std::min(d2, c.dist2(q3));
         }
         if (d2 < (maxD * tuning.competitorCullScale * c.r) * (maxD * tuning.competitorCullScale * c.r))
-            near.push_back(c);
+            near.push_back(zoneOf(c, cellReach2));
     }
     // The cells that can count, once: skin or edge cells within reach of the start, in row order,
     // each with the squared normalised distance of its nearest competitor (a cell counts for self
@@ -55,6 +89,7 @@ Measurement measurePart(const SearchWindow& w, cv::Point2f start, float r, float
     thread_local std::vector<Cell> cells;
     thread_local std::vector<int> rowStart;  // cells of row j: [rowStart[j], rowStart[j + 1])
     thread_local std::vector<float> xs, ys;  // frame x of column i, y of row j
+    thread_local std::vector<const CompetitorZone*> inRow;  // the competitors whose zone spans the row
     cells.clear();
     rowStart.assign(static_cast<std::size_t>(rows) + 1, 0);
     xs.resize(static_cast<std::size_t>(cols));
@@ -68,24 +103,29 @@ Measurement measurePart(const SearchWindow& w, cv::Point2f start, float r, float
         const std::uint8_t* e = w.edge.empty() ? nullptr : w.edge.ptr<std::uint8_t>(j);
         const float py = ys[static_cast<std::size_t>(j)];
         if (std::abs(py - start.y) > reach) continue;
+        inRow.clear();
+        for (const CompetitorZone& z : near)
+            if (py >= z.y0 && py <= z.y1) inRow.push_back(&z);
         for (int i = 0; i < cols; ++i) {
             if (!sk[i] && !(e && e[i])) continue;
             const cv::Point2f q(xs[static_cast<std::size_t>(i)], py);
             if (std::abs(q.x - start.x) > reach) continue;
             float best = std::numeric_limits<float>::max();
-            for (const Competitor& c : near) best = std::min(best, c.dist2(q) / (c.r * c.r));
+            for (const CompetitorZone* z : inRow)
+                if (q.x >= z->x0 && q.x <= z->x1) best = std::min(best, z->normDist2(q));
             cells.push_back({best, i, sk[i] != 0, co[i] != 0, e && e[i]});
         }
     }
     rowStart[static_cast<std::size_t>(rows)] = static_cast<int>(cells.size());
     cv::Point2f x = start;
     const float cellArea = w.cellX * w.cellY;
-    const float r2 = r * r, max2 = maxD * maxD;
-    const float rowReach2 = std::max(max2, wantMask ? shapeReach * shapeReach : 0.0f) * r2;
+    const float r2 = r * r;
+    const float rowReach2 = cellReach2 * r2;
     // The masks are gathered on the last pass only. A part that converges early gets one more
     // pass at its converged centre for them (without it a hand held still had no shape mask);
     // that pass changes nothing else of the measurement.
     bool finalPass = false, extraPass = false;
+    int coreX0 = cols, coreX1 = -1, coreY0 = rows, coreY1 = -1;  // the palm cells' bounding box
     for (int it = 0; it < iterations; ++it) {
         CentroidAccumulator col, edg;
         double sxx = 0, syy = 0, sxy = 0;
@@ -131,7 +171,13 @@ Measurement measurePart(const SearchWindow& w, cv::Point2f start, float r, float
                 }
                 if (cell.core) {
                     col.add(px, py);
-                    if (last && wantMask) m.coreMask.at<std::uint8_t>(j, i) = 255;
+                    if (last && wantMask) {
+                        m.coreMask.at<std::uint8_t>(j, i) = 255;
+                        coreX0 = std::min(coreX0, i);
+                        coreX1 = std::max(coreX1, i);
+                        coreY0 = std::min(coreY0, j);
+                        coreY1 = std::max(coreY1, j);
+                    }
                 }
                 if (cell.skin) {
                     ++skinCount;
@@ -176,12 +222,17 @@ Measurement measurePart(const SearchWindow& w, cv::Point2f start, float r, float
         if (sl < tuning.convergedStepCells * w.cellX) finalPass = true;
     }
     m.p = x;
-    if (wantMask && m.valid && palmWeight > 0.0f) {
+    if (wantMask && m.valid && palmWeight > 0.0f && coreX1 >= 0) {
         // Palm prior (beyond the paper): the centre of the largest disk inside the hand's own palm
         // cells, i.e. the peak of their distance transform. Fingers held together make the hand a
         // paddle whose centroid sits between palm and finger tips; the palm is its widest part.
+        // The transform runs on the palm cells' box with one empty cell around it: a 3x3 chamfer
+        // distance is a shortest path, and every path out of the box crosses that ring of zeros,
+        // so inside it the distances are those of the whole window.
+        const cv::Rect palmBox =
+            cv::Rect(cv::Point(coreX0 - 1, coreY0 - 1), cv::Point(coreX1 + 2, coreY1 + 2)) & cv::Rect(0, 0, cols, rows);
         cv::Mat dt;
-        cv::distanceTransform(m.coreMask, dt, cv::DIST_L2, 3);
+        cv::distanceTransform(m.coreMask(palmBox), dt, cv::DIST_L2, 3);
         double maxV = 0;
         cv::minMaxLoc(dt, nullptr, &maxV);
         if (maxV >= tuning.minPalmRadiusCells) {
@@ -190,7 +241,8 @@ Measurement measurePart(const SearchWindow& w, cv::Point2f start, float r, float
                 const float* d = dt.ptr<float>(j);
                 for (int i = 0; i < dt.cols; ++i)
                     if (d[i] >= tuning.palmPeakFraction * static_cast<float>(maxV))
-                        peak.add(xs[static_cast<std::size_t>(i)], ys[static_cast<std::size_t>(j)], d[i]);
+                        peak.add(xs[static_cast<std::size_t>(i + palmBox.x)],
+                                 ys[static_cast<std::size_t>(j + palmBox.y)], d[i]);
             }
             const Centroid pc = peak.result();
             if (pc.valid()) {

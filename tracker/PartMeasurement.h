@@ -16,6 +16,15 @@
 
 namespace hd {
 
+/// Squared distance, pixels^2, from q to the segment from p to p + ab (`l2` = ab . ab; a point
+/// for ab = 0).
+inline float segmentDist2(cv::Point2f q, cv::Point2f p, cv::Point2f ab, float l2) {
+    const float t = l2 > 0 ? std::clamp((q - p).dot(ab) / l2, 0.0f, 1.0f) : 0.0f;
+    const cv::Point2f c = p + ab * t;
+    const float dx = q.x - c.x, dy = q.y - c.y;
+    return dx * dx + dy * dy;
+}
+
 /// A part competing for cells: a disk (centre p, radius r) or a capsule (a forearm segment from p
 /// to b, radius r, between two consecutive support rings).
 struct Competitor {
@@ -23,17 +32,12 @@ struct Competitor {
     float r;                             ///< radius, pixels
     cv::Point2f b{std::nanf(""), 0.0f};  ///< other end of the segment; NaN for a disk
     bool capsule() const { return !std::isnan(b.x); }
+    /// The segment from p, pixels: b - p for a capsule, 0 for a disk.
+    cv::Point2f axis() const { return capsule() ? b - p : cv::Point2f(0.0f, 0.0f); }
     /// Squared distance, pixels^2, from q to the centre (disk) or the segment (capsule).
     float dist2(cv::Point2f q) const {
-        cv::Point2f c = p;
-        if (capsule()) {
-            const cv::Point2f ab = b - p;
-            const float l2 = ab.dot(ab);
-            const float t = l2 > 0 ? std::clamp((q - p).dot(ab) / l2, 0.0f, 1.0f) : 0.0f;
-            c = p + ab * t;
-        }
-        const float dx = q.x - c.x, dy = q.y - c.y;
-        return dx * dx + dy * dy;
+        const cv::Point2f ab = axis();
+        return segmentDist2(q, p, ab, ab.dot(ab));
     }
 };
 

@@ -12,6 +12,7 @@ add_executable(tracker_tests
   HandAcquisitionTest.cpp
   StaticBackgroundTest.cpp
   HandMotionTest.cpp
+  PartMeasurementTest.cpp
   DrawnScene.cpp
 )
 target_link_libraries(tracker_tests PRIVATE handdrive_tracker opencv_videoio GTest::gtest_main handdrive_warnings)
