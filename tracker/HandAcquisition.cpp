@@ -12,6 +12,7 @@
 
 #include "tracker/BodyAnchors.h"
 #include "tracker/FaceAcquisition.h"
+#include "tracker/GridMorphology.h"
 #include "tracker/PointMath.h"
 
 namespace hd {
@@ -159,7 +160,7 @@ UnexplainedSkin unexplainedSkin(const cv::Mat& img, const FaceTrack& face, const
                      std::max(1, static_cast<int>(2.0f * arm.radius / sx)));
     // Skin that never moves is the room's (a wall, a shelf), not a hand.
     mask.setTo(0, statics.staticMask(grid, out.cells));
-    cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::Mat());
+    openSquare(mask, mask, 3);
     return out;
 }
 
