@@ -6,6 +6,7 @@
 #   tools/bench/tracker_sets.sh [tuning|heldout|all] [BUILD_DIR] [OUT_DIR]
 #   TRACKER_SETS_ONLY="sleeve-none skin" tools/bench/tracker_sets.sh all     only the sets named
 #   TRACKER_SETS_CAMSHIFT=1 tools/bench/tracker_sets.sh all                   CamShift's rows too
+#   TRACKER_SETS_JOBS=1 tools/bench/tracker_sets.sh all                       one run at a time (default: one per core)
 #
 # Columns: worst per-scenario median hand error (% of the diagonal; n/a when a scenario had no hand
 # tracked at all); identity-swap events summed over
@@ -66,13 +67,34 @@ sets=(
   "reach-none-s5|heldout|--reach 1 --sleeve none --seed 5 --vary-person"
 )
 
-printf '%-16s %-8s %-9s %-8s %8s %6s %6s %14s %7s %6s %7s %8s\n' set kind tracker size "median%" fig7 swaps "lost (share)" shape% roll face% swapped
+chosen=()
 for entry in "${sets[@]}"; do
   IFS='|' read -r name kind options <<<"$entry"
   [[ "$which" == all || "$which" == "$kind" ]] || continue
   if [[ -n "${TRACKER_SETS_ONLY:-}" && " $TRACKER_SETS_ONLY " != *" $name "* ]]; then continue; fi
+  chosen+=("$entry")
+done
+
+# The runs are independent (each a fixed seed; no run reads the clock), so they go side by side,
+# at most TRACKER_SETS_JOBS at a time; the rows are printed afterwards in the order above.
+parallel="${TRACKER_SETS_JOBS:-$(nproc 2>/dev/null || echo 1)}"
+[[ "$parallel" =~ ^[1-9][0-9]*$ ]] || { echo "tracker_sets: TRACKER_SETS_JOBS='$parallel': expected a positive whole number" >&2; exit 2; }
+for entry in "${chosen[@]}"; do
+  IFS='|' read -r name kind options <<<"$entry"
+  while (( $(jobs -rp | wc -l) >= parallel )); do wait -n || true; done
+  rm -f "$out/$name.failed"
   # shellcheck disable=SC2086  # the options are words
-  "$accuracy" $options >"$out/$name.txt" 2>"$out/$name.err" || { echo "tracker_sets: $name failed, see $out/$name.err" >&2; exit 1; }
+  { "$accuracy" $options >"$out/$name.txt" 2>"$out/$name.err" || touch "$out/$name.failed"; } &
+done
+wait
+for entry in "${chosen[@]}"; do
+  IFS='|' read -r name kind options <<<"$entry"
+  [[ ! -e "$out/$name.failed" ]] || { echo "tracker_sets: $name failed, see $out/$name.err" >&2; exit 1; }
+done
+
+printf '%-16s %-8s %-9s %-8s %8s %6s %6s %14s %7s %6s %7s %8s\n' set kind tracker size "median%" fig7 swaps "lost (share)" shape% roll face% swapped
+for entry in "${chosen[@]}"; do
+  IFS='|' read -r name kind options <<<"$entry"
   # Per-scenario rows: scenario size tracker frames medpx med% p95px p95% swaps lost occl recover shape roll facepx
   # swapped.
   awk -v name="$name" -v kind="$kind" -v camshift="${TRACKER_SETS_CAMSHIFT:-0}" '
