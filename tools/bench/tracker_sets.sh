@@ -75,10 +75,10 @@ for entry in "${sets[@]}"; do
   chosen+=("$entry")
 done
 
-# The runs are independent (each a fixed seed; no run reads the clock), so they go side by side,
-# at most TRACKER_SETS_JOBS at a time; the rows are printed afterwards in the order above. (The
-# ms/frame lines of the full tables are then timed side by side too: for timings,
-# tracker_latency.)
+# The runs are independent (a fixed seed each, and no figure but the timings depends on the
+# clock), so they go side by side, at most TRACKER_SETS_JOBS at a time; the rows are printed
+# afterwards in the order above. (The ms/frame lines of the full tables are then timed side by
+# side too: for timings, tracker_latency.)
 parallel="${TRACKER_SETS_JOBS:-$(nproc 2>/dev/null || echo 1)}"
 [[ "$parallel" =~ ^[1-9][0-9]*$ ]] || { echo "tracker_sets: TRACKER_SETS_JOBS='$parallel': expected a positive whole number" >&2; exit 2; }
 for entry in "${chosen[@]}"; do
