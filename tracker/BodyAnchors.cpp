@@ -1,14 +1,14 @@
 #include "tracker/BodyAnchors.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <opencv2/imgproc.hpp>
 #include <queue>
 #include <tuple>
-
-#include <opencv2/imgproc.hpp>
 
 #include "tracker/ChainModel.h"
 #include "tracker/PointMath.h"
@@ -19,6 +19,26 @@ cv::Point2f shoulderOf(const FaceTrack& face, int hand, bool mirrored, const Tra
     return face.pos + cv::Point2f(imageSideSign(hand, mirrored) * tuning.shoulderSidewaysFaceR * face.r,
                                   tuning.shoulderBelowFaceR * face.r);
 }
+
+namespace {
+
+// The box, frame pixels, outside which a point is clear of hand `h` (its disk of
+// upperArmHandClearR1 and its rings' of upperArmRingClearR2), with a pixel to spare: the samples of
+// findUpperArm outside it skip the distances to the hand and each of its rings.
+cv::Rect2f handClearBox(const HandTrack& h, const TrackerTuning& tuning) {
+    float x0 = h.pos.x - tuning.upperArmHandClearR1 * h.r, x1 = h.pos.x + tuning.upperArmHandClearR1 * h.r;
+    float y0 = h.pos.y - tuning.upperArmHandClearR1 * h.r, y1 = h.pos.y + tuning.upperArmHandClearR1 * h.r;
+    for (const SupportRing& ring : h.rings) {
+        const float reach = tuning.upperArmRingClearR2 * ring.radius;
+        x0 = std::min(x0, ring.x - reach);
+        x1 = std::max(x1, ring.x + reach);
+        y0 = std::min(y0, ring.y - reach);
+        y1 = std::max(y1, ring.y + reach);
+    }
+    return {x0 - 1.0f, y0 - 1.0f, x1 - x0 + 2.0f, y1 - y0 + 2.0f};
+}
+
+}  // namespace
 
 UpperArm findUpperArm(const cv::Mat& img, const FaceTrack& face, int hand, bool mirrored, const HandPair& hands,
                       const SkinModel& skin, int skinThreshold, const TrackerTuning& tuning) {
@@ -36,6 +56,7 @@ UpperArm findUpperArm(const cv::Mat& img, const FaceTrack& face, int hand, bool 
     cv::Mat samples(angles, kAlong * kAcross, CV_8UC3, cv::Scalar(0, 0, 0));
     cv::Mat usable(angles, kAlong * kAcross, CV_8UC1, cv::Scalar(0));
     std::vector<cv::Point2f> dirs;
+    const std::array<cv::Rect2f, 2> clearOf{handClearBox(hands[0], tuning), handClearBox(hands[1], tuning)};
     for (int a = 0; a < angles; ++a) {
         const float deg = -tuning.upperArmSwingDeg + tuning.upperArmStepDeg * static_cast<float>(a);
         const float rad = deg * static_cast<float>(CV_PI) / 180.0f;
@@ -53,10 +74,13 @@ UpperArm findUpperArm(const cv::Mat& img, const FaceTrack& face, int hand, bool 
                 if (x < 0 || y < 0 || x >= img.cols || y >= img.rows) continue;
                 // Not where a hand or its (bare) forearm may lie in front of the arm.
                 bool byHand = false;
-                for (const HandTrack& h : hands)
-                    if (h.active && (dist(p, h.pos) < tuning.upperArmHandClearR1 * h.r ||
-                                     nearRings(p, h.rings, 0.0f, tuning.upperArmRingClearR2)))
+                for (std::size_t g = 0; g < hands.size(); ++g) {
+                    const HandTrack& h = hands[g];
+                    if (h.active && clearOf[g].contains(p) &&
+                        (dist(p, h.pos) < tuning.upperArmHandClearR1 * h.r ||
+                         nearRings(p, h.rings, 0.0f, tuning.upperArmRingClearR2)))
                         byHand = true;
+                }
                 if (byHand) continue;
                 samples.at<cv::Vec3b>(a, i * kAcross + j) = img.at<cv::Vec3b>(y, x);
                 usable.at<std::uint8_t>(a, i * kAcross + j) = 1;
