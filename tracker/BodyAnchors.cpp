@@ -6,9 +6,10 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
-#include <opencv2/imgproc.hpp>
 #include <queue>
 #include <tuple>
+
+#include <opencv2/imgproc.hpp>
 
 #include "tracker/ChainModel.h"
 #include "tracker/PointMath.h"

@@ -1,12 +1,13 @@
 // PartMeasurement: the competitors' distances and the palm prior, on windows drawn by hand.
-#include <gtest/gtest.h>
+#include "tracker/PartMeasurement.h"
 
-#include <cmath>
-#include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
 #include "tracker/Centroid.h"
-#include "tracker/PartMeasurement.h"
 #include "tracker/SearchWindow.h"
 #include "tracker/TrackerTuning.h"
 
