@@ -39,6 +39,20 @@ target_compile_definitions(gesture_latency PRIVATE HANDDRIVE_DATA_DIR="${HANDDRI
 add_test(NAME soak COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/soak.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/soak)
 set_tests_properties(soak PROPERTIES LABELS soak TIMEOUT 5400)
 
+# tracker_sets.sh's bad arguments: a one-line error naming what was expected, exit status 2, and
+# no run started.
+add_test(NAME tracker_sets_rejects_bad_arguments
+         COMMAND sh -c [=[
+out=$(TRACKER_SETS_JOBS=0 "$0" tuning "$1" "$2" 2>&1); rc=$?
+[ "$rc" -eq 2 ] && [ "$out" = "tracker_sets: TRACKER_SETS_JOBS='0': expected a positive whole number" ] || { echo "jobs 0: rc $rc, '$out'"; exit 1; }
+out=$(TRACKER_SETS_JOBS=two "$0" tuning "$1" "$2" 2>&1); rc=$?
+[ "$rc" -eq 2 ] && [ "$out" = "tracker_sets: TRACKER_SETS_JOBS='two': expected a positive whole number" ] || { echo "jobs two: rc $rc, '$out'"; exit 1; }
+out=$("$0" tunning "$1" "$2" 2>&1); rc=$?
+[ "$rc" -eq 2 ] && [ "$out" = "tracker_sets: 'tunning': expected tuning, heldout or all" ] || { echo "kind: rc $rc, '$out'"; exit 1; }
+[ -z "$(ls -A "$2")" ] || { echo "a run was started: $(ls "$2")"; exit 1; }
+]=] ${CMAKE_CURRENT_SOURCE_DIR}/tracker_sets.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tracker_sets_bad_arguments)
+set_tests_properties(tracker_sets_rejects_bad_arguments PROPERTIES TIMEOUT 60)
+
 # osc_bench (net, issue 10): OSC loopback latency (send -> kept, send -> applied in a 240 Hz
 # simulation tick; median, p95) and the bundle rate held without loss, on one core.
 add_executable(osc_bench OscBench.cpp)
