@@ -58,6 +58,17 @@ UpperArm findUpperArm(const cv::Mat& img, const FaceTrack& face, int hand, bool 
     cv::Mat usable(angles, kAlong * kAcross, CV_8UC1, cv::Scalar(0));
     std::vector<cv::Point2f> dirs;
     const std::array<cv::Rect2f, 2> clearOf{handClearBox(hands[0], tuning), handClearBox(hands[1], tuning)};
+    // Where a hand or its (bare) forearm may lie in front of the arm or the chest beside it.
+    const auto byHand = [&](cv::Point2f p) {
+        for (std::size_t g = 0; g < hands.size(); ++g) {
+            const HandTrack& h = hands[g];
+            if (h.active && clearOf[g].contains(p) &&
+                (dist(p, h.pos) < tuning.upperArmHandClearR1 * h.r ||
+                 nearRings(p, h.rings, 0.0f, tuning.upperArmRingClearR2)))
+                return true;
+        }
+        return false;
+    };
     for (int a = 0; a < angles; ++a) {
         const float deg = -tuning.upperArmSwingDeg + tuning.upperArmStepDeg * static_cast<float>(a);
         const float rad = deg * static_cast<float>(CV_PI) / 180.0f;
@@ -72,17 +83,7 @@ UpperArm findUpperArm(const cv::Mat& img, const FaceTrack& face, int hand, bool 
                 const cv::Point2f p =
                     arm.shoulder + d * (along * len) + n * (0.5f * arm.radius * static_cast<float>(j - 1));
                 const int x = cvRound(p.x), y = cvRound(p.y);
-                if (x < 0 || y < 0 || x >= img.cols || y >= img.rows) continue;
-                // Not where a hand or its (bare) forearm may lie in front of the arm.
-                bool byHand = false;
-                for (std::size_t g = 0; g < hands.size(); ++g) {
-                    const HandTrack& h = hands[g];
-                    if (h.active && clearOf[g].contains(p) &&
-                        (dist(p, h.pos) < tuning.upperArmHandClearR1 * h.r ||
-                         nearRings(p, h.rings, 0.0f, tuning.upperArmRingClearR2)))
-                        byHand = true;
-                }
-                if (byHand) continue;
+                if (x < 0 || y < 0 || x >= img.cols || y >= img.rows || byHand(p)) continue;
                 samples.at<cv::Vec3b>(a, i * kAcross + j) = img.at<cv::Vec3b>(y, x);
                 usable.at<std::uint8_t>(a, i * kAcross + j) = 1;
             }
@@ -109,17 +110,17 @@ UpperArm findUpperArm(const cv::Mat& img, const FaceTrack& face, int hand, bool 
         }
     }
     // Clothing that reads as skin (a red top) is no bare arm: the chest beside it must not be skin.
+    // A bare forearm held across the chest (a hand raised to the face) is skin there too, and
+    // counted, the arm beside it read as clothed and its skin went to the hand: on the tuning set
+    // sleeve-none-s3 (`hands_over_face`, 640x480) the right hand's estimate then stayed on its
+    // upper arm at the shoulder for the rest of the clip (TRACKER.md addition 38).
     int chestSeen = 0, chestSkin = 0;
     for (int k = 0; k < 4; ++k) {
         const cv::Point2f p = face.pos + cv::Point2f(out * tuning.chestSidewaysFaceR * face.r,
                                                      (tuning.chestBelowFaceR + 0.25f * static_cast<float>(k - 1)) * face.r) +
                               cv::Point2f(out * 0.25f * static_cast<float>(k % 2) * face.r, 0.0f);
         const int x = cvRound(p.x), y = cvRound(p.y);
-        if (x < 0 || y < 0 || x >= img.cols || y >= img.rows) continue;
-        bool byHand = false;
-        for (const HandTrack& h : hands)
-            if (h.active && dist(p, h.pos) < tuning.upperArmHandClearR1 * h.r) byHand = true;
-        if (byHand) continue;
+        if (x < 0 || y < 0 || x >= img.cols || y >= img.rows || byHand(p)) continue;
         ++chestSeen;
         chestSkin += skin.isSkin(img, {x, y}, skinThreshold);
     }

@@ -36,8 +36,8 @@ struct UpperArm {
 /// Upper arm of hand `hand` in `img` (8UC3): it hangs from shoulderOf() upperArmFaceR face radii
 /// long, turned within upperArmSwingDeg of straight down and upperArmOutward out (the angle with
 /// the most skin along it); bare when at least bareUpperArmShare of the samples along its middle
-/// (away from both hands and their forearm chains, which may lie in front of it) are skin and the
-/// chest beside it is not. `skinThreshold`: 0..255.
+/// are skin and the chest beside it is not (samples of both away from the hands and their forearm
+/// chains, which may lie in front of them). `skinThreshold`: 0..255.
 UpperArm findUpperArm(const cv::Mat& img, const FaceTrack& face, int hand, bool mirrored, const HandPair& hands,
                       const SkinModel& skin, int skinThreshold, const TrackerTuning& tuning);
 

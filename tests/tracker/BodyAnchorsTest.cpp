@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "tracker/BodyAnchors.h"
+#include "tracker/ChainModel.h"
 #include "tracker/SkinModel.h"
 #include "tracker/TrackerTuning.h"
 
@@ -113,6 +114,39 @@ TEST(BodyAnchors, UpperArmBareOnlyWhenItsSkinShows) {
     cv::Mat skinTop = bare.clone();
     cv::rectangle(skinTop, cv::Rect(100, 100, 120, 140), skinBgr, cv::FILLED);
     EXPECT_FALSE(findUpperArm(skinTop, face, 0, false, hands, skin, level, tune).bare);
+}
+
+// A hand raised to the chin holds its bare forearm across the chest beside the upper arm. That
+// skin is the forearm's, in front of the chest: with no hand tracked there the chest reads as
+// skin and the arm as clothed; with the hand's chain along the forearm the chest is hidden, the
+// arm is not judged (`seen` false), and HandTracker keeps what it knew of it.
+TEST(BodyAnchors, AForearmAcrossTheChestLeavesTheArmBare) {
+    const TrackerTuning tune;
+    const cv::Scalar skinBgr(120, 150, 205), clothBgr(60, 140, 40), wallBgr(200, 200, 200);
+    cv::Mat img(240, 320, CV_8UC3, wallBgr);
+    const FaceTrack face = faceAt({160, 60}, 25);
+    cv::circle(img, {160, 60}, 25, skinBgr, cv::FILLED);
+    SkinModel skin;
+    ASSERT_TRUE(skin.learn(img, cv::Rect(150, 50, 20, 20)));
+    cv::rectangle(img, cv::Rect(100, 100, 120, 140), clothBgr, cv::FILLED);
+    const cv::Point2f shoulder = shoulderOf(face, 0, false, tune);
+    const cv::Point2f elbow = shoulder + cv::Point2f(-8.0f, 1.0f * tune.upperArmFaceR * face.r);
+    const cv::Point2f hand(165, 95);
+    cv::line(img, shoulder, elbow, skinBgr, 18);
+    cv::line(img, elbow, hand, skinBgr, 16);
+    const int level = 60;
+    HandPair hands{};
+    const UpperArm untracked = findUpperArm(img, face, 0, false, hands, skin, level, tune);
+    EXPECT_TRUE(untracked.seen);
+    EXPECT_FALSE(untracked.bare);
+    HandTrack& t = hands[0];
+    t.active = true;
+    t.pos = hand;
+    t.r = 12;
+    t.rings = straightChain(hand, t.r, elbow, 5, 0.62f * t.r);
+    const UpperArm tracked = findUpperArm(img, face, 0, false, hands, skin, level, tune);
+    EXPECT_FALSE(tracked.seen);
+    EXPECT_FALSE(tracked.bare);
 }
 
 }  // namespace
