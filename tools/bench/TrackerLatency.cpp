@@ -5,7 +5,7 @@
 // Then the face search while no face is in view (the cost the tracker pays every retry until a
 // person sits down): the detector on a textured frame with no face, mean and worst per attempt.
 //
-//   tracker_latency [--frames 150] [--warmup 30] [--scenario steering]
+//   tracker_latency [--frames 150] [--warmup 30] [--scenario steering] [--sleeve long]
 
 #include <algorithm>
 #include <chrono>
@@ -45,12 +45,15 @@ struct Row {
 
 int main(int argc, char** argv) {
     int frames = 150, warmup = 30;
-    std::string scenario = "steering";
+    std::string scenario = "steering", sleeve = "long";
     CLI::App app{"Tracker latency per frame (the paper's Table 1) beside one full-frame cvtColor"};
     app.add_option("--frames", frames, "timed frames per size")->check(CLI::Range(10, 5000));
     app.add_option("--warmup", warmup, "untimed frames first (the tracker finds the person)")->check(CLI::Range(1, 1000));
     app.add_option("--scenario", scenario, "synthetic scenario");
+    app.add_option("--sleeve", sleeve, "long (default), elbow, short or none (bare arms: the arm-end checks run)");
     if (auto rc = hd::tools::parseCommandLine(app, argc, argv, "tracker_latency")) return *rc;
+    const auto sl = hd::synth::parseSleeve(sleeve);
+    if (!sl) return hd::tools::failWith("tracker_latency", sl.error());
     cv::setNumThreads(1);  // one core, like the paper's measurement and the figures in ENVIRONMENT.md
     std::vector<Row> rows = {{{160, 120}, 3.9}, {{320, 240}, 15.5}, {{640, 480}, 67.3}, {{1280, 720}, -1.0}};
     for (Row& row : rows) {
@@ -60,6 +63,7 @@ int main(int argc, char** argv) {
         cfg.height = row.size.height;
         cfg.frames = warmup + frames;
         cfg.noiseSigma = 2.0;
+        cfg.sleeve = *sl;
         hd::synth::SyntheticDriver driver(cfg);
         if (!driver.ok()) {
             return hd::tools::failWith("tracker_latency", driver.error());
@@ -114,8 +118,8 @@ int main(int argc, char** argv) {
         row.trackMs = medianMs(trackMs);
         row.cvtMs = medianMs(cvtMs);
     }
-    std::printf("Tracking time per frame, median of %d steady-state frames (scenario %s, one thread)\n", frames,
-                scenario.c_str());
+    std::printf("Tracking time per frame, median of %d steady-state frames (scenario %s, sleeve %s, one thread)\n",
+                frames, scenario.c_str(), hd::synth::toString(*sl));
     std::printf("%-10s %9s %13s %18s %15s %15s %14s %11s\n", "frame", "paper ms", "HandDrive ms", "cvtColor YCrCb ms",
                 "track/cvtColor", "cold-frame ms", "both hands ok", "acquire ms");
     for (const Row& r : rows) {
