@@ -130,6 +130,72 @@ UpperArm findUpperArm(const cv::Mat& img, const FaceTrack& face, int hand, bool 
     return arm;
 }
 
+std::optional<cv::Point2f> straightForearmHand(const cv::Mat& img, const SkinModel& skin, int skinThreshold,
+                                               cv::Point2f elbow, cv::Point2f shoulder, float handRadius,
+                                               const FaceTrack& face, const HandTrack& other,
+                                               const TrackerTuning& tuning) {
+    if (!(handRadius > 0.0f) || !(face.r > 0.0f) || img.empty()) return std::nullopt;
+    const float step = tuning.forearmRayStepR1 * handRadius;
+    const float across = tuning.forearmRayAcrossR1 * handRadius;
+    const int steps = static_cast<int>(std::ceil(tuning.maxForearmFromElbowFaceR * face.r / step));
+    const cv::Point2f up = unit(shoulder - elbow);
+    std::vector<cv::Point2f> dirs;
+    const int turns = cvRound(360.0f / tuning.forearmRayStepDeg);
+    for (int i = 0; i < turns; ++i) {
+        const float rad = tuning.forearmRayStepDeg * static_cast<float>(i) * static_cast<float>(CV_PI) / 180.0f;
+        const cv::Point2f d(std::cos(rad), std::sin(rad));
+        if (d.dot(up) <= tuning.forearmRayShoulderConeCos) dirs.push_back(d);
+    }
+    const float faceStop = tuning.forearmRayFaceStopFaceR * face.r, neckHalf = tuning.forearmRayNeckHalfWidthFaceR * face.r,
+                neckBottom = face.pos.y + tuning.forearmRayNeckDepthFaceR * face.r,
+                otherStop = tuning.forearmRayOtherHandStopR1 * other.r;
+    const auto spoils = [&](cv::Point2f q) {
+        if (q.x < 0 || q.y < 0 || q.x >= static_cast<float>(img.cols) || q.y >= static_cast<float>(img.rows)) return true;
+        if (face.active && (dist(q, face.pos) < faceStop ||
+                            (std::abs(q.x - face.pos.x) < neckHalf && q.y > face.pos.y && q.y < neckBottom)))
+            return true;
+        return other.active && dist(q, other.pos) < otherStop;
+    };
+    const auto skinAt = [&](cv::Point2f p) {
+        const int x = cvRound(p.x), y = cvRound(p.y);
+        return x >= 0 && y >= 0 && x < img.cols && y < img.rows && skin.isSkin(img.at<cv::Vec3b>(y, x), skinThreshold);
+    };
+    int bestRun = -1;
+    bool bestUnspoilt = false;
+    cv::Point2f bestDir;
+    for (const cv::Point2f d : dirs) {
+        const cv::Point2f n(-d.y, d.x);
+        int run = 0, gap = 0;  // the run's last sample; misses since it
+        bool unspoilt = true, ranOn = true;
+        for (int k = 1; k <= steps; ++k) {
+            const cv::Point2f q = elbow + d * (step * static_cast<float>(k));
+            if (spoils(q)) {
+                unspoilt = false;
+                break;
+            }
+            // Two of the three across: the third is looked at only when the first two disagree.
+            const bool centre = skinAt(q), left = skinAt(q - n * across);
+            if (centre == left ? centre : skinAt(q + n * across)) {
+                run = k;
+                gap = 0;
+            } else if (++gap > (run == 0 ? tuning.forearmRayStartGapSamples : tuning.forearmRayGapSamples)) {
+                ranOn = false;
+                break;
+            }
+        }
+        // Skin out to a forearm's reach: the arm runs into the room, no end.
+        if (ranOn) unspoilt = false;
+        if (run > bestRun) {
+            bestRun = run;
+            bestUnspoilt = unspoilt;
+            bestDir = d;
+        }
+    }
+    const float length = step * static_cast<float>(bestRun);
+    if (!bestUnspoilt || length < tuning.forearmRayMinFaceR * face.r) return std::nullopt;
+    return elbow + bestDir * std::max(0.0f, length - tuning.forearmRayHandBackR1 * handRadius);
+}
+
 std::vector<BlobFarEnd> farEndsAlongBlob(const cv::Mat& blob, const std::vector<cv::Point2f>& sources) {
     CV_Assert(blob.type() == CV_8UC1);
     std::vector<BlobFarEnd> ends(sources.size());

@@ -4,6 +4,7 @@
 // farthest from its shoulder (measured along the blob: a forearm pointing at the camera looks
 // short, and the elbow can lie farther from the shoulder in the image than the hand does).
 
+#include <optional>
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
@@ -40,6 +41,18 @@ struct UpperArm {
 /// chains, which may lie in front of them). `skinThreshold`: 0..255.
 UpperArm findUpperArm(const cv::Mat& img, const FaceTrack& face, int hand, bool mirrored, const HandPair& hands,
                       const SkinModel& skin, int skinThreshold, const TrackerTuning& tuning);
+
+/// The palm of a bare forearm that runs straight from `elbow` (tuning.forearmRay*): of the rays
+/// from the elbow away from `shoulder`, the one with the longest run of skin in `img` (8UC3),
+/// the palm forearmRayHandBackR1 hand radii back from its end. None when that ray is spoilt (it
+/// reached the face, the neck, `other` when active, or the frame's edge, or ran on out of a
+/// forearm's reach) or shorter than forearmRayMinFaceR. Unlike the blob's far end this needs no
+/// mask of the other arm: where two bare forearms cross, each runs on straight through the
+/// other (Fig. 7, 1-b). `skinThreshold`: 0..255. Pixels.
+std::optional<cv::Point2f> straightForearmHand(const cv::Mat& img, const SkinModel& skin, int skinThreshold,
+                                               cv::Point2f elbow, cv::Point2f shoulder, float handRadius,
+                                               const FaceTrack& face, const HandTrack& other,
+                                               const TrackerTuning& tuning);
 
 /// The far end of one source's part of a blob (farEndsAlongBlob).
 struct BlobFarEnd {

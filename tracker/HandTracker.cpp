@@ -350,17 +350,33 @@ void HandTracker::checkArmEnds(const cv::Mat& img, const FaceTracker& faceTracke
         const cv::Point2f elbow = upperArms_[static_cast<std::size_t>(h)].elbow;
         const float elbowMax = tune.forearmSideElbowMaxFaceR * face.r;
         if (dist(t.pos, elbow) > elbowMax) continue;
-        const auto palm = palmOfArm(img, face, skin, statics, h, h, t.pos);
-        if (!palm || dist(*palm, t.pos) <= tune.armEndCheckMinMoveR1 * t.r) continue;
-        if (o.active && nearRings(*palm, o.rings, t.r)) continue;
         const cv::Point2f shoulder = shoulderOf(face, h, settings_.mirrored, tune);
-        if (dist(*palm, shoulder) <= dist(t.pos, shoulder)) continue;
         // A hand's width: R1 alone is no measure of it here, since a hand held back on its bare
         // forearm has grown R1 with that forearm's skin (sleeve-short-s2 `hands_on_arms` 640x480:
         // R1 32 px, the calibrated 26.6, the drawn hand 20, and the palm at the arm's end failed).
-        const cv::Point2f along = unit(*palm - elbow);
         const float halfWidth = std::min(tune.elbowRunHandHalfWidthR1 * t.r, tune.armEndHandHalfWidthFaceR * face.r);
-        if (!handWideAt(img, skin, level, *palm, cv::Point2f(-along.y, along.x), halfWidth)) continue;
+        const auto handHere = [&](cv::Point2f palm) {
+            const cv::Point2f along = unit(palm - elbow);
+            return handWideAt(img, skin, level, palm, cv::Point2f(-along.y, along.x), halfWidth);
+        };
+        // A bare arm first: where two bare forearms cross, the blob's far end stops at the other
+        // arm (masked as the other hand's), the straight forearm runs on through it (TRACKER.md
+        // addition 39).
+        if (upperArms_[static_cast<std::size_t>(h)].bare) {
+            const auto palm = straightForearmHand(img, skin, level, elbow, shoulder, t.r, face, o, tune);
+            if (palm && dist(*palm, t.pos) > tune.armEndCheckMinMoveR1 * t.r &&
+                dist(*palm, shoulder) > dist(t.pos, shoulder) &&
+                !(o.active && dist(*palm, o.pos) < tune.handsOverlapScale * (t.r + o.r)) && handHere(*palm)) {
+                t.pos = *palm;
+                t.vel = {0, 0};
+                continue;
+            }
+        }
+        const auto palm = palmOfArm(img, face, skin, statics, h, h, t.pos);
+        if (!palm || dist(*palm, t.pos) <= tune.armEndCheckMinMoveR1 * t.r) continue;
+        if (o.active && nearRings(*palm, o.rings, t.r)) continue;
+        if (dist(*palm, shoulder) <= dist(t.pos, shoulder)) continue;
+        if (!handHere(*palm)) continue;
         t.pos = *palm;
         t.vel = {0, 0};
     }

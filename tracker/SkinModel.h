@@ -42,6 +42,22 @@ public:
     /// True when the pixel `p` of `bgr` (8UC3, BGR) is skin: probability above `skinThreshold`
     /// (0..255). False for a point outside the image.
     bool isSkin(const cv::Mat& bgr, cv::Point p, int skinThreshold) const;
+    /// The same for one BGR colour.
+    bool isSkin(cv::Vec3b bgr, int skinThreshold) const {
+        const cv::Vec3b c = yCrCbOf(bgr);
+        return probability(c[0], c[1], c[2]) > skinThreshold;
+    }
+    /// One 8-bit BGR pixel in YCrCb, exactly as cv::cvtColor(COLOR_BGR2YCrCb) converts it (its
+    /// fixed-point coefficients, 14 fractional bits), without an image per pixel: for the
+    /// trackers' sparse samples along a line. Checked against cvtColor for every colour.
+    static cv::Vec3b yCrCbOf(cv::Vec3b bgr) {
+        constexpr int kShift = 14, kRound = 1 << (kShift - 1), kDelta = 128 << kShift;
+        const int b = bgr[0], g = bgr[1], r = bgr[2];
+        const int y = (b * 1868 + g * 9617 + r * 4899 + kRound) >> kShift;
+        const int cr = ((r - y) * 11682 + kDelta + kRound) >> kShift;
+        const int cb = ((b - y) * 9241 + kDelta + kRound) >> kShift;
+        return {saturate(y), saturate(cr), saturate(cb)};
+    }
     /// Probability map (8UC1) of a YCrCb 8UC3 patch.
     void backProject(const cv::Mat& ycrcb, cv::Mat& prob) const;
 
@@ -50,6 +66,7 @@ public:
     void resetToPrior();
 
 private:
+    static std::uint8_t saturate(int v) { return static_cast<std::uint8_t>(v < 0 ? 0 : v > 255 ? 255 : v); }
     using Histogram = std::array<float, kBins * kBins>;
     static Histogram histogramOf(const cv::Mat& ycrcb, const cv::Mat& mask);
     void rebuildLut();

@@ -360,6 +360,29 @@ struct TrackerTuning {
     /// (clothing that reads as skin makes every arm look bare).
     float chestSidewaysFaceR = 0.8f;
     float chestBelowFaceR = 2.9f;
+    /// A bare forearm is straight (BodyAnchors::straightForearmHand): rays from the elbow every
+    /// forearmRayStepDeg (none within acos(forearmRayShoulderConeCos) of the way back to the
+    /// shoulder), sampled every forearmRayStepR1 out to maxForearmFromElbowFaceR face radii,
+    /// three across forearmRayAcrossR1 apart, two of them skin. A ray may start with
+    /// forearmRayStartGapSamples misses (the elbow, estimated from the face, may lie just off the
+    /// arm), then miss forearmRayGapSamples in a row; it is spoilt where it comes within
+    /// forearmRayFaceStopFaceR of the face, into the neck (forearmRayNeckHalfWidthFaceR half
+    /// wide, down to forearmRayNeckDepthFaceR below the face's centre), within
+    /// forearmRayOtherHandStopR1 of the other hand or off the frame. The longest run, unspoilt and
+    /// at least forearmRayMinFaceR long, ends at the finger tips: the palm is
+    /// forearmRayHandBackR1 back.
+    float forearmRayStepDeg = 5.0f;
+    float forearmRayShoulderConeCos = 0.5f;
+    float forearmRayStepR1 = 0.25f;
+    float forearmRayAcrossR1 = 0.3f;
+    int forearmRayStartGapSamples = 4;
+    int forearmRayGapSamples = 1;
+    float forearmRayFaceStopFaceR = 1.2f;
+    float forearmRayNeckHalfWidthFaceR = 0.9f;
+    float forearmRayNeckDepthFaceR = 2.0f;
+    float forearmRayOtherHandStopR1 = 1.0f;
+    float forearmRayMinFaceR = 1.0f;
+    float forearmRayHandBackR1 = 1.0f;
 
     // ---- Hands: tracking (HandTracker) ------------------------------------------------------
     /// Two hands closer than this many times (R1 + other R1) overlap.

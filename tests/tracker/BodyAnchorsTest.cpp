@@ -1,5 +1,8 @@
 // BodyAnchors: shoulders from the face, far ends along a blob, the upper arm and when it is bare.
 
+#include <cmath>
+#include <optional>
+
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
@@ -147,6 +150,115 @@ TEST(BodyAnchors, AForearmAcrossTheChestLeavesTheArmBare) {
     const UpperArm tracked = findUpperArm(img, face, 0, false, hands, skin, level, tune);
     EXPECT_FALSE(tracked.seen);
     EXPECT_FALSE(tracked.bare);
+}
+
+// A person with bare arms for straightForearmHand: face, torso, the right upper arm hanging to
+// its elbow. Forearms are drawn by the tests.
+struct BareArmScene {
+    TrackerTuning tune;
+    cv::Scalar skinBgr{120, 150, 205};
+    FaceTrack face = faceAt({160, 60}, 25);
+    cv::Mat img{240, 320, CV_8UC3, cv::Scalar(200, 200, 200)};
+    SkinModel skin;
+    cv::Point2f shoulder, elbow;
+    static constexpr float kHandR = 10.0f;
+    static constexpr int kLevel = 60;
+
+    BareArmScene() {
+        cv::circle(img, {160, 60}, 25, skinBgr, cv::FILLED);
+        EXPECT_TRUE(skin.learn(img, cv::Rect(150, 50, 20, 20)));
+        cv::rectangle(img, cv::Rect(100, 100, 120, 140), cv::Scalar(60, 140, 40), cv::FILLED);
+        shoulder = shoulderOf(face, 0, false, tune);
+        elbow = shoulder + cv::Point2f(-8.0f, tune.upperArmFaceR * face.r);
+        cv::line(img, shoulder, elbow, skinBgr, 18);
+    }
+    /// A forearm from `from`, `length` px at `deg` (image angle), with a hand's disk at its end;
+    /// returns the hand's centre.
+    cv::Point2f drawForearm(cv::Point2f from, float deg, float length) {
+        const float rad = deg * static_cast<float>(CV_PI) / 180.0f;
+        const cv::Point2f hand = from + cv::Point2f(std::cos(rad), std::sin(rad)) * length;
+        cv::line(img, from, hand, skinBgr, 14);
+        cv::circle(img, hand, static_cast<int>(kHandR), skinBgr, cv::FILLED);
+        return hand;
+    }
+    std::optional<cv::Point2f> hand(cv::Point2f from, cv::Point2f up, const HandTrack& other = HandTrack{}) const {
+        return straightForearmHand(img, skin, kLevel, from, up, kHandR, face, other, tune);
+    }
+};
+
+float distance(cv::Point2f a, cv::Point2f b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+TEST(StraightForearm, ThePalmIsOneRadiusInFromTheArmsEnd) {
+    BareArmScene s;
+    const cv::Point2f drawn = s.drawForearm(s.elbow, -20.0f, 85.0f);
+    const auto palm = s.hand(s.elbow, s.shoulder);
+    ASSERT_TRUE(palm.has_value());
+    // Within a sample step (a quarter of R1) and the rounding of the drawn disk.
+    EXPECT_LT(distance(*palm, drawn), 0.4f * BareArmScene::kHandR);
+}
+
+// Fig. 7, 1-b with bare forearms: two forearms cross in an X. Each elbow's straight run goes on
+// through the other forearm to its own hand (drawn clear of the other arm: a hand lying on it
+// would run on into its skin).
+TEST(StraightForearm, CrossedForearmsEachRunOnToTheirOwnHand) {
+    const TrackerTuning tune;
+    const cv::Scalar skinBgr(120, 150, 205);
+    cv::Mat img(480, 640, CV_8UC3, cv::Scalar(200, 200, 200));
+    const FaceTrack face = faceAt({320, 80}, 30);
+    cv::circle(img, {320, 80}, 30, skinBgr, cv::FILLED);
+    SkinModel skin;
+    ASSERT_TRUE(skin.learn(img, cv::Rect(310, 70, 20, 20)));
+    const float handR = 10.0f, length = 120.0f;
+    const cv::Point2f elbows[2] = {{240, 300}, {400, 300}};
+    const float degs[2] = {-25.0f, 205.0f};
+    cv::Point2f hands[2];
+    for (int h = 0; h < 2; ++h) {
+        const float rad = degs[h] * static_cast<float>(CV_PI) / 180.0f;
+        hands[h] = elbows[h] + cv::Point2f(std::cos(rad), std::sin(rad)) * length;
+        cv::line(img, elbows[h], hands[h], skinBgr, 10);
+        cv::circle(img, hands[h], static_cast<int>(handR), skinBgr, cv::FILLED);
+    }
+    for (int h = 0; h < 2; ++h) {
+        const cv::Point2f shoulder = elbows[h] - cv::Point2f(0, 100);
+        const auto palm = straightForearmHand(img, skin, BareArmScene::kLevel, elbows[h], shoulder, handR, face,
+                                              HandTrack{}, tune);
+        ASSERT_TRUE(palm.has_value()) << "hand " << h;
+        EXPECT_LT(distance(*palm, hands[h]), 0.4f * handR) << "hand " << h;
+    }
+}
+
+TEST(StraightForearm, NoHandWhereTheLongestRunIsSpoilt) {
+    {
+        // Into the face (a hand raised to it): the face's skin is not the arm's.
+        BareArmScene s;
+        const cv::Point2f toFace = s.face.pos - s.elbow;
+        const float deg = std::atan2(toFace.y, toFace.x) * 180.0f / static_cast<float>(CV_PI);
+        s.drawForearm(s.elbow, deg, std::hypot(toFace.x, toFace.y));
+        EXPECT_FALSE(s.hand(s.elbow, s.shoulder).has_value());
+    }
+    {
+        // Through the other hand, lying on this forearm (Fig. 7, 2-a): its end is not known.
+        BareArmScene s;
+        const cv::Point2f drawn = s.drawForearm(s.elbow, -20.0f, 85.0f);
+        HandTrack other;
+        other.active = true;
+        other.pos = s.elbow + (drawn - s.elbow) * 0.5f;
+        other.r = BareArmScene::kHandR;
+        EXPECT_FALSE(s.hand(s.elbow, s.shoulder, other).has_value());
+        other.active = false;
+        EXPECT_TRUE(s.hand(s.elbow, s.shoulder, other).has_value());
+    }
+    {
+        // Skin on out of a forearm's reach: an arm run into the room's skin.
+        BareArmScene s;
+        s.drawForearm(s.elbow, 0.0f, 1.1f * s.tune.maxForearmFromElbowFaceR * s.face.r);
+        EXPECT_FALSE(s.hand(s.elbow, s.shoulder).has_value());
+    }
+    {
+        // No forearm at all (a sleeve): nothing but stubs of the upper arm's width.
+        BareArmScene s;
+        EXPECT_FALSE(s.hand(s.elbow, s.shoulder).has_value());
+    }
 }
 
 }  // namespace

@@ -263,6 +263,23 @@ TEST(SkinModelPixel, SkinWhereTheSkinIsNothingOffTheImage) {
     EXPECT_FALSE(skin.isSkin(img, {1, 1}, 100));
     EXPECT_FALSE(skin.isSkin(img, {-1, 9}, 100));
     EXPECT_FALSE(skin.isSkin(img, {9, 20}, 100));
+    EXPECT_TRUE(skin.isSkin(cv::Vec3b(120, 150, 205), 100));
+    EXPECT_FALSE(skin.isSkin(cv::Vec3b(200, 60, 40), 100));
+}
+
+// The one-pixel conversion is OpenCV's, to the last bit, for every 8-bit colour.
+TEST(SkinModelPixel, OnePixelYCrCbIsCvtColorsForEveryColour) {
+    cv::Mat all(4096, 4096, CV_8UC3);
+    for (int i = 0; i < 1 << 24; ++i)
+        all.at<cv::Vec3b>(i >> 12, i & 4095) = cv::Vec3b(static_cast<std::uint8_t>(i & 255),
+                                                         static_cast<std::uint8_t>((i >> 8) & 255),
+                                                         static_cast<std::uint8_t>(i >> 16));
+    cv::Mat ycc;
+    cv::cvtColor(all, ycc, cv::COLOR_BGR2YCrCb);
+    int mismatches = 0;
+    for (int i = 0; i < 1 << 24; ++i)
+        mismatches += SkinModel::yCrCbOf(all.at<cv::Vec3b>(i >> 12, i & 4095)) != ycc.at<cv::Vec3b>(i >> 12, i & 4095);
+    EXPECT_EQ(mismatches, 0);
 }
 
 }  // namespace
