@@ -148,7 +148,8 @@ std::optional<cv::Point2f> straightForearmHand(const cv::Mat& img, const SkinMod
     }
     const float faceStop = tuning.forearmRayFaceStopFaceR * face.r, neckHalf = tuning.forearmRayNeckHalfWidthFaceR * face.r,
                 neckBottom = face.pos.y + tuning.forearmRayNeckDepthFaceR * face.r,
-                otherStop = tuning.forearmRayOtherHandStopR1 * other.r;
+                otherStop = tuning.forearmRayOtherHandStopR1 * other.r,
+                edgeMargin = tuning.forearmRayEdgeMarginR1 * handRadius;
     const auto spoils = [&](cv::Point2f q) {
         if (q.x < 0 || q.y < 0 || q.x >= static_cast<float>(img.cols) || q.y >= static_cast<float>(img.rows)) return true;
         if (face.active && (dist(q, face.pos) < faceStop ||
@@ -183,8 +184,15 @@ std::optional<cv::Point2f> straightForearmHand(const cv::Mat& img, const SkinMod
                 break;
             }
         }
-        // Skin out to a forearm's reach: the arm runs into the room, no end.
+        // Skin out to a forearm's reach: the arm runs into the room, no end. Nor where the run ends
+        // at the frame's side or top, which may cut it (the room's skin-coloured things beside the
+        // person, seen on skin-none-s4); at the bottom a lowered hand is cut by the frame.
         if (ranOn) unspoilt = false;
+        if (run > 0) {
+            const cv::Point2f end = elbow + d * (step * static_cast<float>(run));
+            if (end.x < edgeMargin || end.y < edgeMargin || end.x >= static_cast<float>(img.cols) - edgeMargin)
+                unspoilt = false;
+        }
         if (run > bestRun) {
             bestRun = run;
             bestUnspoilt = unspoilt;

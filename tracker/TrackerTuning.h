@@ -368,9 +368,9 @@ struct TrackerTuning {
     /// arm), then miss forearmRayGapSamples in a row; it is spoilt where it comes within
     /// forearmRayFaceStopFaceR of the face, into the neck (forearmRayNeckHalfWidthFaceR half
     /// wide, down to forearmRayNeckDepthFaceR below the face's centre), within
-    /// forearmRayOtherHandStopR1 of the other hand or off the frame. The longest run, unspoilt and
-    /// at least forearmRayMinFaceR long, ends at the finger tips: the palm is
-    /// forearmRayHandBackR1 back.
+    /// forearmRayOtherHandStopR1 of the other hand or off the frame, and where it ends within
+    /// forearmRayEdgeMarginR1 of the frame's sides or top. The longest run, unspoilt and at least
+    /// forearmRayMinFaceR long, ends at the finger tips: the palm is forearmRayHandBackR1 back.
     float forearmRayStepDeg = 5.0f;
     float forearmRayShoulderConeCos = 0.5f;
     float forearmRayStepR1 = 0.25f;
@@ -381,6 +381,7 @@ struct TrackerTuning {
     float forearmRayNeckHalfWidthFaceR = 0.9f;
     float forearmRayNeckDepthFaceR = 2.0f;
     float forearmRayOtherHandStopR1 = 1.0f;
+    float forearmRayEdgeMarginR1 = 1.0f;
     float forearmRayMinFaceR = 1.0f;
     float forearmRayHandBackR1 = 1.0f;
 

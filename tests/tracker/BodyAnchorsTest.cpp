@@ -255,6 +255,20 @@ TEST(StraightForearm, NoHandWhereTheLongestRunIsSpoilt) {
         EXPECT_FALSE(s.hand(s.elbow, s.shoulder).has_value());
     }
     {
+        // Ending within an R1 of the frame's side: the skin may go on beyond it (the room's,
+        // beside the person). As near the bottom it is a lowered hand.
+        const float gap = 7.0f;  // px between the hand's disk and the frame's edge
+        BareArmScene s;
+        s.drawForearm(s.elbow, 180.0f, s.elbow.x - gap - BareArmScene::kHandR);
+        EXPECT_FALSE(s.hand(s.elbow, s.shoulder).has_value());
+        s.tune.forearmRayEdgeMarginR1 = 0.0f;
+        EXPECT_TRUE(s.hand(s.elbow, s.shoulder).has_value());
+        BareArmScene low;
+        const float down = static_cast<float>(low.img.rows) - gap - BareArmScene::kHandR - low.elbow.y;
+        low.drawForearm(low.elbow, 90.0f, down);
+        EXPECT_TRUE(low.hand(low.elbow, low.shoulder).has_value());
+    }
+    {
         // No forearm at all (a sleeve): nothing but stubs of the upper arm's width.
         BareArmScene s;
         EXPECT_FALSE(s.hand(s.elbow, s.shoulder).has_value());
