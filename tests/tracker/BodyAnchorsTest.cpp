@@ -90,33 +90,43 @@ TEST(BodyAnchors, EmptyBlobGivesNoEnd) {
     EXPECT_FALSE(ends[0].valid);
 }
 
-// A drawn person: skin face, clothing chest, and one arm bare or in a sleeve.
-TEST(BodyAnchors, UpperArmBareOnlyWhenItsSkinShows) {
-    const TrackerTuning tune;
-    const cv::Scalar skinBgr(120, 150, 205), clothBgr(60, 140, 40), wallBgr(200, 200, 200);
-    cv::Mat img(240, 320, CV_8UC3, wallBgr);
-    const FaceTrack face = faceAt({160, 60}, 25);
-    cv::circle(img, {160, 60}, 25, skinBgr, cv::FILLED);
+// A drawn person: a skin face the skin model learns, a clothed torso, and the right arm's
+// shoulder and elbow (not drawn: the tests draw the arms).
+struct DrawnPerson {
+    TrackerTuning tune;
+    cv::Scalar skinBgr{120, 150, 205}, clothBgr{60, 140, 40};
+    FaceTrack face = faceAt({160, 60}, 25);
+    cv::Mat img{240, 320, CV_8UC3, cv::Scalar(200, 200, 200)};
     SkinModel skin;
-    ASSERT_TRUE(skin.learn(img, cv::Rect(150, 50, 20, 20)));
-    cv::rectangle(img, cv::Rect(100, 100, 120, 140), clothBgr, cv::FILLED);  // the torso
-    const cv::Point2f shoulder = shoulderOf(face, 0, false, tune);
-    const cv::Point2f elbow = shoulder + cv::Point2f(-8.0f, 1.0f * tune.upperArmFaceR * face.r);
+    cv::Point2f shoulder, elbow;
+    static constexpr int kLevel = 60;
+
+    DrawnPerson() {
+        cv::circle(img, {160, 60}, 25, skinBgr, cv::FILLED);
+        EXPECT_TRUE(skin.learn(img, cv::Rect(150, 50, 20, 20)));
+        cv::rectangle(img, cv::Rect(100, 100, 120, 140), clothBgr, cv::FILLED);  // the torso
+        shoulder = shoulderOf(face, 0, false, tune);
+        elbow = shoulder + cv::Point2f(-8.0f, tune.upperArmFaceR * face.r);
+    }
+};
+
+// One arm bare or in a sleeve.
+TEST(BodyAnchors, UpperArmBareOnlyWhenItsSkinShows) {
+    const DrawnPerson p;
     HandPair hands{};
-    cv::Mat bare = img.clone(), sleeve = img.clone();
-    cv::line(bare, shoulder, elbow, skinBgr, 18);
-    cv::line(sleeve, shoulder, elbow, clothBgr, 18);
-    const int level = 60;
-    const UpperArm b = findUpperArm(bare, face, 0, false, hands, skin, level, tune);
+    cv::Mat bare = p.img.clone(), sleeve = p.img.clone();
+    cv::line(bare, p.shoulder, p.elbow, p.skinBgr, 18);
+    cv::line(sleeve, p.shoulder, p.elbow, p.clothBgr, 18);
+    const UpperArm b = findUpperArm(bare, p.face, 0, false, hands, p.skin, DrawnPerson::kLevel, p.tune);
     EXPECT_TRUE(b.bare);
-    EXPECT_EQ(b.shoulder, shoulder);
+    EXPECT_EQ(b.shoulder, p.shoulder);
     // The elbow lands within a capsule radius of the drawn one.
-    EXPECT_LT(std::hypot(b.elbow.x - elbow.x, b.elbow.y - elbow.y), b.radius);
-    EXPECT_FALSE(findUpperArm(sleeve, face, 0, false, hands, skin, level, tune).bare);
+    EXPECT_LT(std::hypot(b.elbow.x - p.elbow.x, b.elbow.y - p.elbow.y), b.radius);
+    EXPECT_FALSE(findUpperArm(sleeve, p.face, 0, false, hands, p.skin, DrawnPerson::kLevel, p.tune).bare);
     // Clothing that reads as skin: the chest is skin too, so no arm counts as bare.
     cv::Mat skinTop = bare.clone();
-    cv::rectangle(skinTop, cv::Rect(100, 100, 120, 140), skinBgr, cv::FILLED);
-    EXPECT_FALSE(findUpperArm(skinTop, face, 0, false, hands, skin, level, tune).bare);
+    cv::rectangle(skinTop, cv::Rect(100, 100, 120, 140), p.skinBgr, cv::FILLED);
+    EXPECT_FALSE(findUpperArm(skinTop, p.face, 0, false, hands, p.skin, DrawnPerson::kLevel, p.tune).bare);
 }
 
 // A hand raised to the chin holds its bare forearm across the chest beside the upper arm. That
@@ -124,54 +134,30 @@ TEST(BodyAnchors, UpperArmBareOnlyWhenItsSkinShows) {
 // skin and the arm as clothed; with the hand's chain along the forearm the chest is hidden, the
 // arm is not judged (`seen` false), and HandTracker keeps what it knew of it.
 TEST(BodyAnchors, AForearmAcrossTheChestLeavesTheArmBare) {
-    const TrackerTuning tune;
-    const cv::Scalar skinBgr(120, 150, 205), clothBgr(60, 140, 40), wallBgr(200, 200, 200);
-    cv::Mat img(240, 320, CV_8UC3, wallBgr);
-    const FaceTrack face = faceAt({160, 60}, 25);
-    cv::circle(img, {160, 60}, 25, skinBgr, cv::FILLED);
-    SkinModel skin;
-    ASSERT_TRUE(skin.learn(img, cv::Rect(150, 50, 20, 20)));
-    cv::rectangle(img, cv::Rect(100, 100, 120, 140), clothBgr, cv::FILLED);
-    const cv::Point2f shoulder = shoulderOf(face, 0, false, tune);
-    const cv::Point2f elbow = shoulder + cv::Point2f(-8.0f, 1.0f * tune.upperArmFaceR * face.r);
+    DrawnPerson p;
     const cv::Point2f hand(165, 95);
-    cv::line(img, shoulder, elbow, skinBgr, 18);
-    cv::line(img, elbow, hand, skinBgr, 16);
-    const int level = 60;
+    cv::line(p.img, p.shoulder, p.elbow, p.skinBgr, 18);
+    cv::line(p.img, p.elbow, hand, p.skinBgr, 16);
     HandPair hands{};
-    const UpperArm untracked = findUpperArm(img, face, 0, false, hands, skin, level, tune);
+    const UpperArm untracked = findUpperArm(p.img, p.face, 0, false, hands, p.skin, DrawnPerson::kLevel, p.tune);
     EXPECT_TRUE(untracked.seen);
     EXPECT_FALSE(untracked.bare);
     HandTrack& t = hands[0];
     t.active = true;
     t.pos = hand;
     t.r = 12;
-    t.rings = straightChain(hand, t.r, elbow, 5, 0.62f * t.r);
-    const UpperArm tracked = findUpperArm(img, face, 0, false, hands, skin, level, tune);
+    t.rings = straightChain(hand, t.r, p.elbow, 5, 0.62f * t.r);
+    const UpperArm tracked = findUpperArm(p.img, p.face, 0, false, hands, p.skin, DrawnPerson::kLevel, p.tune);
     EXPECT_FALSE(tracked.seen);
     EXPECT_FALSE(tracked.bare);
 }
 
-// A person with bare arms for straightForearmHand: face, torso, the right upper arm hanging to
-// its elbow. Forearms are drawn by the tests.
-struct BareArmScene {
-    TrackerTuning tune;
-    cv::Scalar skinBgr{120, 150, 205};
-    FaceTrack face = faceAt({160, 60}, 25);
-    cv::Mat img{240, 320, CV_8UC3, cv::Scalar(200, 200, 200)};
-    SkinModel skin;
-    cv::Point2f shoulder, elbow;
+// A person with bare arms for straightForearmHand: the right upper arm hangs bare to its elbow.
+// Forearms are drawn by the tests.
+struct BareArmScene : DrawnPerson {
     static constexpr float kHandR = 10.0f;
-    static constexpr int kLevel = 60;
 
-    BareArmScene() {
-        cv::circle(img, {160, 60}, 25, skinBgr, cv::FILLED);
-        EXPECT_TRUE(skin.learn(img, cv::Rect(150, 50, 20, 20)));
-        cv::rectangle(img, cv::Rect(100, 100, 120, 140), cv::Scalar(60, 140, 40), cv::FILLED);
-        shoulder = shoulderOf(face, 0, false, tune);
-        elbow = shoulder + cv::Point2f(-8.0f, tune.upperArmFaceR * face.r);
-        cv::line(img, shoulder, elbow, skinBgr, 18);
-    }
+    BareArmScene() { cv::line(img, shoulder, elbow, skinBgr, 18); }
     /// A forearm from `from`, `length` px at `deg` (image angle), with a hand's disk at its end;
     /// returns the hand's centre.
     cv::Point2f drawForearm(cv::Point2f from, float deg, float length) {
