@@ -49,8 +49,9 @@ public:
     void track(const cv::Mat& img, int h, bool acquiring, const FaceTracker& face, const SkinModel& skin,
                std::int64_t framesSeen, int step, std::vector<ShapeEvent>& events);
     /// After both hands were tracked: a hand tracked clear of the other hand and the face is
-    /// checked against the far end of its arm (palmAtArmEnd, from its upper arm's elbow) and moved
-    /// there when it lies well back along the arm.
+    /// checked against the far end of its arm and moved there when it lies well back along the
+    /// arm: on a bare upper arm first the end of the straight forearm from its elbow
+    /// (straightForearmHand), then the blob's far end (palmAtArmEnd, from the same elbow).
     void checkArmEnds(const cv::Mat& img, const FaceTracker& face, const SkinModel& skin,
                       const StaticBackground& statics);
     /// After both hands were tracked, before checkArmEnds: when both estimates have lain on one

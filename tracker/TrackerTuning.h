@@ -498,8 +498,10 @@ struct TrackerTuning {
     float elbowRunOtherArmClearR1 = 2.0f;
     /// The arm-end check (HandTracker::checkArmEnds): a hand tracked clear of the other hand, its
     /// forearm and the face, within forearmSideElbowMaxFaceR of its elbow, is moved to its arm's
-    /// far end (palmAtArmEnd) when the palm there is more than armEndCheckMinMoveR1 away, farther
-    /// from the shoulder, within forearmSideElbowMaxFaceR of the elbow, and a hand's width
+    /// far end (on a bare upper arm the straight forearm's, straightForearmHand, first; then
+    /// palmAtArmEnd's) when the palm there is more than armEndCheckMinMoveR1 away, farther from
+    /// the shoulder (the straight forearm's: not on the other hand; the blob's: within
+    /// forearmSideElbowMaxFaceR of the elbow and off the other forearm), and a hand's width
     /// (elbowRunHandHalfWidthR1 to both sides, at most armEndHandHalfWidthFaceR face radii: R1
     /// grows with the bare wrist and forearm in the hand's skin, the face's radius does not); not
     /// while either hand sits on static skin (staticHandShare).
