@@ -21,6 +21,13 @@ cv::Point2f shoulderOf(const FaceTrack& face, int hand, bool mirrored, const Tra
                                   tuning.shoulderBelowFaceR * face.r);
 }
 
+bool onFaceOrNeck(cv::Point2f p, const FaceTrack& face, float stopFaceR, float neckHalfWidthFaceR,
+                  float neckDepthFaceR) {
+    return face.active && (dist(p, face.pos) < stopFaceR * face.r ||
+                           (std::abs(p.x - face.pos.x) < neckHalfWidthFaceR * face.r && p.y > face.pos.y &&
+                            p.y < face.pos.y + neckDepthFaceR * face.r));
+}
+
 namespace {
 
 // The box, frame pixels, outside which a point is clear of hand `h` (its disk of
@@ -146,21 +153,16 @@ std::optional<cv::Point2f> straightForearmHand(const cv::Mat& img, const SkinMod
         const cv::Point2f d(std::cos(rad), std::sin(rad));
         if (d.dot(up) <= tuning.forearmRayShoulderConeCos) dirs.push_back(d);
     }
-    const float faceStop = tuning.forearmRayFaceStopFaceR * face.r, neckHalf = tuning.forearmRayNeckHalfWidthFaceR * face.r,
-                neckBottom = face.pos.y + tuning.forearmRayNeckDepthFaceR * face.r,
-                otherStop = tuning.forearmRayOtherHandStopR1 * other.r,
+    const float otherStop = tuning.forearmRayOtherHandStopR1 * other.r,
                 edgeMargin = tuning.forearmRayEdgeMarginR1 * handRadius;
     const auto spoils = [&](cv::Point2f q) {
         if (q.x < 0 || q.y < 0 || q.x >= static_cast<float>(img.cols) || q.y >= static_cast<float>(img.rows)) return true;
-        if (face.active && (dist(q, face.pos) < faceStop ||
-                            (std::abs(q.x - face.pos.x) < neckHalf && q.y > face.pos.y && q.y < neckBottom)))
+        if (onFaceOrNeck(q, face, tuning.forearmRayFaceStopFaceR, tuning.forearmRayNeckHalfWidthFaceR,
+                         tuning.forearmRayNeckDepthFaceR))
             return true;
         return other.active && dist(q, other.pos) < otherStop;
     };
-    const auto skinAt = [&](cv::Point2f p) {
-        const int x = cvRound(p.x), y = cvRound(p.y);
-        return x >= 0 && y >= 0 && x < img.cols && y < img.rows && skin.isSkin(img.at<cv::Vec3b>(y, x), skinThreshold);
-    };
+    const auto skinAt = [&](cv::Point2f p) { return skin.isSkin(img, {cvRound(p.x), cvRound(p.y)}, skinThreshold); };
     int bestRun = -1;
     bool bestUnspoilt = false;
     cv::Point2f bestDir;

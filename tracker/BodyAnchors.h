@@ -23,6 +23,12 @@ namespace hd {
 /// face's centre. The head's roll is ignored (a head rolls on the neck, the shoulders stay).
 cv::Point2f shoulderOf(const FaceTrack& face, int hand, bool mirrored, const TrackerTuning& tuning);
 
+/// True when `p` (pixels) lies on the face or its neck, where an arm's skin runs into theirs:
+/// within stopFaceR face radii of the face's centre, or within neckHalfWidthFaceR to its sides
+/// and down to neckDepthFaceR below it. False without a face.
+bool onFaceOrNeck(cv::Point2f p, const FaceTrack& face, float stopFaceR, float neckHalfWidthFaceR,
+                  float neckDepthFaceR);
+
 /// One upper arm as the image shows it: shoulder to elbow.
 struct UpperArm {
     cv::Point2f shoulder;  ///< pixels

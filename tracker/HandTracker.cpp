@@ -483,9 +483,7 @@ std::optional<float> HandTracker::armRunEnd(const cv::Mat& img, const HandTrack&
             }
             samples.at<cv::Vec3b>(0, 3 * s + a + 1) = img.at<cv::Vec3b>(y, x);
         }
-        if (face.active && (dist(q, face.pos) < tune.armEndFaceStopFaceR * face.r ||
-                            (std::abs(q.x - face.pos.x) < tune.armEndNeckHalfWidthFaceR * face.r && q.y > face.pos.y &&
-                             q.y < face.pos.y + tune.armEndNeckDepthFaceR * face.r)))
+        if (onFaceOrNeck(q, face, tune.armEndFaceStopFaceR, tune.armEndNeckHalfWidthFaceR, tune.armEndNeckDepthFaceR))
             ok = false;
         if (o.active && dist(q, o.pos) < tune.armEndOtherHandStopR1 * o.r) ok = false;
         usable[static_cast<std::size_t>(s)] = ok;

@@ -192,11 +192,7 @@ void SkinModel::rebuildLut() {
 
 bool SkinModel::isSkin(const cv::Mat& bgr, cv::Point p, int skinThreshold) const {
     if (p.x < 0 || p.y < 0 || p.x >= bgr.cols || p.y >= bgr.rows) return false;
-    const cv::Mat one(1, 1, CV_8UC3, cv::Scalar(bgr.at<cv::Vec3b>(p.y, p.x)));
-    cv::Mat ycc;
-    cv::cvtColor(one, ycc, cv::COLOR_BGR2YCrCb);
-    const cv::Vec3b c = ycc.at<cv::Vec3b>(0, 0);
-    return probability(c[0], c[1], c[2]) > skinThreshold;
+    return isSkin(bgr.at<cv::Vec3b>(p.y, p.x), skinThreshold);
 }
 
 void SkinModel::backProject(const cv::Mat& ycrcb, cv::Mat& prob) const {

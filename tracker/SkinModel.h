@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include <opencv2/core/mat.hpp>
+#include <opencv2/core/saturate.hpp>
 #include <opencv2/core/types.hpp>
 
 namespace hd {
@@ -56,7 +57,8 @@ public:
         const int y = (b * 1868 + g * 9617 + r * 4899 + kRound) >> kShift;
         const int cr = ((r - y) * 11682 + kDelta + kRound) >> kShift;
         const int cb = ((b - y) * 9241 + kDelta + kRound) >> kShift;
-        return {saturate(y), saturate(cr), saturate(cb)};
+        return {cv::saturate_cast<std::uint8_t>(y), cv::saturate_cast<std::uint8_t>(cr),
+                cv::saturate_cast<std::uint8_t>(cb)};
     }
     /// Probability map (8UC1) of a YCrCb 8UC3 patch.
     void backProject(const cv::Mat& ycrcb, cv::Mat& prob) const;
@@ -66,7 +68,6 @@ public:
     void resetToPrior();
 
 private:
-    static std::uint8_t saturate(int v) { return static_cast<std::uint8_t>(v < 0 ? 0 : v > 255 ? 255 : v); }
     using Histogram = std::array<float, kBins * kBins>;
     static Histogram histogramOf(const cv::Mat& ycrcb, const cv::Mat& mask);
     void rebuildLut();
