@@ -25,6 +25,10 @@ target_compile_definitions(render_frame_bench PRIVATE HANDDRIVE_DATA_DIR="${HAND
 # tracker_latency (tracker): the paper's Table 1, beside one full-frame cvtColor of the same frames.
 add_executable(tracker_latency TrackerLatency.cpp)
 target_link_libraries(tracker_latency PRIVATE handdrive_tracker handdrive_synth handdrive_synth_tools CLI11::CLI11 handdrive_warnings)
+# A misspelt --sleeve: its one-line error before any frame is rendered.
+add_test(NAME tracker_latency_bad_sleeve COMMAND tracker_latency --sleeve bare)
+set_tests_properties(tracker_latency_bad_sleeve PROPERTIES TIMEOUT 30
+  PASS_REGULAR_EXPRESSION "^tracker_latency: sleeve 'bare': expected long, elbow, short or none\n$")
 
 # gesture_latency (app, issue 8): capture -> applied controls through the real LivePipeline, a
 # 640x480 30 fps synthetic video in real time with the process pinned to one core, beside one
