@@ -28,6 +28,10 @@ bool onFaceOrNeck(cv::Point2f p, const FaceTrack& face, float stopFaceR, float n
                             p.y < face.pos.y + neckDepthFaceR * face.r));
 }
 
+bool endsAtSideOrTop(cv::Point2f end, cv::Size frame, float margin) {
+    return end.x < margin || end.y < margin || end.x >= static_cast<float>(frame.width) - margin;
+}
+
 namespace {
 
 // The box, frame pixels, outside which a point is clear of hand `h` (its disk of
@@ -154,7 +158,7 @@ std::optional<cv::Point2f> straightForearmHand(const cv::Mat& img, const SkinMod
         if (d.dot(up) <= tuning.forearmRayShoulderConeCos) dirs.push_back(d);
     }
     const float otherStop = tuning.forearmRayOtherHandStopR1 * other.r,
-                edgeMargin = tuning.forearmRayEdgeMarginR1 * handRadius;
+                edgeMargin = tuning.armEndEdgeMarginR1 * handRadius;
     const auto spoils = [&](cv::Point2f q) {
         if (q.x < 0 || q.y < 0 || q.x >= static_cast<float>(img.cols) || q.y >= static_cast<float>(img.rows)) return true;
         if (onFaceOrNeck(q, face, tuning.forearmRayFaceStopFaceR, tuning.forearmRayNeckHalfWidthFaceR,
@@ -190,11 +194,8 @@ std::optional<cv::Point2f> straightForearmHand(const cv::Mat& img, const SkinMod
         // at the frame's side or top, which may cut it (the room's skin-coloured things beside the
         // person, seen on skin-none-s4); at the bottom a lowered hand is cut by the frame.
         if (ranOn) unspoilt = false;
-        if (run > 0) {
-            const cv::Point2f end = elbow + d * (step * static_cast<float>(run));
-            if (end.x < edgeMargin || end.y < edgeMargin || end.x >= static_cast<float>(img.cols) - edgeMargin)
-                unspoilt = false;
-        }
+        if (run > 0 && endsAtSideOrTop(elbow + d * (step * static_cast<float>(run)), img.size(), edgeMargin))
+            unspoilt = false;
         if (run > bestRun) {
             bestRun = run;
             bestUnspoilt = unspoilt;

@@ -29,6 +29,12 @@ cv::Point2f shoulderOf(const FaceTrack& face, int hand, bool mirrored, const Tra
 bool onFaceOrNeck(cv::Point2f p, const FaceTrack& face, float stopFaceR, float neckHalfWidthFaceR,
                   float neckDepthFaceR);
 
+/// True when an arm's skin that ends at `end` (pixels) may go on beyond a frame of `frame`
+/// pixels: `end` lies within `margin` pixels of its left, right or top edge. Its hand is then out
+/// of view, or the skin is not an arm's (the room's, beside the person). Not at the bottom edge:
+/// a lowered hand is cut by it, and its end is the hand.
+bool endsAtSideOrTop(cv::Point2f end, cv::Size frame, float margin);
+
 /// One upper arm as the image shows it: shoulder to elbow.
 struct UpperArm {
     cv::Point2f shoulder;  ///< pixels

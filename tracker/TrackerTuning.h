@@ -369,7 +369,7 @@ struct TrackerTuning {
     /// forearmRayFaceStopFaceR of the face, into the neck (forearmRayNeckHalfWidthFaceR half
     /// wide, down to forearmRayNeckDepthFaceR below the face's centre), within
     /// forearmRayOtherHandStopR1 of the other hand or off the frame, and where it ends within
-    /// forearmRayEdgeMarginR1 of the frame's sides or top. The longest run, unspoilt and at least
+    /// armEndEdgeMarginR1 of the frame's sides or top. The longest run, unspoilt and at least
     /// forearmRayMinFaceR long, ends at the finger tips: the palm is forearmRayHandBackR1 back.
     float forearmRayStepDeg = 5.0f;
     float forearmRayShoulderConeCos = 0.5f;
@@ -381,8 +381,12 @@ struct TrackerTuning {
     float forearmRayNeckHalfWidthFaceR = 0.9f;
     float forearmRayNeckDepthFaceR = 2.0f;
     float forearmRayOtherHandStopR1 = 1.0f;
-    float forearmRayEdgeMarginR1 = 1.0f;
     float forearmRayMinFaceR = 1.0f;
+    /// An arm's skin that ends within armEndEdgeMarginR1 hand radii of the frame's sides or top
+    /// may go on beyond the frame (BodyAnchors::endsAtSideOrTop): no hand at that end, neither for
+    /// a straight forearm (straightForearmHand) nor for a bare arm's blob at acquisition
+    /// (findHandCandidates).
+    float armEndEdgeMarginR1 = 1.0f;
     float forearmRayHandBackR1 = 1.0f;
 
     // ---- Hands: tracking (HandTracker) ------------------------------------------------------

@@ -247,7 +247,7 @@ TEST(StraightForearm, NoHandWhereTheLongestRunIsSpoilt) {
         BareArmScene s;
         s.drawForearm(s.elbow, 180.0f, s.elbow.x - gap - BareArmScene::kHandR);
         EXPECT_FALSE(s.hand(s.elbow, s.shoulder).has_value());
-        s.tune.forearmRayEdgeMarginR1 = 0.0f;
+        s.tune.armEndEdgeMarginR1 = 0.0f;
         EXPECT_TRUE(s.hand(s.elbow, s.shoulder).has_value());
         BareArmScene low;
         const float down = static_cast<float>(low.img.rows) - gap - BareArmScene::kHandR - low.elbow.y;
