@@ -279,6 +279,11 @@ std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrac
                     continue;
                 anchored = true;
                 const cv::Point2f end = toPx(cv::Point2f(e.end));
+                // An arm that ends at the frame's side or top goes on beyond it: no hand of this
+                // blob (TRACKER.md addition 40). On the real tuning set (hagrid_call_1f5fb137) the
+                // bare elbow, cut by the frame's left edge 48 px from the elbow, was taken as the
+                // right hand while the hand was at the chin.
+                if (endsAtSideOrTop(end, img.size(), tuning.armEndEdgeMarginR1 * rGuess)) continue;
                 const float lenPx = e.length * sx;
                 const cv::Point2f back = toPx(pointBackAlongPath(e.path, tuning.armHandBackR1 * rGuess / sx));
                 const cv::Point2f inward = unit(back - end);

@@ -88,6 +88,8 @@ std::optional<cv::Point2f> palmAtArmEnd(const UnexplainedSkin& skin, cv::Point2f
 /// the face). `handRadius`: newHandRadius(); `skinThreshold`: 0..255; `mirrored`:
 /// TrackerSettings::mirrored; `upperArms`: findUpperArm() of each hand. Skin that `statics` found
 /// static is left out, and a candidate beyond tuning.maxHandReachFaceR of the face is out of reach.
+/// A blob that hangs from a bare upper arm's elbow and ends at the frame's side or top
+/// (endsAtSideOrTop) goes on beyond the frame and makes no candidate.
 std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrack& face, const HandPair& hands,
                                               const SkinModel& skin, int skinThreshold, bool mirrored, float handRadius,
                                               const std::array<UpperArm, 2>& upperArms, const StaticBackground& statics,

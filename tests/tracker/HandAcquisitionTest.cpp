@@ -1,6 +1,7 @@
 // HandAcquisition: which end of a forearm blob is the hand when the forearm is raised, which blob
 // makes a bare arm's hand, and the palm at the far end of a tracked hand's arm.
 
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -79,6 +80,38 @@ TEST(HandAcquisition, AHandTouchingARoomSizedBlobIsWhereTheBlobMeetsTheBody) {
     bool atTheHand = false;
     for (const HandCandidate& c : cands) atTheHand = atTheHand || std::hypot(c.palm.x - hand.x, c.palm.y - hand.y) < kHandR;
     EXPECT_TRUE(atTheHand) << "first candidate at " << cands.front().palm.x << ", " << cands.front().palm.y;
+}
+
+// A bare right forearm hanging from its elbow: where it ends inside the frame its hand is there;
+// where it runs to the frame's side it goes on beyond the frame (the real tuning set's
+// hagrid_call_1f5fb137: a bare elbow cut by the frame's edge was taken as the hand) and the blob
+// makes no hand for that arm.
+TEST(HandAcquisition, AnArmCutByTheFramesSideMakesNoHand) {
+    const TrackerTuning tuning;
+    const cv::Scalar skin(120, 150, 205);  // BGR, inside the skin prior
+    std::array<UpperArm, 2> arms;
+    arms[0].shoulder = shoulderOf(face(), 0, false, tuning);
+    arms[0].elbow = {200, 330};
+    arms[0].radius = 12;
+    arms[0].bare = arms[0].seen = true;
+    const auto rightHands = [&](float endX) {
+        cv::Mat img(kFrame, CV_8UC3, cv::Scalar(90, 110, 60));
+        cv::line(img, cv::Point(arms[0].shoulder), cv::Point(arms[0].elbow), skin, 24);
+        cv::line(img, cv::Point(arms[0].elbow), cv::Point(static_cast<int>(endX), 330), skin, 24);
+        cv::circle(img, cv::Point(static_cast<int>(endX), 330), static_cast<int>(kHandR), skin, cv::FILLED);
+        const SkinModel model;
+        const StaticBackground statics(tuning);
+        std::vector<cv::Point2f> palms;
+        for (const HandCandidate& c : findHandCandidates(img, face(), HandPair{}, model,
+                                                         skinLevel(TrackerSettings{}.skinThreshold), false, kHandR,
+                                                         arms, statics, tuning))
+            if (c.hand == 0) palms.push_back(c.palm);
+        return palms;
+    };
+    const std::vector<cv::Point2f> inside = rightHands(90.0f);
+    ASSERT_EQ(inside.size(), 1u);
+    EXPECT_LT(std::hypot(inside[0].x - 90.0f, inside[0].y - 330.0f), kHandR);
+    EXPECT_TRUE(rightHands(-5.0f).empty());
 }
 
 // Tuning set skin-none-s4, hands_on_arms at 320x240, with the face centred on the face: the bare
