@@ -78,21 +78,6 @@ bool betterArmCandidate(const HandCandidate& a, const HandCandidate& b, float ma
     return aFits && a.armLengthPx > b.armLengthPx;  // of two too long, the first in the order
 }
 
-bool isElbowBeforeItsHand(std::size_t c, const std::vector<HandCandidate>& cands, const std::vector<bool>& taken,
-                          const UpperArm& arm, float faceR, const TrackerTuning& tuning) {
-    const HandCandidate& near = cands[c];
-    if (dist(near.palm, arm.elbow) >= tuning.elbowCandidateFaceR * faceR) return false;
-    const float nearFromShoulder = dist(near.palm, arm.shoulder);
-    for (std::size_t b = 0; b < cands.size(); ++b) {
-        const HandCandidate& far = cands[b];
-        if (b == c || taken[b] || far.hand >= 0 || far.side * near.side <= 0) continue;
-        if (dist(far.palm, arm.elbow) <= tuning.maxForearmFromElbowFaceR * faceR &&
-            dist(far.palm, arm.shoulder) > nearFromShoulder + tuning.handBeyondElbowFaceR * faceR)
-            return true;
-    }
-    return false;
-}
-
 cv::Size reducedFrameCells(cv::Size frame, float handRadius, const TrackerTuning& tuning) {
     const int gw =
         std::clamp(static_cast<int>(std::ceil(tuning.acquireMinCellsPerR1 * static_cast<float>(frame.width) /

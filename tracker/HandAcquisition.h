@@ -50,15 +50,6 @@ bool betterArmCandidate(const HandCandidate& a, const HandCandidate& b, float ma
 bool isRaisedForearm(cv::Point2f upper, cv::Point2f lower, const FaceTrack& face, float handRadius, cv::Size frame,
                      float margin, const TrackerTuning& tuning);
 
-/// Whether candidate `c` of `cands` lies at `arm`'s elbow (within tuning.elbowCandidateFaceR face
-/// radii of it) while another candidate, not `taken`, of no bare arm and on the same side of the
-/// face, lies beyond it: within a forearm's reach of the elbow (tuning.maxForearmFromElbowFaceR)
-/// and tuning.handBeyondElbowFaceR farther from the shoulder. A short sleeve bares the arm from
-/// about the elbow down, and that skin may be a blob of its own, apart from the hand's: the arm's.
-/// `faceR`: the face's radius, pixels.
-bool isElbowBeforeItsHand(std::size_t c, const std::vector<HandCandidate>& cands, const std::vector<bool>& taken,
-                          const UpperArm& arm, float faceR, const TrackerTuning& tuning);
-
 /// R1 of a new hand: the calibrated R1 of the right hand, else of the left, else a fraction of
 /// the face's radius.
 float newHandRadius(const HandPair& hands, const FaceTrack& face, const TrackerTuning& tuning);

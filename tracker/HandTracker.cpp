@@ -120,11 +120,6 @@ void HandTracker::acquire(const cv::Mat& img, const FaceTracker& face, const Ski
             if (taken[c] || cands[c].hand >= 0) continue;
             const bool bothLost = needR && needL;
             if (bothLost && cands[c].side * imageSideSign(h, settings_.mirrored) < 0) continue;
-            // Seen on the real tuning set (hagrid_rock_18e20af8, TRACKER.md addition 41): a hand
-            // hanging below a short sleeve, the bare skin at the elbow one blob and the hand
-            // another; the elbow's, nearer the lap, was taken as the hand.
-            if (isElbowBeforeItsHand(c, cands, taken, upperArms_[static_cast<std::size_t>(h)], face.face().r, tuning_))
-                continue;
             start(h, cands[c].palm, cands[c].towards, rGuess);
             taken[c] = true;
             used[static_cast<std::size_t>(h)] = true;

@@ -317,11 +317,6 @@ struct TrackerTuning {
     /// A forearm that runs on for more than this many face radii from its elbow along the blob runs
     /// into the room (a skin-coloured wall): it is not preferred as the longest.
     float maxForearmFromElbowFaceR = 5.0f;
-    /// A candidate within elbowCandidateFaceR face radii of an arm's elbow is that arm's skin, not
-    /// its hand, when another lies beyond it, handBeyondElbowFaceR farther from the shoulder and
-    /// within maxForearmFromElbowFaceR of the elbow (isElbowBeforeItsHand).
-    float elbowCandidateFaceR = 0.5f;
-    float handBeyondElbowFaceR = 1.0f;
     /// Default forearm direction (a sleeve over it): (sideways x this, 1) towards the person's
     /// side, and the chain points that way this many R1.
     float defaultForearmSideways = 0.5f;

@@ -114,43 +114,6 @@ TEST(HandAcquisition, AnArmCutByTheFramesSideMakesNoHand) {
     EXPECT_TRUE(rightHands(-5.0f).empty());
 }
 
-// The real tuning set's hagrid_rock_18e20af8: a left arm hangs below a short sleeve, the bare skin
-// at its elbow one blob and the hand 95 px lower another. The elbow's is nearer the lap and came
-// first; it is the arm's while the hand hangs beyond it.
-TEST(HandAcquisition, AShortSleevesElbowIsNoHandWhileOneHangsBeyondIt) {
-    const TrackerTuning tuning;
-    const float faceR = 26.0f;
-    UpperArm arm;
-    arm.shoulder = {272, 195};
-    arm.elbow = {285, 258};
-    HandCandidate elbow;
-    elbow.palm = {280, 254};
-    elbow.side = 50.0f;
-    HandCandidate hand = elbow;
-    hand.palm = {287, 353};
-    const std::vector<HandCandidate> both{elbow, hand};
-    const std::vector<bool> none(2, false);
-    EXPECT_TRUE(isElbowBeforeItsHand(0, both, none, arm, faceR, tuning));
-    EXPECT_FALSE(isElbowBeforeItsHand(1, both, none, arm, faceR, tuning));  // the hand is no elbow
-    // Alone, taken already, on the face's other side, out of a forearm's reach, or no farther
-    // from the shoulder: the elbow's blob may be the hand after all.
-    EXPECT_FALSE(isElbowBeforeItsHand(0, {elbow}, {false}, arm, faceR, tuning));
-    EXPECT_FALSE(isElbowBeforeItsHand(0, both, {false, true}, arm, faceR, tuning));
-    HandCandidate otherSide = hand;
-    otherSide.side = -50.0f;
-    EXPECT_FALSE(isElbowBeforeItsHand(0, {elbow, otherSide}, none, arm, faceR, tuning));
-    HandCandidate farAway = hand;
-    farAway.palm = {287, 258 + 5.5f * faceR};
-    EXPECT_FALSE(isElbowBeforeItsHand(0, {elbow, farAway}, none, arm, faceR, tuning));
-    HandCandidate beside = hand;
-    beside.palm = {300, 240};
-    EXPECT_FALSE(isElbowBeforeItsHand(0, {elbow, beside}, none, arm, faceR, tuning));
-    // A candidate a bare arm's blob made has its own rule.
-    HandCandidate anchored = hand;
-    anchored.hand = 1;
-    EXPECT_FALSE(isElbowBeforeItsHand(0, {elbow, anchored}, none, arm, faceR, tuning));
-}
-
 // Tuning set skin-none-s4, hands_on_arms at 320x240, with the face centred on the face: the bare
 // right arm ran into a skin-coloured patch of the room, and that blob's far end (a corner of the
 // frame, 103 px from the elbow) fitted an arm's reach and beat the forearm with its hand (18 px).
