@@ -382,12 +382,12 @@ struct TrackerTuning {
     float forearmRayNeckDepthFaceR = 2.0f;
     float forearmRayOtherHandStopR1 = 1.0f;
     float forearmRayMinFaceR = 1.0f;
+    float forearmRayHandBackR1 = 1.0f;
     /// An arm's skin that ends within armEndEdgeMarginR1 hand radii of the frame's sides or top
     /// may go on beyond the frame (BodyAnchors::endsAtSideOrTop): no hand at that end, neither for
     /// a straight forearm (straightForearmHand) nor for a bare arm's blob at acquisition
     /// (findHandCandidates).
     float armEndEdgeMarginR1 = 1.0f;
-    float forearmRayHandBackR1 = 1.0f;
 
     // ---- Hands: tracking (HandTracker) ------------------------------------------------------
     /// Two hands closer than this many times (R1 + other R1) overlap.

@@ -152,6 +152,18 @@ TEST(BodyAnchors, AForearmAcrossTheChestLeavesTheArmBare) {
     EXPECT_FALSE(tracked.bare);
 }
 
+// An arm's skin ending near the frame's side or top may go on beyond it; near the bottom it is a
+// lowered hand's end.
+TEST(BodyAnchors, AnEndAtTheSideOrTopMayGoOnBeyondTheFrame) {
+    const cv::Size frame(640, 480);
+    EXPECT_TRUE(endsAtSideOrTop({5, 240}, frame, 10));
+    EXPECT_TRUE(endsAtSideOrTop({635, 240}, frame, 10));
+    EXPECT_TRUE(endsAtSideOrTop({320, 9}, frame, 10));
+    EXPECT_FALSE(endsAtSideOrTop({320, 475}, frame, 10));
+    EXPECT_FALSE(endsAtSideOrTop({320, 240}, frame, 10));
+    EXPECT_FALSE(endsAtSideOrTop({5, 240}, frame, 0));
+}
+
 // A person with bare arms for straightForearmHand: the right upper arm hangs bare to its elbow.
 // Forearms are drawn by the tests.
 struct BareArmScene : DrawnPerson {
