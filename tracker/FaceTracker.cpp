@@ -149,7 +149,7 @@ bool FaceTracker::acquire(const cv::Mat& img, const FrameClock& clock, std::int6
     return face_.active;
 }
 
-void FaceTracker::appendCompetitors(std::vector<Competitor>& c, float neckBottomFaceR) const {
+void FaceTracker::appendCompetitors(std::vector<Competitor>& c) const {
     if (!face_.active) return;
     const TrackerTuning& tune = tuning_;
     c.push_back({face_.pos, face_.r});
@@ -157,7 +157,7 @@ void FaceTracker::appendCompetitors(std::vector<Competitor>& c, float neckBottom
     const float a = face_.roll * static_cast<float>(CV_PI) / 180.0f;
     const cv::Point2f down(-std::sin(a), std::cos(a));
     c.push_back({face_.pos + down * (tune.neckTopFaceR * face_.r), tune.neckRadiusFaceR * face_.r,
-                 face_.pos + down * (neckBottomFaceR * face_.r)});
+                 face_.pos + down * (tune.neckBottomFaceR * face_.r)});
 }
 
 void FaceTracker::track(const cv::Mat& img, bool acquiring, const FrameClock& clock, SkinModel& skin,

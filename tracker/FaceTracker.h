@@ -66,9 +66,8 @@ public:
     /// TrackerSettings::skinAdaptFrames nominal frames.
     void track(const cv::Mat& img, bool acquiring, const FrameClock& clock, SkinModel& skin, const HandPair& hands);
     /// Appends the face and, below it along its axis, the neck (skin too: a hand passing in front
-    /// of the chin must not stay on it) to `c`: a capsule from tuning.neckTopFaceR to
-    /// `neckBottomFaceR` face radii below the face's centre. Nothing when no face is tracked.
-    void appendCompetitors(std::vector<Competitor>& c, float neckBottomFaceR) const;
+    /// of the chin must not stay on it) to `c`. Nothing when no face is tracked.
+    void appendCompetitors(std::vector<Competitor>& c) const;
 
 private:
     const TrackerSettings& settings_;

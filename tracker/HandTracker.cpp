@@ -216,7 +216,7 @@ void HandTracker::track(const cv::Mat& img, int h, bool acquiring, const FaceTra
         if (g != h) others.push_back({u.pos, u.r});
         appendForearm(others, u);
     }
-    faceTracker.appendCompetitors(others, tune.handNeckBottomFaceR);
+    faceTracker.appendCompetitors(others);
     for (const UpperArm& arm : upperArms_)
         if (arm.bare) others.push_back(arm.competitor());
     Measurement m = measurePart(w, pred, t.r, tune.handMeasureR1, others, settings_.colorWeight, settings_.edgeWeight,
@@ -615,7 +615,7 @@ void HandTracker::trackChain(const cv::Mat& img, int h, const FaceTracker& face,
         others.push_back({o.pos, o.r});
         appendForearm(others, o);
     }
-    face.appendCompetitors(others, tuning_.neckBottomFaceR);
+    face.appendCompetitors(others);
     for (const UpperArm& arm : upperArms_)
         if (arm.bare) others.push_back(arm.competitor());
     fitForearm(img, t, others, skin, hd::skinLevel(settings_.skinThreshold), forearmWindow_, tuning_);

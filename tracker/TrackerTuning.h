@@ -271,12 +271,6 @@ struct TrackerTuning {
     float neckTopFaceR = 1.1f;
     float neckBottomFaceR = 2.2f;
     float neckRadiusFaceR = 0.5f;
-    /// The neck as a hand's measurement meets it ends higher, at handNeckBottomFaceR: the
-    /// capsule's round end reaches neckRadiusFaceR beyond its axis, past the collar, and there it
-    /// took the upper half of a fist held at the chest (the palm then read small, the hand open:
-    /// TRACKER.md addition 42). The forearm's chain keeps the full neck (a chain beside it would
-    /// climb it).
-    float handNeckBottomFaceR = 1.6f;
 
     // ---- Hands: acquisition (HandAcquisition) -----------------------------------------------
     /// Ellipse masked over the face before blobs are searched, half-axes in face radii.

@@ -8,9 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "tracker/Centroid.h"
-#include "tracker/FaceTracker.h"
 #include "tracker/SearchWindow.h"
-#include "tracker/TrackerSettings.h"
 #include "tracker/TrackerTuning.h"
 
 namespace hd {
@@ -105,39 +103,6 @@ TEST(PartMeasurement, ThePalmIsThePeakOfTheWholeWindowsTransform) {
         EXPECT_EQ(m.palmCentre.x, peak.result().p.x) << k;
         EXPECT_EQ(m.palmCentre.y, peak.result().p.y) << k;
     }
-}
-
-// A fist held at the chest just below the collar (TRACKER.md addition 42): the neck as the hands
-// meet it (handNeckBottomFaceR) leaves the fist its own cells; the whole neck's round end reaches
-// past the collar and takes the fist's upper part (the palm then reads small, the fist open).
-TEST(PartMeasurement, AFistBelowTheCollarKeepsItsCellsFromTheNeck) {
-    const TrackerTuning tuning;
-    FaceTracker face(TrackerSettings{}, tuning);
-    const cv::Point2f centre(60, 30);
-    const float faceR = 20.0f, r = 10.0f;
-    face.start(centre, faceR);
-    cv::Mat skin = cv::Mat::zeros(140, 120, CV_8UC1);
-    cv::circle(skin, cv::Point(centre), static_cast<int>(faceR), 255, cv::FILLED);
-    cv::rectangle(skin, cv::Point(52, 30), cv::Point(68, 30 + static_cast<int>(tuning.neckBottomFaceR * faceR)), 255,
-                  cv::FILLED);                                 // the neck, down to the collar
-    const cv::Point2f fist(66, 88);                            // its top 4 px below the collar
-    cv::circle(skin, cv::Point(fist), static_cast<int>(r), 255, cv::FILLED);
-    const SearchWindow w = windowOf(skin);
-    const auto ownArea = [&](const std::vector<Competitor>& others) {
-        const Measurement m =
-            measurePart(w, fist, r, tuning.handMeasureR1, others, 1.0f, 1.0f, tuning.handTrackIterations, true, tuning, 1.0f);
-        EXPECT_TRUE(m.valid);
-        return m.area;
-    };
-    const auto ownCells = [&](float neckBottomFaceR) {
-        std::vector<Competitor> others;
-        face.appendCompetitors(others, neckBottomFaceR);
-        EXPECT_EQ(others.size(), 2u);
-        return ownArea(others);
-    };
-    const float alone = ownArea({});
-    EXPECT_GT(ownCells(tuning.handNeckBottomFaceR), 0.95f * alone);
-    EXPECT_LT(ownCells(tuning.neckBottomFaceR), 0.9f * alone);
 }
 
 }  // namespace
