@@ -71,6 +71,18 @@ bool isRaisedForearm(cv::Point2f upper, cv::Point2f lower, const FaceTrack& face
            upper.x < static_cast<float>(frame.width) - margin && lower.y < static_cast<float>(frame.height) - margin;
 }
 
+// Seen on the real tuning set (hagrid_rock_18e20af8): a person standing with the left arm hanging
+// at the side, a short sleeve over the upper arm. The blob ran from the sleeve down to the wrist,
+// and its upper end, at the elbow, lay nearer the lap than the hand did. An arm does not hang from
+// its hand with the elbow below it, so the end under the elbow is the hand.
+bool isHangingArm(cv::Point2f upper, cv::Point2f lower, cv::Point2f elbow, const FaceTrack& face, float handRadius,
+                  cv::Size frame, float margin, const TrackerTuning& tuning) {
+    return std::abs(lower.y - upper.y) > tuning.hangingArmSteepness * std::abs(lower.x - upper.x) &&
+           dist(upper, lower) > tuning.hangingArmMinR1 * handRadius &&
+           dist(upper, elbow) < tuning.armFromElbowFaceR * face.r &&
+           lower.y < static_cast<float>(frame.height) - margin;
+}
+
 bool betterArmCandidate(const HandCandidate& a, const HandCandidate& b, float maxArmPx) {
     if (a.roomSized != b.roomSized) return !a.roomSized;
     const bool aFits = a.armLengthPx <= maxArmPx, bFits = b.armLengthPx <= maxArmPx;
@@ -327,8 +339,14 @@ std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrac
                 }
             }
         const cv::Point2f upper = eMin.y < eMax.y ? eMin : eMax, lower = eMin.y < eMax.y ? eMax : eMin;
-        const bool raised = isRaisedForearm(upper, lower, face, rGuess, img.size(), 2.0f * std::max(sx, sy), tuning);
-        cv::Point2f far = raised ? upper : (dist(eMin, lap) < dist(eMax, lap) ? eMin : eMax);
+        const float edgeMargin = 2.0f * std::max(sx, sy);
+        const bool raised = isRaisedForearm(upper, lower, face, rGuess, img.size(), edgeMargin, tuning);
+        bool hanging = false;
+        if (!raised && area <= maxArmArea)
+            for (const UpperArm& arm : upperArms)
+                hanging = hanging ||
+                          (arm.seen && isHangingArm(upper, lower, arm.elbow, face, rGuess, img.size(), edgeMargin, tuning));
+        cv::Point2f far = raised ? upper : (hanging ? lower : (dist(eMin, lap) < dist(eMax, lap) ? eMin : eMax));
         cv::Point2f inwardTo = cen;
         // Larger than any arm: the room's, perhaps with a hand touching it where it comes nearest
         // the lap (skin-none-s4, skin-s2: the ends along its axis lay in the room, far from the hand).

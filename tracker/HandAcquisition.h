@@ -50,6 +50,17 @@ bool betterArmCandidate(const HandCandidate& a, const HandCandidate& b, float ma
 bool isRaisedForearm(cv::Point2f upper, cv::Point2f lower, const FaceTrack& face, float handRadius, cv::Size frame,
                      float margin, const TrackerTuning& tuning);
 
+/// An arm hanging down from its elbow (a person standing, or sitting back with a hand lowered), as
+/// the two ends of a skin blob along its principal axis: the blob more than
+/// tuning.hangingArmSteepness times taller than wide between them and longer than
+/// tuning.hangingArmMinR1 hand radii, its upper end within tuning.armFromElbowFaceR face radii of
+/// `elbow` (an upper arm's, sleeved or bare), and its lower end more than `margin` pixels above the
+/// frame's bottom (an arm cut by it may run on to a hand out of view, or into the room's skin).
+/// Its hand is then the lower end: the lap rule took the upper end, the one nearer the lap, when
+/// the hand hung below it. Pixels.
+bool isHangingArm(cv::Point2f upper, cv::Point2f lower, cv::Point2f elbow, const FaceTrack& face, float handRadius,
+                  cv::Size frame, float margin, const TrackerTuning& tuning);
+
 /// R1 of a new hand: the calibrated R1 of the right hand, else of the left, else a fraction of
 /// the face's radius.
 float newHandRadius(const HandPair& hands, const FaceTrack& face, const TrackerTuning& tuning);
@@ -89,7 +100,9 @@ std::optional<cv::Point2f> palmAtArmEnd(const UnexplainedSkin& skin, cv::Point2f
 /// TrackerSettings::mirrored; `upperArms`: findUpperArm() of each hand. Skin that `statics` found
 /// static is left out, and a candidate beyond tuning.maxHandReachFaceR of the face is out of reach.
 /// A blob that hangs from a bare upper arm's elbow and ends at the frame's side or top
-/// (endsAtSideOrTop) goes on beyond the frame and makes no candidate.
+/// (endsAtSideOrTop) goes on beyond the frame and makes no candidate. Of any other blob the hand is
+/// the end nearer the lap, but the upper end of a raised forearm (isRaisedForearm) and the lower
+/// end of an arm hanging from an elbow of `upperArms` that was seen (isHangingArm).
 std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrack& face, const HandPair& hands,
                                               const SkinModel& skin, int skinThreshold, bool mirrored, float handRadius,
                                               const std::array<UpperArm, 2>& upperArms, const StaticBackground& statics,

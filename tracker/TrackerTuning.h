@@ -314,6 +314,11 @@ struct TrackerTuning {
     /// face radii above the shoulders' line, the blob longer than raisedForearmMinR1 along its axis.
     float raisedHandAboveShouldersFaceR = 0.6f;
     float raisedForearmMinR1 = 3.0f;
+    /// An arm hanging from its elbow (isHangingArm): the blob more than hangingArmSteepness times
+    /// taller than wide between its ends (within about 18 degrees of straight down), longer than
+    /// hangingArmMinR1 R1, its upper end within armFromElbowFaceR face radii of an upper arm's elbow.
+    float hangingArmSteepness = 3.0f;
+    float hangingArmMinR1 = 3.0f;
     /// A forearm that runs on for more than this many face radii from its elbow along the blob runs
     /// into the room (a skin-coloured wall): it is not preferred as the longest.
     float maxForearmFromElbowFaceR = 5.0f;

@@ -1,4 +1,4 @@
-// HandAcquisition: which end of a forearm blob is the hand when the forearm is raised, which blob
+// HandAcquisition: which end of a forearm blob is the hand when the forearm is raised or hangs, which blob
 // makes a bare arm's hand, and the palm at the far end of a tracked hand's arm.
 
 #include <array>
@@ -59,6 +59,62 @@ TEST(HandAcquisition, APatchCutByTheFrameIsNoRaisedForearm) {
     EXPECT_FALSE(isRaisedForearm({200, 5}, {190, 300}, face(), kHandR, kFrame, kMargin, tuning));
     EXPECT_FALSE(isRaisedForearm({3, 120}, {40, 300}, face(), kHandR, kFrame, kMargin, tuning));
     EXPECT_FALSE(isRaisedForearm({150, 100}, {120, 478}, face(), kHandR, kFrame, kMargin, tuning));
+}
+
+// The real tuning set's hagrid_rock_18e20af8: a person standing, the left arm hanging at the side
+// below a short sleeve. The elbow (an upper arm of 2.45 face radii below the shoulder at
+// (388, 226)) is at about (408, 322).
+TEST(HandAcquisition, AnArmHangingFromItsElbowHasItsHandBelow) {
+    const TrackerTuning tuning;
+    const cv::Point2f elbow(408, 322);
+    EXPECT_TRUE(isHangingArm({405, 330}, {415, 460}, elbow, face(), kHandR, kFrame, kMargin, tuning));
+}
+
+TEST(HandAcquisition, WhatOnlyLooksLikeAHangingArmKeepsTheLapRule) {
+    const TrackerTuning tuning;
+    const cv::Point2f elbow(408, 322);
+    // Slanted by more than about 18 degrees: a forearm reaching down and across to the lap.
+    EXPECT_FALSE(isHangingArm({405, 330}, {365, 440}, elbow, face(), kHandR, kFrame, kMargin, tuning));
+    // Too short for an arm (a hand alone at the elbow): either end gives the same palm.
+    EXPECT_FALSE(isHangingArm({405, 330}, {407, 380}, elbow, face(), kHandR, kFrame, kMargin, tuning));
+    // The upper end more than a face radius from the elbow: a forearm held up, its hand on top.
+    EXPECT_FALSE(isHangingArm({405, 250}, {410, 400}, elbow, face(), kHandR, kFrame, kMargin, tuning));
+    // Run to the frame's bottom (the real tuning set's hagrid_none_0a272153: a hand at the side
+    // joined to the skin-coloured floor below it): the lower end may be no hand.
+    EXPECT_FALSE(isHangingArm({405, 330}, {415, 475}, elbow, face(), kHandR, kFrame, kMargin, tuning));
+}
+
+// Through findHandCandidates: a sleeved upper arm (not bare: its elbow only places the forearm),
+// the bare forearm and hand hanging straight down from it. The lap (y 350) is nearer the elbow end
+// than the hand at y 450.
+TEST(HandAcquisition, AHangingArmsCandidateIsAtItsLowerEnd) {
+    const TrackerTuning tuning;
+    const cv::Scalar skin(120, 150, 205);  // BGR, inside the skin prior
+    std::array<UpperArm, 2> arms;
+    for (int h = 0; h < 2; ++h) {
+        arms[static_cast<std::size_t>(h)].shoulder = shoulderOf(face(), h, false, tuning);
+        arms[static_cast<std::size_t>(h)].radius = 12;
+        arms[static_cast<std::size_t>(h)].seen = true;
+    }
+    arms[0].elbow = {232, 322};
+    arms[1].elbow = {408, 322};
+    cv::Mat img(kFrame, CV_8UC3, cv::Scalar(90, 110, 60));
+    cv::line(img, cv::Point(410, 330), cv::Point(414, 440), skin, 24);
+    const cv::Point2f hand(414, 440);
+    cv::circle(img, cv::Point(hand), static_cast<int>(kHandR), skin, cv::FILLED);
+    const SkinModel model;
+    const StaticBackground statics(tuning);
+    const std::vector<HandCandidate> cands = findHandCandidates(
+        img, face(), HandPair{}, model, skinLevel(TrackerSettings{}.skinThreshold), false, kHandR, arms, statics, tuning);
+    ASSERT_EQ(cands.size(), 1u);
+    EXPECT_LT(std::hypot(cands[0].palm.x - hand.x, cands[0].palm.y - hand.y), kHandR)
+        << "palm at " << cands[0].palm.x << ", " << cands[0].palm.y;
+    // Without the elbow seen, the lap rule takes the upper end.
+    arms[1].seen = false;
+    const std::vector<HandCandidate> lap = findHandCandidates(
+        img, face(), HandPair{}, model, skinLevel(TrackerSettings{}.skinThreshold), false, kHandR, arms, statics, tuning);
+    ASSERT_EQ(lap.size(), 1u);
+    EXPECT_LT(lap[0].palm.y, 360.0f);
 }
 
 // A hand resting against a skin-coloured patch of the room (a door, a wall) is one blob with it.
