@@ -67,8 +67,8 @@ bool isRaisedForearm(cv::Point2f upper, cv::Point2f lower, const FaceTrack& face
     const float shouldersY = face.pos.y + tuning.shoulderBelowFaceR * face.r;
     return dist(upper, lower) > tuning.raisedForearmMinR1 * handRadius &&
            upper.y < shouldersY - tuning.raisedHandAboveShouldersFaceR * face.r && lower.y > face.pos.y + face.r &&
-           std::abs(lower.y - upper.y) > std::abs(lower.x - upper.x) && upper.y > margin && upper.x > margin &&
-           upper.x < static_cast<float>(frame.width) - margin && lower.y < static_cast<float>(frame.height) - margin;
+           std::abs(lower.y - upper.y) > std::abs(lower.x - upper.x) && !endsAtSideOrTop(upper, frame, margin) &&
+           lower.y < static_cast<float>(frame.height) - margin;
 }
 
 // Seen on the real tuning set (hagrid_rock_18e20af8): a person standing with the left arm hanging

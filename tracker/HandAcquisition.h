@@ -45,7 +45,8 @@ bool betterArmCandidate(const HandCandidate& a, const HandCandidate& b, float ma
 /// the shoulders' line (BodyAnchors), the lower end (the elbow) more than one face radius below the
 /// face's centre, the blob taller than wide between them and longer than tuning.raisedForearmMinR1
 /// hand radii, and neither end within `margin` pixels of the frame's edges (the upper end of its top
-/// and sides, the lower end of its bottom: a wall cut by the frame). Its hand is then the upper end.
+/// and sides, endsAtSideOrTop; the lower end of its bottom: a wall cut by the frame). Its hand is
+/// then the upper end.
 /// Pixels.
 bool isRaisedForearm(cv::Point2f upper, cv::Point2f lower, const FaceTrack& face, float handRadius, cv::Size frame,
                      float margin, const TrackerTuning& tuning);
