@@ -344,8 +344,8 @@ std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrac
         bool hanging = false;
         if (!raised && area <= maxArmArea)
             for (const UpperArm& arm : upperArms)
-                hanging = hanging ||
-                          (arm.seen && isHangingArm(upper, lower, arm.elbow, face, rGuess, img.size(), edgeMargin, tuning));
+                hanging = hanging || (arm.seen && isHangingArm(upper, lower, arm.elbow, face, rGuess, img.size(),
+                                                               edgeMargin, tuning));
         cv::Point2f far = raised ? upper : (hanging ? lower : (dist(eMin, lap) < dist(eMax, lap) ? eMin : eMax));
         cv::Point2f inwardTo = cen;
         // Larger than any arm: the room's, perhaps with a hand touching it where it comes nearest

@@ -104,15 +104,17 @@ TEST(HandAcquisition, AHangingArmsCandidateIsAtItsLowerEnd) {
     cv::circle(img, cv::Point(hand), static_cast<int>(kHandR), skin, cv::FILLED);
     const SkinModel model;
     const StaticBackground statics(tuning);
-    const std::vector<HandCandidate> cands = findHandCandidates(
-        img, face(), HandPair{}, model, skinLevel(TrackerSettings{}.skinThreshold), false, kHandR, arms, statics, tuning);
+    const std::vector<HandCandidate> cands =
+        findHandCandidates(img, face(), HandPair{}, model, skinLevel(TrackerSettings{}.skinThreshold), false, kHandR,
+                           arms, statics, tuning);
     ASSERT_EQ(cands.size(), 1u);
     EXPECT_LT(std::hypot(cands[0].palm.x - hand.x, cands[0].palm.y - hand.y), kHandR)
         << "palm at " << cands[0].palm.x << ", " << cands[0].palm.y;
     // Without the elbow seen, the lap rule takes the upper end.
     arms[1].seen = false;
-    const std::vector<HandCandidate> lap = findHandCandidates(
-        img, face(), HandPair{}, model, skinLevel(TrackerSettings{}.skinThreshold), false, kHandR, arms, statics, tuning);
+    const std::vector<HandCandidate> lap =
+        findHandCandidates(img, face(), HandPair{}, model, skinLevel(TrackerSettings{}.skinThreshold), false, kHandR,
+                           arms, statics, tuning);
     ASSERT_EQ(lap.size(), 1u);
     EXPECT_LT(lap[0].palm.y, 360.0f);
 }
