@@ -51,6 +51,39 @@ std::pair<cv::Point2f, cv::Point2f> nearestCellAndZone(const cv::Mat& labels, in
     return {nearest, count > 0 ? sum * (1.0f / static_cast<float>(count)) : nearest};
 }
 
+// The far end, along `down`, of a blob of `labels` other than `k` (its area `minArea` to `maxArea`
+// cells, stats as connectedComponentsWithStats gives them) that starts within `gapPx` below `end`:
+// a hand cut off its hanging arm by a watch band or a bracelet. Frame pixels (cells of sx by sy).
+std::optional<cv::Point2f> handBeyondArmEnd(const cv::Mat& labels, const cv::Mat& stats, int k, cv::Point2f end,
+                                            cv::Point2f down, float gapPx, float minArea, float maxArea, float sx,
+                                            float sy) {
+    std::optional<cv::Point2f> best;
+    float bestGap = gapPx;
+    for (int j = 1; j < stats.rows; ++j) {
+        const float area = static_cast<float>(stats.at<int>(j, cv::CC_STAT_AREA));
+        if (j == k || area < minArea || area > maxArea) continue;
+        const cv::Rect bb(stats.at<int>(j, cv::CC_STAT_LEFT), stats.at<int>(j, cv::CC_STAT_TOP),
+                          stats.at<int>(j, cv::CC_STAT_WIDTH), stats.at<int>(j, cv::CC_STAT_HEIGHT));
+        float gap = std::numeric_limits<float>::max(), reach = -std::numeric_limits<float>::max();
+        cv::Point2f farEnd;
+        for (int y = bb.y; y < bb.y + bb.height; ++y)
+            for (int x = bb.x; x < bb.x + bb.width; ++x) {
+                if (labels.at<int>(y, x) != j) continue;
+                const cv::Point2f p = cellCentre(x, y, sx, sy);
+                if ((p - end).dot(down) > 0.0f) gap = std::min(gap, dist(p, end));
+                if (const float along = (p - end).dot(down); along > reach) {
+                    reach = along;
+                    farEnd = p;
+                }
+            }
+        if (gap <= bestGap) {
+            bestGap = gap;
+            best = farEnd;
+        }
+    }
+    return best;
+}
+
 }  // namespace
 
 float newHandRadius(const HandPair& hands, const FaceTrack& face, const TrackerTuning& tuning) {
@@ -347,6 +380,12 @@ std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrac
                 hanging = hanging || (arm.seen && isHangingArm(upper, lower, arm.elbow, face, rGuess, img.size(),
                                                                edgeMargin, tuning));
         cv::Point2f far = raised ? upper : (hanging ? lower : (dist(eMin, lap) < dist(eMax, lap) ? eMin : eMax));
+        // The hand below a hanging arm may be a blob of its own: seen on hagrid_rock_18e20af8, a watch
+        // band and the opened mask cut the hand off the wrist 23 px (two R1) below the arm's end.
+        if (hanging)
+            if (const auto beyond = handBeyondArmEnd(labels, stats, k, lower, unit(lower - upper),
+                                                     tuning.hangingHandGapR1 * rGuess, minArea, maxArmArea, sx, sy))
+                far = *beyond;
         cv::Point2f inwardTo = cen;
         // Larger than any arm: the room's, perhaps with a hand touching it where it comes nearest
         // the lap (skin-none-s4, skin-s2: the ends along its axis lay in the room, far from the hand).

@@ -103,7 +103,9 @@ std::optional<cv::Point2f> palmAtArmEnd(const UnexplainedSkin& skin, cv::Point2f
 /// A blob that hangs from a bare upper arm's elbow and ends at the frame's side or top
 /// (endsAtSideOrTop) goes on beyond the frame and makes no candidate. Of any other blob the hand is
 /// the end nearer the lap, but the upper end of a raised forearm (isRaisedForearm) and the lower
-/// end of an arm hanging from an elbow of `upperArms` that was seen (isHangingArm).
+/// end of an arm hanging from an elbow of `upperArms` that was seen (isHangingArm), or, where a
+/// hand-sized blob starts within tuning.hangingHandGapR1 R1 below that end, the lower end of that
+/// blob (a hand cut off the wrist by a watch band).
 std::vector<HandCandidate> findHandCandidates(const cv::Mat& img, const FaceTrack& face, const HandPair& hands,
                                               const SkinModel& skin, int skinThreshold, bool mirrored, float handRadius,
                                               const std::array<UpperArm, 2>& upperArms, const StaticBackground& statics,

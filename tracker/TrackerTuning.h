@@ -319,6 +319,9 @@ struct TrackerTuning {
     /// hangingArmMinR1 R1, its upper end within armFromElbowFaceR face radii of an upper arm's elbow.
     float hangingArmSteepness = 3.0f;
     float hangingArmMinR1 = 3.0f;
+    /// A hand-sized blob that starts within hangingHandGapR1 R1 below a hanging arm's lower end is
+    /// its hand, cut off the wrist (a watch band); the hand is then that blob's lower end.
+    float hangingHandGapR1 = 2.5f;
     /// A forearm that runs on for more than this many face radii from its elbow along the blob runs
     /// into the room (a skin-coloured wall): it is not preferred as the longest.
     float maxForearmFromElbowFaceR = 5.0f;

@@ -119,6 +119,34 @@ TEST(HandAcquisition, AHangingArmsCandidateIsAtItsLowerEnd) {
     EXPECT_LT(lap[0].palm.y, 360.0f);
 }
 
+// The real tuning set's hagrid_rock_18e20af8 again: a watch band cuts the hand off its hanging arm,
+// and the hand is a blob of its own just below the arm's end. Both blobs then give the hand.
+TEST(HandAcquisition, AHandCutOffItsHangingArmIsBelowTheGap) {
+    const TrackerTuning tuning;
+    const cv::Scalar skin(120, 150, 205);  // BGR, inside the skin prior
+    std::array<UpperArm, 2> arms;
+    for (int h = 0; h < 2; ++h) {
+        arms[static_cast<std::size_t>(h)].shoulder = shoulderOf(face(), h, false, tuning);
+        arms[static_cast<std::size_t>(h)].radius = 12;
+        arms[static_cast<std::size_t>(h)].seen = true;
+    }
+    arms[0].elbow = {232, 322};
+    arms[1].elbow = {408, 322};
+    cv::Mat img(kFrame, CV_8UC3, cv::Scalar(90, 110, 60));
+    cv::line(img, cv::Point(410, 330), cv::Point(412, 400), skin, 24);  // ends at y 412
+    const cv::Point2f hand(414, 450);                                   // from y 430: an 18 px gap
+    cv::circle(img, cv::Point(hand), static_cast<int>(kHandR), skin, cv::FILLED);
+    const SkinModel model;
+    const StaticBackground statics(tuning);
+    const std::vector<HandCandidate> cands =
+        findHandCandidates(img, face(), HandPair{}, model, skinLevel(TrackerSettings{}.skinThreshold), false, kHandR,
+                           arms, statics, tuning);
+    ASSERT_EQ(cands.size(), 2u);
+    for (const HandCandidate& c : cands)
+        EXPECT_LT(std::hypot(c.palm.x - hand.x, c.palm.y - hand.y), kHandR)
+            << "palm at " << c.palm.x << ", " << c.palm.y;
+}
+
 // A hand resting against a skin-coloured patch of the room (a door, a wall) is one blob with it.
 // The blob is far larger than any arm, so its hand is where it comes nearest the lap (face + 5 face
 // radii: (320, 350)), not an end of its axis (the patch's top or bottom, in the room).
