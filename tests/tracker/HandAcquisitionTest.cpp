@@ -84,12 +84,9 @@ TEST(HandAcquisition, WhatOnlyLooksLikeAHangingArmKeepsTheLapRule) {
     EXPECT_FALSE(isHangingArm({405, 330}, {415, 475}, elbow, face(), kHandR, kFrame, kMargin, tuning));
 }
 
-// Through findHandCandidates: a sleeved upper arm (not bare: its elbow only places the forearm),
-// the bare forearm and hand hanging straight down from it. The lap (y 350) is nearer the elbow end
-// than the hand at y 450.
-TEST(HandAcquisition, AHangingArmsCandidateIsAtItsLowerEnd) {
-    const TrackerTuning tuning;
-    const cv::Scalar skin(120, 150, 205);  // BGR, inside the skin prior
+// Both upper arms sleeved (not bare: their elbows only place the forearms) and seen, the left
+// elbow at about (408, 322): an upper arm of 2.45 face radii below its shoulder at (388, 226).
+std::array<UpperArm, 2> sleevedUpperArms(const TrackerTuning& tuning) {
     std::array<UpperArm, 2> arms;
     for (int h = 0; h < 2; ++h) {
         arms[static_cast<std::size_t>(h)].shoulder = shoulderOf(face(), h, false, tuning);
@@ -98,23 +95,35 @@ TEST(HandAcquisition, AHangingArmsCandidateIsAtItsLowerEnd) {
     }
     arms[0].elbow = {232, 322};
     arms[1].elbow = {408, 322};
+    return arms;
+}
+
+std::vector<HandCandidate> candidatesOf(const cv::Mat& img, const std::array<UpperArm, 2>& arms,
+                                        const TrackerTuning& tuning) {
+    const SkinModel model;
+    const StaticBackground statics(tuning);
+    return findHandCandidates(img, face(), HandPair{}, model, skinLevel(TrackerSettings{}.skinThreshold), false, kHandR,
+                              arms, statics, tuning);
+}
+
+// Through findHandCandidates: a sleeved upper arm (not bare: its elbow only places the forearm),
+// the bare forearm and hand hanging straight down from it. The lap (y 350) is nearer the elbow end
+// than the hand at y 450.
+TEST(HandAcquisition, AHangingArmsCandidateIsAtItsLowerEnd) {
+    const TrackerTuning tuning;
+    const cv::Scalar skin(120, 150, 205);  // BGR, inside the skin prior
+    std::array<UpperArm, 2> arms = sleevedUpperArms(tuning);
     cv::Mat img(kFrame, CV_8UC3, cv::Scalar(90, 110, 60));
     cv::line(img, cv::Point(410, 330), cv::Point(414, 440), skin, 24);
     const cv::Point2f hand(414, 440);
     cv::circle(img, cv::Point(hand), static_cast<int>(kHandR), skin, cv::FILLED);
-    const SkinModel model;
-    const StaticBackground statics(tuning);
-    const std::vector<HandCandidate> cands =
-        findHandCandidates(img, face(), HandPair{}, model, skinLevel(TrackerSettings{}.skinThreshold), false, kHandR,
-                           arms, statics, tuning);
+    const std::vector<HandCandidate> cands = candidatesOf(img, arms, tuning);
     ASSERT_EQ(cands.size(), 1u);
     EXPECT_LT(std::hypot(cands[0].palm.x - hand.x, cands[0].palm.y - hand.y), kHandR)
         << "palm at " << cands[0].palm.x << ", " << cands[0].palm.y;
     // Without the elbow seen, the lap rule takes the upper end.
     arms[1].seen = false;
-    const std::vector<HandCandidate> lap =
-        findHandCandidates(img, face(), HandPair{}, model, skinLevel(TrackerSettings{}.skinThreshold), false, kHandR,
-                           arms, statics, tuning);
+    const std::vector<HandCandidate> lap = candidatesOf(img, arms, tuning);
     ASSERT_EQ(lap.size(), 1u);
     EXPECT_LT(lap[0].palm.y, 360.0f);
 }
@@ -124,23 +133,12 @@ TEST(HandAcquisition, AHangingArmsCandidateIsAtItsLowerEnd) {
 TEST(HandAcquisition, AHandCutOffItsHangingArmIsBelowTheGap) {
     const TrackerTuning tuning;
     const cv::Scalar skin(120, 150, 205);  // BGR, inside the skin prior
-    std::array<UpperArm, 2> arms;
-    for (int h = 0; h < 2; ++h) {
-        arms[static_cast<std::size_t>(h)].shoulder = shoulderOf(face(), h, false, tuning);
-        arms[static_cast<std::size_t>(h)].radius = 12;
-        arms[static_cast<std::size_t>(h)].seen = true;
-    }
-    arms[0].elbow = {232, 322};
-    arms[1].elbow = {408, 322};
+    const std::array<UpperArm, 2> arms = sleevedUpperArms(tuning);
     cv::Mat img(kFrame, CV_8UC3, cv::Scalar(90, 110, 60));
     cv::line(img, cv::Point(410, 330), cv::Point(412, 400), skin, 24);  // ends at y 412
     const cv::Point2f hand(414, 450);                                   // from y 430: an 18 px gap
     cv::circle(img, cv::Point(hand), static_cast<int>(kHandR), skin, cv::FILLED);
-    const SkinModel model;
-    const StaticBackground statics(tuning);
-    const std::vector<HandCandidate> cands =
-        findHandCandidates(img, face(), HandPair{}, model, skinLevel(TrackerSettings{}.skinThreshold), false, kHandR,
-                           arms, statics, tuning);
+    const std::vector<HandCandidate> cands = candidatesOf(img, arms, tuning);
     ASSERT_EQ(cands.size(), 2u);
     for (const HandCandidate& c : cands)
         EXPECT_LT(std::hypot(c.palm.x - hand.x, c.palm.y - hand.y), kHandR)
