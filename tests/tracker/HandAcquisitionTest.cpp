@@ -33,6 +33,16 @@ constexpr float kHandR = 20.0f;
 constexpr float kMargin = 13.0f;  // two cells of a 96-cell reduction of 640 pixels
 const cv::Size kFrame(640, 480);
 
+// The candidates of `img` for the face above, a new hand of kHandR, the skin prior, no tracked hands
+// and nothing static.
+std::vector<HandCandidate> candidatesOf(const cv::Mat& img, const std::array<UpperArm, 2>& arms,
+                                        const TrackerTuning& tuning) {
+    const SkinModel model;
+    const StaticBackground statics(tuning);
+    return findHandCandidates(img, face(), HandPair{}, model, skinLevel(TrackerSettings{}.skinThreshold), false, kHandR,
+                              arms, statics, tuning);
+}
+
 TEST(HandAcquisition, ARaisedForearmsHandIsItsUpperEnd) {
     const TrackerTuning tuning;
     // A hand beside the face (fingertips at y 140), the elbow at chest height (y 300).
@@ -98,14 +108,6 @@ std::array<UpperArm, 2> sleevedUpperArms(const TrackerTuning& tuning) {
     return arms;
 }
 
-std::vector<HandCandidate> candidatesOf(const cv::Mat& img, const std::array<UpperArm, 2>& arms,
-                                        const TrackerTuning& tuning) {
-    const SkinModel model;
-    const StaticBackground statics(tuning);
-    return findHandCandidates(img, face(), HandPair{}, model, skinLevel(TrackerSettings{}.skinThreshold), false, kHandR,
-                              arms, statics, tuning);
-}
-
 // Through findHandCandidates: a sleeved upper arm (not bare: its elbow only places the forearm),
 // the bare forearm and hand hanging straight down from it. The lap (y 350) is nearer the elbow end
 // than the hand at y 450.
@@ -155,11 +157,7 @@ TEST(HandAcquisition, AHandTouchingARoomSizedBlobIsWhereTheBlobMeetsTheBody) {
     cv::rectangle(img, cv::Rect(450, 150, 190, 330), skin, cv::FILLED);
     const cv::Point2f hand(440, 350);
     cv::circle(img, cv::Point(hand), static_cast<int>(kHandR), skin, cv::FILLED);
-    const SkinModel model;
-    const StaticBackground statics(tuning);
-    const std::vector<HandCandidate> cands =
-        findHandCandidates(img, face(), HandPair{}, model, skinLevel(TrackerSettings{}.skinThreshold), false, kHandR,
-                           {}, statics, tuning);
+    const std::vector<HandCandidate> cands = candidatesOf(img, {}, tuning);
     ASSERT_FALSE(cands.empty());
     bool atTheHand = false;
     for (const HandCandidate& c : cands) atTheHand = atTheHand || std::hypot(c.palm.x - hand.x, c.palm.y - hand.y) < kHandR;
@@ -183,12 +181,8 @@ TEST(HandAcquisition, AnArmCutByTheFramesSideMakesNoHand) {
         cv::line(img, cv::Point(arms[0].shoulder), cv::Point(arms[0].elbow), skin, 24);
         cv::line(img, cv::Point(arms[0].elbow), cv::Point(static_cast<int>(endX), 330), skin, 24);
         cv::circle(img, cv::Point(static_cast<int>(endX), 330), static_cast<int>(kHandR), skin, cv::FILLED);
-        const SkinModel model;
-        const StaticBackground statics(tuning);
         std::vector<cv::Point2f> palms;
-        for (const HandCandidate& c : findHandCandidates(img, face(), HandPair{}, model,
-                                                         skinLevel(TrackerSettings{}.skinThreshold), false, kHandR,
-                                                         arms, statics, tuning))
+        for (const HandCandidate& c : candidatesOf(img, arms, tuning))
             if (c.hand == 0) palms.push_back(c.palm);
         return palms;
     };
